@@ -1,0 +1,11 @@
+#pragma once
+/// \file commands.h
+/// Each `skinpose` subcommand registers its flags on the app and the action to run.
+
+#include <CLI/CLI.hpp>
+
+namespace skinpose::cli {
+
+void add_info_command(CLI::App& app);
+
+}  // namespace skinpose::cli

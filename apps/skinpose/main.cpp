@@ -1,0 +1,38 @@
+// skinpose: moves the pose of one character mesh onto another. This file only parses
+// arguments and reports errors; all work happens in the library.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/threads.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("skinpose: pose transfer between character meshes, and automatic rigging");
+  app.require_subcommand(1);
+  int threads = skinpose::hardware_thread_count();
+  app.add_option("--threads", threads, "compute threads (default: all cores)")->check(CLI::PositiveNumber);
+  app.parse_complete_callback([&threads] { skinpose::set_thread_count(threads); });
+  skinpose::cli::add_info_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    std::cerr << "skinpose: error: " << error.what() << " (see skinpose --help)\n";
+    return 2;
+  } catch (const skinpose::Error& error) {
+    std::cerr << "skinpose: error: " << error.what() << "\n";
+    return 1;
+  } catch (const std::exception& error) {
+    // Not raised on purpose (a library bug or out of memory): still one line, non-zero.
+    std::cerr << "skinpose: error: internal: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,15 @@
+# Every dependency is a Debian 12 package (scripts/setup.sh installs them by name).
+find_package(Torch REQUIRED)          # libtorch-dev
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # libeigen3-dev
+find_package(TinyGLTF REQUIRED)       # libtinygltf-dev (shared library build)
+find_package(assimp REQUIRED)         # libassimp-dev
+find_package(nlohmann_json 3.11 REQUIRED)  # nlohmann-json3-dev
+find_package(fmt REQUIRED)            # libfmt-dev
+find_package(CLI11 REQUIRED)          # libcli11-dev
+find_package(Threads REQUIRED)
+if(SKINPOSE_BUILD_TESTS)
+  find_package(GTest REQUIRED)        # libgtest-dev, libgmock-dev
+endif()
+if(SKINPOSE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)    # libbenchmark-dev
+endif()

@@ -1,0 +1,141 @@
+#include "skinpose/mesh/assimp_io.h"
+
+#include <array>
+#include <map>
+#include <vector>
+
+#include <Eigen/LU>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+
+#include "skinpose/mesh/validate.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/read_file.h"
+
+namespace skinpose {
+
+namespace {
+
+constexpr std::array kAssimpExtensions = {".fbx", ".dae", ".3ds", ".blend", ".x", ".stl", ".lwo", ".ms3d", ".ase", ".ac"};
+
+Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  return out;
+}
+
+class AssimpReader {
+ public:
+  AssimpReader(const aiScene& scene, std::string source) : scene_(scene), source_(std::move(source)) {}
+
+  Mesh read() {
+    visit(*scene_.mRootNode, Eigen::Matrix4d::Identity());
+    Mesh mesh;
+    mesh.vertices = Eigen::Map<const Vertices>(positions_.data(), static_cast<Eigen::Index>(positions_.size() / 3), 3);
+    mesh.triangles = Eigen::Map<const Triangles>(triangles_.data(), static_cast<Eigen::Index>(triangles_.size() / 3), 3);
+    if (!joint_names_.empty()) mesh.skin = build_skin(mesh.vertex_count());
+    return mesh;
+  }
+
+ private:
+  void visit(const aiNode& node, const Eigen::Matrix4d& parent_world) {
+    const Eigen::Matrix4d world = parent_world * to_eigen(node.mTransformation);
+    for (unsigned m = 0; m < node.mNumMeshes; ++m) append_mesh(*scene_.mMeshes[node.mMeshes[m]], world);
+    for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], world);
+  }
+
+  void append_mesh(const aiMesh& mesh, const Eigen::Matrix4d& world) {
+    const auto base = static_cast<std::int32_t>(positions_.size() / 3);
+    check_vertex_count(static_cast<long long>(base) + mesh.mNumVertices, source_);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      const Eigen::Vector4d placed = world * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      for (int c = 0; c < 3; ++c) positions_.push_back(static_cast<float>(placed[c]));
+      influences_.emplace_back();
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 1) continue;  // a point: its vertex is kept above
+      if (face.mNumIndices != 3) {
+        throw InvalidInputError(fmt::format("{}: mesh '{}' has line primitives (expected triangles or points)", source_, mesh.mName.C_Str()));
+      }
+      for (int c = 0; c < 3; ++c) triangles_.push_back(base + static_cast<std::int32_t>(face.mIndices[c]));
+    }
+    const Eigen::Matrix4d world_to_mesh = world.inverse();
+    for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+      const aiBone& bone = *mesh.mBones[b];
+      const std::string name = bone.mName.C_Str();
+      auto [entry, inserted] = joint_of_name_.try_emplace(name, static_cast<int>(joint_names_.size()));
+      if (inserted) {
+        joint_names_.push_back(name);
+        // The offset matrix maps mesh space to bone space; ours maps world space.
+        inverse_bind_.push_back((to_eigen(bone.mOffsetMatrix) * world_to_mesh).cast<float>());
+      }
+      for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+        const aiVertexWeight& weight = bone.mWeights[w];
+        influences_[base + weight.mVertexId].emplace_back(entry->second, weight.mWeight);
+      }
+    }
+  }
+
+  Skin build_skin(int vertex_count) const {
+    Skin skin;
+    skin.joint_names = joint_names_;
+    skin.inverse_bind_matrices = inverse_bind_;
+    for (const std::string& name : joint_names_) {
+      const aiNode* node = scene_.mRootNode->FindNode(name.c_str());
+      int parent = -1;
+      for (const aiNode* up = node ? node->mParent : nullptr; up != nullptr && parent < 0; up = up->mParent) {
+        const auto found = joint_of_name_.find(up->mName.C_Str());
+        if (found != joint_of_name_.end()) parent = found->second;
+      }
+      skin.joint_parents.push_back(parent);
+    }
+    std::size_t slots = 0;
+    for (const auto& vertex : influences_) slots = std::max(slots, vertex.size());
+    skin.vertex_joints = JointIndices::Zero(vertex_count, static_cast<Eigen::Index>(slots));
+    skin.vertex_weights = JointWeights::Zero(vertex_count, static_cast<Eigen::Index>(slots));
+    for (int v = 0; v < vertex_count; ++v) {
+      for (std::size_t k = 0; k < influences_[v].size(); ++k) {
+        skin.vertex_joints(v, static_cast<Eigen::Index>(k)) = influences_[v][k].first;
+        skin.vertex_weights(v, static_cast<Eigen::Index>(k)) = influences_[v][k].second;
+      }
+    }
+    return skin;
+  }
+
+  const aiScene& scene_;
+  std::string source_;
+  std::vector<float> positions_;
+  std::vector<std::int32_t> triangles_;
+  std::vector<std::vector<std::pair<int, float>>> influences_;
+  std::vector<std::string> joint_names_;
+  std::vector<Eigen::Matrix4f> inverse_bind_;
+  std::map<std::string, int> joint_of_name_;
+};
+
+}  // namespace
+
+bool is_assimp_extension(std::string_view extension) {
+  return std::find(kAssimpExtensions.begin(), kAssimpExtensions.end(), extension) != kAssimpExtensions.end();
+}
+
+Mesh read_with_assimp(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  require_readable_file(path);  // the same errors as every other format
+  Assimp::Importer importer;
+  // No JoinIdenticalVertices: vertex order and count stay as the importer produced them.
+  const aiScene* scene = importer.ReadFile(source, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+    std::string reason = importer.GetErrorString();
+    reason = reason.substr(0, reason.find('\n'));
+    throw ParseError(fmt::format("{}: not a readable mesh file: {}", source, reason.empty() ? "incomplete scene" : reason));
+  }
+  Mesh mesh = AssimpReader(*scene, source).read();
+  validate_mesh(mesh, source);
+  return mesh;
+}
+
+}  // namespace skinpose

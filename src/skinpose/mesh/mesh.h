@@ -1,0 +1,55 @@
+#pragma once
+/// \file mesh.h
+/// The triangle mesh every stage of skinpose passes along. Vertex order and count are
+/// exactly those of the file it came from: every metric compares meshes vertex by vertex.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace skinpose {
+
+/// Row-major so that a block of vertices is contiguous xyz triples (zero-copy to tensors).
+using Vertices = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using Triangles = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using TexCoords = Eigen::Matrix<float, Eigen::Dynamic, 2, Eigen::RowMajor>;
+using JointIndices = Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using JointWeights = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// A skeleton bound to a mesh, as glTF and FBX store it.
+struct Skin {
+  /// joint_names  [J] unique names
+  std::vector<std::string> joint_names;
+  /// joint_parents  [J] index of the parent joint, -1 for a root
+  std::vector<int> joint_parents;
+  /// inverse_bind_matrices  [J] world → joint-local at bind time (column vectors)
+  std::vector<Eigen::Matrix4f> inverse_bind_matrices;
+  /// vertex_joints  [V,K] joint index of each of a vertex's K influence slots
+  JointIndices vertex_joints;
+  /// vertex_weights  [V,K] weight of each slot; unused slots have weight 0
+  JointWeights vertex_weights;
+
+  int joint_count() const { return static_cast<int>(joint_names.size()); }
+};
+
+struct Mesh {
+  /// vertices  [V,3] float32, in the file's units and axes until put in a canonical frame
+  Vertices vertices;
+  /// triangles  [F,3] int32 vertex indices, counter-clockwise; polygons fan-triangulated
+  Triangles triangles;
+  /// texcoords  [T,2] float32 UV table (OBJ `vt`), empty when the file has none
+  TexCoords texcoords;
+  /// triangle_texcoords  [F,3] int32 indices into texcoords, -1 where a corner has none;
+  /// empty when the mesh has no texcoords
+  Triangles triangle_texcoords;
+  /// the bound skeleton, when the file has one
+  std::optional<Skin> skin;
+
+  int vertex_count() const { return static_cast<int>(vertices.rows()); }
+  int triangle_count() const { return static_cast<int>(triangles.rows()); }
+};
+
+}  // namespace skinpose

@@ -1,0 +1,39 @@
+#include "skinpose/mesh/mesh_io.h"
+
+#include <fmt/format.h>
+
+#include "skinpose/mesh/assimp_io.h"
+#include "skinpose/mesh/gltf_io.h"
+#include "skinpose/mesh/obj_io.h"
+#include "skinpose/mesh/off_io.h"
+#include "skinpose/mesh/ply_io.h"
+#include "skinpose/mesh/validate.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/file_extension.h"
+
+namespace skinpose {
+
+Mesh read_mesh(const std::filesystem::path& path) {
+  const std::string extension = lowercase_extension(path);
+  if (extension == ".obj") return read_obj(path);
+  if (extension == ".ply") return read_ply(path);
+  if (extension == ".off") return read_off(path);
+  if (extension == ".gltf" || extension == ".glb") return read_gltf(path);
+  if (is_assimp_extension(extension)) return read_with_assimp(path);
+  throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb, .fbx, .dae, .stl, .3ds, .blend)",
+                            path.string(), extension));
+}
+
+void write_mesh(const std::filesystem::path& path, const Mesh& mesh) {
+  const std::string extension = lowercase_extension(path);
+  if (extension != ".obj" && extension != ".ply" && extension != ".off" && extension != ".gltf" && extension != ".glb") {
+    throw IoError(fmt::format("{}: cannot write format '{}' (expected .obj, .ply, .off, .gltf, .glb)", path.string(), extension));
+  }
+  validate_mesh(mesh, path.string());
+  if (extension == ".obj") write_obj(path, mesh);
+  else if (extension == ".ply") write_ply(path, mesh);
+  else if (extension == ".off") write_off(path, mesh);
+  else write_gltf(path, mesh);
+}
+
+}  // namespace skinpose

@@ -1,0 +1,22 @@
+#pragma once
+/// \file mesh_io.h
+/// Reading and writing meshes by file extension (case-insensitive).
+///   read:  .obj .ply .off .gltf .glb, and through assimp .fbx .dae .3ds .blend .x .stl …
+///   write: .obj .ply (binary little-endian) .off .gltf .glb
+
+#include <filesystem>
+
+#include "skinpose/mesh/mesh.h"
+
+namespace skinpose {
+
+/// Reads and validates a mesh. Throws IoError (missing/unreadable file, unknown extension),
+/// ParseError (malformed or truncated content) or InvalidInputError (empty mesh, NaN,
+/// index out of range, too many vertices); every message starts with the file name.
+Mesh read_mesh(const std::filesystem::path& path);
+
+/// Writes atomically (temp file, then rename). Throws IoError for an unknown extension or
+/// a failed write. Only glTF keeps a skin; only OBJ keeps texcoords.
+void write_mesh(const std::filesystem::path& path, const Mesh& mesh);
+
+}  // namespace skinpose

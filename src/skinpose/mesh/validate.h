@@ -1,0 +1,23 @@
+#pragma once
+/// \file validate.h
+/// Checks that a mesh is usable, so that later stages can trust it.
+
+#include <string>
+
+#include "skinpose/mesh/mesh.h"
+
+namespace skinpose {
+
+/// Readers refuse files that declare more vertices than this before allocating them.
+inline constexpr long long kMaxVertexCount = 5'000'000;
+
+/// Throws InvalidInputError, with a message that starts with `source` (a file name), when
+/// the mesh has no vertices, more than kMaxVertexCount vertices, a non-finite coordinate,
+/// a triangle index outside [0,V), or a skin whose shapes do not match the mesh.
+/// Degenerate triangles are legal (see count_degenerate_triangles).
+void validate_mesh(const Mesh& mesh, const std::string& source);
+
+/// Throws InvalidInputError when `count` exceeds kMaxVertexCount.
+void check_vertex_count(long long count, const std::string& source);
+
+}  // namespace skinpose

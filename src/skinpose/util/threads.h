@@ -1,0 +1,19 @@
+#pragma once
+/// \file threads.h
+/// One place that decides how many threads skinpose's compute uses. LibTorch starts with a
+/// single intra-op thread on this machine (its cpuinfo sees one core), so the count is
+/// always set explicitly.
+
+namespace skinpose {
+
+/// The number of hardware threads, at least 1.
+int hardware_thread_count();
+
+/// Sets LibTorch's intra-op thread count (and OpenMP's, which LibTorch uses) to `count`.
+/// Throws InvalidInputError when `count` < 1.
+void set_thread_count(int count);
+
+/// LibTorch's current intra-op thread count.
+int thread_count();
+
+}  // namespace skinpose
