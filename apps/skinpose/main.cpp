@@ -2,18 +2,20 @@
 // arguments and reports errors; all work happens in the library.
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "skinpose/util/error.h"
-#include "skinpose/util/threads.h"
+#include "skinpose/runtime/threads.h"
 
 int main(int argc, char** argv) {
   CLI::App app("skinpose: pose transfer between character meshes, and automatic rigging");
   app.require_subcommand(1);
   int threads = skinpose::hardware_thread_count();
-  app.add_option("--threads", threads, "compute threads (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.parse_complete_callback([&threads] { skinpose::set_thread_count(threads); });
   skinpose::cli::add_info_command(app);
 
@@ -24,7 +26,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
   } catch (const CLI::ParseError& error) {
-    std::cerr << "skinpose: error: " << error.what() << " (see skinpose --help)\n";
+    // CLI11 reports an unknown command word as a missing subcommand; name the word instead.
+    const std::vector<std::string> leftover = app.remaining();
+    if (app.get_subcommands().empty() && !leftover.empty()) {
+      std::cerr << "skinpose: error: unknown command '" << leftover.front() << "' (see skinpose --help)\n";
+    } else {
+      std::cerr << "skinpose: error: " << error.what() << " (see skinpose --help)\n";
+    }
     return 2;
   } catch (const skinpose::Error& error) {
     std::cerr << "skinpose: error: " << error.what() << "\n";

@@ -1,9 +1,17 @@
-# The skinpose library: one folder per stage of the data flow (see docs/layout.md).
-add_library(skinpose
+# One library per stage of the data flow, so that the one-way dependencies between folders
+# (docs/layout.md) are enforced by the linker, and code without LibTorch loads without it.
+
+# util/: errors, file helpers. Uses nothing of ours.
+add_library(skinpose_util
   util/atomic_file.cpp
   util/file_extension.cpp
-  util/read_file.cpp
-  util/threads.cpp
+  util/read_file.cpp)
+target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(skinpose_util PUBLIC fmt::fmt)
+skinpose_enable_warnings(skinpose_util)
+
+# mesh/: the Mesh type, file formats, topology, canonical frame.
+add_library(skinpose_mesh
   mesh/assimp_io.cpp
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
@@ -17,10 +25,17 @@ add_library(skinpose
   mesh/topology.cpp
   mesh/triangulate.cpp
   mesh/validate.cpp
-  mesh/weld.cpp
-)
-target_include_directories(skinpose PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(skinpose
-  PUBLIC Eigen3::Eigen torch fmt::fmt
+  mesh/weld.cpp)
+target_link_libraries(skinpose_mesh
+  PUBLIC skinpose_util Eigen3::Eigen
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json)
-skinpose_enable_warnings(skinpose)
+skinpose_enable_warnings(skinpose_mesh)
+
+# runtime/: process-wide compute settings (threads) for LibTorch.
+add_library(skinpose_runtime runtime/threads.cpp)
+target_link_libraries(skinpose_runtime PUBLIC skinpose_util torch)
+skinpose_enable_warnings(skinpose_runtime)
+
+# Everything, for the command line and for users of the library.
+add_library(skinpose INTERFACE)
+target_link_libraries(skinpose INTERFACE skinpose_mesh skinpose_runtime)

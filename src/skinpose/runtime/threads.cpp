@@ -1,4 +1,4 @@
-#include "skinpose/util/threads.h"
+#include "skinpose/runtime/threads.h"
 
 #include <thread>
 

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Sets skinpose up on a fresh Debian 12 machine: installs every dependency from Debian's
+# packages by name, builds Release into build/, and runs the main job on built-in defaults.
+# Re-running is cheap: apt skips what is installed, the build is incremental.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libtorch-dev libopenblas0-pthread      # LibTorch 1.13 (CPU) with the threaded OpenBLAS
+  libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
+  libtinygltf-dev libstb-dev libassimp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi
+
+jobs=$(nproc)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build --parallel "$jobs"
+
+# The main job on built-in defaults. Until a trained model ships, that is a summary of a
+# mesh the project itself carries.
+./build/apps/skinpose/skinpose info examples/octahedron.obj

@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+
+# One executable per source folder keeps link time low; ctest sees every test.
+function(skinpose_add_tests name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE skinpose_test_meshes GTest::gtest_main)
+  skinpose_enable_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+skinpose_add_tests(util_tests util/atomic_file_test.cpp)
+
+skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
+target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
+
+skinpose_add_tests(mesh_tests
+  mesh/assimp_io_test.cpp
+  mesh/canonical_frame_test.cpp
+  mesh/geometry_test.cpp
+  mesh/gltf_io_test.cpp
+  mesh/makehuman_mesh_test.cpp
+  mesh/mesh_info_test.cpp
+  mesh/mesh_io_test.cpp
+  mesh/obj_io_test.cpp
+  mesh/off_io_test.cpp
+  mesh/ply_io_test.cpp
+  mesh/topology_test.cpp
+  mesh/validate_test.cpp
+  mesh/weld_test.cpp)
+target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+# Tests that need MakeHuman data read it from $SKINPOSE_MAKEHUMAN, else from beside the repo.
+target_compile_definitions(mesh_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
+
+skinpose_add_tests(cli_tests apps/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
+add_dependencies(cli_tests skinpose_cli)

@@ -1,0 +1,112 @@
+// Runs the real `skinpose` executable, as scripts outside the project do.
+#include <sys/wait.h>
+
+#include <cstdlib>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/mesh/ply_io.h"
+#include "skinpose/util/read_file.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun run_cli(const test::ScratchDir& dir, const std::string& arguments) {
+  const std::string command = fmt::format("'{}' {} > '{}' 2> '{}' < /dev/null", SKINPOSE_CLI_PATH, arguments,
+                                          dir.path("stdout").string(), dir.path("stderr").string());
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = read_file_bytes(dir.path("stdout"));
+  run.err = read_file_bytes(dir.path("stderr"));
+  return run;
+}
+
+/// Non-zero exit and exactly one stderr line "skinpose: error: …" that contains `needle`.
+void expect_one_line_error(const CliRun& run, const std::string& needle) {
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.err.rfind("skinpose: error: ", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_NE(run.err.find(needle), std::string::npos) << run.err;
+  EXPECT_EQ(run.out, "");
+}
+
+class CliInfo : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliInfo, ReportsCountsAsJson) {
+  test::ScratchDir dir;
+  const auto path = dir.path(GetParam());
+  write_mesh(path, test::icosphere(2));
+  const CliRun run = run_cli(dir, fmt::format("--threads 1 info '{}' --json", path.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["vertices"], 162);
+  EXPECT_EQ(json["triangles"], 320);
+  EXPECT_EQ(json["edges"], 480);
+  EXPECT_EQ(json["closed"], true);
+  EXPECT_EQ(json["components"], 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, CliInfo, ::testing::Values("s.obj", "s.ply", "s.off", "s.glb"));
+
+TEST(Cli, InfoTextShowsSkin) {
+  test::ScratchDir dir;
+  Mesh mesh = test::cube();
+  Skin skin;
+  skin.joint_names = {"root", "tip"};
+  skin.joint_parents = {-1, 0};
+  skin.inverse_bind_matrices.assign(2, Eigen::Matrix4f::Identity());
+  skin.vertex_joints = JointIndices::Zero(8, 1);
+  skin.vertex_weights = JointWeights::Ones(8, 1);
+  mesh.skin = skin;
+  write_mesh(dir.path("rig.glb"), mesh);
+  const CliRun run = run_cli(dir, fmt::format("info '{}'", dir.path("rig.glb").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("skin          2 joints"), std::string::npos) << run.out;
+}
+
+TEST(Cli, EveryBadInputIsOneLineError) {
+  test::ScratchDir dir;
+  write_ply(dir.path("full.ply"), test::icosphere(1));
+  std::string truncated = read_file_bytes(dir.path("full.ply"));
+  truncated.resize(truncated.size() - 20);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {dir.path("missing.obj").string(), "no such file"},
+      {dir.write("mesh.xyz", "1 2 3\n").string(), "unknown mesh format"},
+      {dir.write("cut.ply", truncated).string(), "truncated"},
+      {dir.write("empty.obj", "# no vertices\n").string(), "mesh has no vertices"},
+      {dir.write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").string(), "out of range"},
+      {dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n").string(), "non-finite"},
+      {dir.write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 9000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n").string(),
+       "more than the limit"},
+      {dir.write("junk.glb", "glTF not really").string(), "not a readable glTF file"},
+  };
+  for (const auto& [file, problem] : cases) {
+    SCOPED_TRACE(file);
+    const CliRun run = run_cli(dir, fmt::format("info '{}'", file));
+    expect_one_line_error(run, file);
+    EXPECT_NE(run.err.find(problem), std::string::npos) << run.err;
+  }
+}
+
+TEST(Cli, BadArgumentsAreOneLineErrors) {
+  test::ScratchDir dir;
+  const auto mesh = dir.path("ok.obj");
+  write_mesh(mesh, test::cube());
+  expect_one_line_error(run_cli(dir, fmt::format("--threads 0 info '{}'", mesh.string())), "--threads");
+  expect_one_line_error(run_cli(dir, "info"), "mesh");
+  expect_one_line_error(run_cli(dir, "frobnicate"), "frobnicate");
+}
+
+}  // namespace
+}  // namespace skinpose

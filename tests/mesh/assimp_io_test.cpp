@@ -1,0 +1,68 @@
+#include "skinpose/mesh/assimp_io.h"
+
+#include <gtest/gtest.h>
+
+#include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/weld.h"
+#include "skinpose/util/error.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+/// A unit quad in the XZ plane as one Collada polylist, under a node moved by +2 in Y.
+constexpr const char* kQuadCollada = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="quad" name="quad"><mesh>
+      <source id="quad-positions">
+        <float_array id="quad-positions-array" count="12">0 0 0  1 0 0  1 0 1  0 0 1</float_array>
+        <technique_common><accessor source="#quad-positions-array" count="4" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="quad-vertices"><input semantic="POSITION" source="#quad-positions"/></vertices>
+      <polylist count="1"><input semantic="VERTEX" source="#quad-vertices" offset="0"/>
+        <vcount>4</vcount><p>0 3 2 1</p></polylist>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene"><node id="n" name="n"><matrix>1 0 0 0  0 1 0 2  0 0 1 0  0 0 0 1</matrix>
+      <instance_geometry url="#quad"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+
+TEST(AssimpIo, ReadsColladaWithNodeTransform) {
+  test::ScratchDir dir;
+  const Mesh mesh = read_with_assimp(dir.write("quad.dae", kQuadCollada));
+  EXPECT_EQ(mesh.triangle_count(), 2);
+  EXPECT_DOUBLE_EQ(surface_area(mesh), 1.0);
+  EXPECT_TRUE((mesh.vertices.col(1).array() == 2.0f).all());  // node moved it up by 2
+  EXPECT_FALSE(mesh.skin.has_value());
+  // However the importer split corners, welding recovers the quad's four corners.
+  EXPECT_EQ(weld_vertices(mesh).mesh.vertex_count(), 4);
+}
+
+TEST(AssimpIo, KnowsItsExtensions) {
+  EXPECT_TRUE(is_assimp_extension(".fbx"));
+  EXPECT_TRUE(is_assimp_extension(".dae"));
+  EXPECT_FALSE(is_assimp_extension(".obj"));  // read by our own strict reader
+}
+
+TEST(AssimpIo, BrokenFileIsParseErrorNamingIt) {
+  test::ScratchDir dir;
+  const auto path = dir.write("broken.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries>");
+  try {
+    read_with_assimp(path);
+    FAIL() << "expected ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": not a readable mesh file", 0), 0u) << error.what();
+  }
+  EXPECT_THROW(read_with_assimp(dir.path("missing.fbx")), IoError);
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,198 @@
+#include "skinpose/mesh/gltf_io.h"
+
+#include <cstring>
+#include <vector>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+#include "skinpose/util/read_file.h"
+#include "support/mesh_matchers.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const unsigned n = (bytes[i] << 16) | ((i + 1 < bytes.size() ? bytes[i + 1] : 0) << 8) | (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    out += alphabet[(n >> 18) & 63];
+    out += alphabet[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? alphabet[n & 63] : '=';
+  }
+  return out;
+}
+
+template <typename T>
+std::size_t append(std::vector<unsigned char>& buffer, const std::vector<T>& values) {
+  const std::size_t offset = buffer.size();
+  const auto* raw = reinterpret_cast<const unsigned char*>(values.data());
+  buffer.insert(buffer.end(), raw, raw + values.size() * sizeof(T));
+  return offset;
+}
+
+/// A three-joint arm (root → elbow → hand) skinning a strip of four vertices, written as
+/// glTF JSON by hand so the reader is checked against an independent writer.
+struct HandWrittenSkin {
+  std::vector<float> positions = {0, 0, 0, 1, 0, 0, 2, 0, 0, 1, 1, 0};
+  std::vector<std::uint16_t> indices = {0, 1, 3, 1, 2, 3};
+  std::vector<std::uint8_t> joints = {0, 0, 0, 0, 0, 1, 0, 0, 1, 2, 0, 0, 1, 2, 0, 0};
+  std::vector<float> weights = {1.0f, 0, 0, 0, 0.25f, 0.75f, 0, 0, 0.5f, 0.5f, 0, 0, 0.125f, 0.875f, 0, 0};
+  // Joints at x = 0, 1, 2: inverse bind = translate(-x). Column-major.
+  std::vector<float> inverse_bind = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+                                     1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1,
+                                     1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -2, 0, 0, 1};
+
+  std::string json() const {
+    std::vector<unsigned char> buffer;
+    const std::size_t p = append(buffer, positions), i = append(buffer, indices);
+    buffer.resize(buffer.size() + 4 - buffer.size() % 4, 0);
+    const std::size_t j = append(buffer, joints), w = append(buffer, weights), m = append(buffer, inverse_bind);
+    return fmt::format(R"({{
+  "asset": {{"version": "2.0"}},
+  "scene": 0, "scenes": [{{"nodes": [0, 1]}}],
+  "nodes": [
+    {{"name": "arm", "mesh": 0, "skin": 0, "translation": [100, 0, 0]}},
+    {{"name": "root", "children": [2]}},
+    {{"name": "elbow", "translation": [1, 0, 0], "children": [3]}},
+    {{"name": "hand", "translation": [1, 0, 0]}}],
+  "skins": [{{"joints": [1, 2, 3], "inverseBindMatrices": 4}}],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "JOINTS_0": 2, "WEIGHTS_0": 3}}, "indices": 1}}]}}],
+  "buffers": [{{"byteLength": {}, "uri": "data:application/octet-stream;base64,{}"}}],
+  "bufferViews": [
+    {{"buffer": 0, "byteOffset": {}, "byteLength": 48}}, {{"buffer": 0, "byteOffset": {}, "byteLength": 12}},
+    {{"buffer": 0, "byteOffset": {}, "byteLength": 16}}, {{"buffer": 0, "byteOffset": {}, "byteLength": 64}},
+    {{"buffer": 0, "byteOffset": {}, "byteLength": 192}}],
+  "accessors": [
+    {{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [2, 1, 0]}},
+    {{"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}},
+    {{"bufferView": 2, "componentType": 5121, "count": 4, "type": "VEC4"}},
+    {{"bufferView": 3, "componentType": 5126, "count": 4, "type": "VEC4"}},
+    {{"bufferView": 4, "componentType": 5126, "count": 3, "type": "MAT4"}}]
+}})",
+                       buffer.size(), base64(buffer), p, i, j, w, m);
+  }
+};
+
+TEST(GltfIo, ReadsAHandWrittenSkinExactly) {
+  test::ScratchDir dir;
+  const HandWrittenSkin expected;
+  const Mesh mesh = read_gltf(dir.write("arm.gltf", expected.json()));
+  ASSERT_EQ(mesh.vertex_count(), 4);
+  ASSERT_EQ(mesh.triangle_count(), 2);
+  // The skinned node's translation is ignored, as the glTF spec says.
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(mesh.vertices.data()[k], expected.positions[k]);
+  EXPECT_EQ(mesh.triangles.row(1), Eigen::RowVector3i(1, 2, 3));
+  ASSERT_TRUE(mesh.skin.has_value());
+  const Skin& skin = *mesh.skin;
+  EXPECT_EQ(skin.joint_names, (std::vector<std::string>{"root", "elbow", "hand"}));
+  EXPECT_EQ(skin.joint_parents, (std::vector<int>{-1, 0, 1}));
+  for (int joint = 0; joint < 3; ++joint) {
+    for (int k = 0; k < 16; ++k) EXPECT_EQ(skin.inverse_bind_matrices[joint].data()[k], expected.inverse_bind[16 * joint + k]);
+  }
+  ASSERT_EQ(skin.vertex_weights.cols(), 4);
+  for (int v = 0; v < 4; ++v) {
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(skin.vertex_weights(v, k), expected.weights[4 * v + k]);
+      EXPECT_EQ(skin.vertex_joints(v, k), expected.joints[4 * v + k]);
+    }
+  }
+}
+
+TEST(GltfIo, UnskinnedNodeTransformsAreApplied) {
+  test::ScratchDir dir;
+  std::string json = HandWrittenSkin().json();
+  json.replace(json.find(R"("mesh": 0, "skin": 0,)"), std::strlen(R"("mesh": 0, "skin": 0,)"), R"("mesh": 0,)");
+  const Mesh mesh = read_gltf(dir.write("moved.gltf", json));
+  EXPECT_FALSE(mesh.skin.has_value());
+  EXPECT_EQ(mesh.vertices(1, 0), 101.0f);
+}
+
+Mesh skinned_icosphere() {
+  Mesh mesh = test::with_arbitrary_floats(test::icosphere(1));
+  Skin skin;
+  skin.joint_names = {"pelvis", "spine", "head"};
+  skin.joint_parents = {-1, 0, 1};
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Matrix4f inverse_bind = Eigen::Matrix4f::Identity();
+    inverse_bind(1, 3) = -0.5f * static_cast<float>(j);
+    skin.inverse_bind_matrices.push_back(inverse_bind);
+  }
+  skin.vertex_joints = JointIndices::Zero(mesh.vertex_count(), 5);
+  skin.vertex_weights = JointWeights::Zero(mesh.vertex_count(), 5);
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    skin.vertex_joints.row(v) << v % 3, (v + 1) % 3, (v + 2) % 3, 0, 1;
+    skin.vertex_weights.row(v) << 0.5f, 0.25f, 0.125f, 0.0625f, 0.0625f;
+  }
+  mesh.skin = skin;
+  return mesh;
+}
+
+class GltfRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GltfRoundTrip, KeepsGeometryAndSkinExactly) {
+  test::ScratchDir dir;
+  const Mesh mesh = skinned_icosphere();
+  write_gltf(dir.path(GetParam()), mesh);
+  const Mesh back = read_gltf(dir.path(GetParam()));
+  EXPECT_TRUE(test::same_geometry(mesh, back));
+  ASSERT_TRUE(back.skin.has_value());
+  EXPECT_EQ(back.skin->joint_names, mesh.skin->joint_names);
+  EXPECT_EQ(back.skin->joint_parents, mesh.skin->joint_parents);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(back.skin->inverse_bind_matrices[j], mesh.skin->inverse_bind_matrices[j]);
+  ASSERT_EQ(back.skin->vertex_weights.cols(), 8);  // two JOINTS/WEIGHTS sets of four
+  EXPECT_EQ(back.skin->vertex_weights.leftCols(5), mesh.skin->vertex_weights);
+  EXPECT_EQ(back.skin->vertex_joints.leftCols(5), mesh.skin->vertex_joints);
+  EXPECT_TRUE((back.skin->vertex_weights.rightCols(3).array() == 0.0f).all());
+}
+
+INSTANTIATE_TEST_SUITE_P(BinaryAndText, GltfRoundTrip, ::testing::Values("skinned.glb", "skinned.gltf"));
+
+TEST(GltfIo, AssimpReadsOurSkinnedGlb) {
+  test::ScratchDir dir;
+  const Mesh mesh = skinned_icosphere();
+  write_gltf(dir.path("skinned.glb"), mesh);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir.path("skinned.glb").string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumMeshes, 1u);
+  const aiMesh& imported = *scene->mMeshes[0];
+  EXPECT_EQ(imported.mNumVertices, static_cast<unsigned>(mesh.vertex_count()));
+  EXPECT_EQ(imported.mNumFaces, static_cast<unsigned>(mesh.triangle_count()));
+  ASSERT_EQ(imported.mNumBones, 3u);
+  std::vector<double> weight_sum(imported.mNumVertices, 0.0);
+  for (unsigned b = 0; b < imported.mNumBones; ++b) {
+    for (unsigned w = 0; w < imported.mBones[b]->mNumWeights; ++w) {
+      weight_sum[imported.mBones[b]->mWeights[w].mVertexId] += imported.mBones[b]->mWeights[w].mWeight;
+    }
+  }
+  for (const double sum : weight_sum) EXPECT_NEAR(sum, 1.0, 1e-6);
+  EXPECT_NE(scene->mRootNode->FindNode("spine"), nullptr);
+}
+
+TEST(GltfIo, TruncatedGlbIsParseError) {
+  test::ScratchDir dir;
+  write_gltf(dir.path("full.glb"), test::icosphere(1));
+  std::string bytes = read_file_bytes(dir.path("full.glb"));
+  bytes.resize(bytes.size() / 2);
+  try {
+    read_gltf(dir.write("cut.glb", bytes));
+    FAIL() << "expected ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(dir.path("cut.glb").string() + ": ", 0), 0u) << error.what();
+  }
+}
+
+TEST(GltfIo, NotJsonIsParseError) {
+  test::ScratchDir dir;
+  EXPECT_THROW(read_gltf(dir.write("junk.gltf", "{ not json")), ParseError);
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,57 @@
+#include "skinpose/mesh/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+#include "support/mesh_matchers.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+class MeshIoRoundTrip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MeshIoRoundTrip, DispatchesByExtensionAndKeepsGeometry) {
+  test::ScratchDir dir;
+  const Mesh mesh = test::with_arbitrary_floats(test::icosphere(1));
+  write_mesh(dir.path(GetParam()), mesh);
+  EXPECT_TRUE(test::same_geometry(mesh, read_mesh(dir.path(GetParam()))));
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshIoRoundTrip, ::testing::Values("a.obj", "b.ply", "c.off", "d.glb", "e.gltf", "F.OBJ"));
+
+TEST(MeshIo, MissingFileAndDirectoryAreIoErrors) {
+  test::ScratchDir dir;
+  try {
+    read_mesh(dir.path("nope.obj"));
+    FAIL() << "expected IoError";
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()), dir.path("nope.obj").string() + ": no such file");
+  }
+  std::filesystem::create_directory(dir.path("folder.obj"));
+  EXPECT_THROW(read_mesh(dir.path("folder.obj")), IoError);
+}
+
+TEST(MeshIo, UnknownExtensionIsIoError) {
+  test::ScratchDir dir;
+  const auto path = dir.write("mesh.xyz", "1 2 3\n");
+  try {
+    read_mesh(path);
+    FAIL() << "expected IoError";
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": unknown mesh format '.xyz'", 0), 0u);
+  }
+  EXPECT_THROW(write_mesh(dir.path("out.stl"), test::cube()), IoError);
+}
+
+TEST(MeshIo, FailedWriteLeavesNoFileBehind) {
+  test::ScratchDir dir;
+  EXPECT_THROW(write_mesh(dir.path("missing-folder/out.obj"), test::cube()), IoError);
+  Mesh broken = test::cube();
+  broken.vertices(3, 1) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(write_mesh(dir.path("nan.obj"), broken), InvalidInputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path("")));
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,59 @@
+#include "skinpose/mesh/validate.h"
+
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+std::string message_of(const Mesh& mesh) {
+  try {
+    validate_mesh(mesh, "m.obj");
+  } catch (const InvalidInputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ValidateMesh, AcceptsGoodMeshesAndPointClouds) {
+  EXPECT_NO_THROW(validate_mesh(test::icosphere(1), "ok.obj"));
+  Mesh points;
+  points.vertices = test::cube().vertices;
+  EXPECT_NO_THROW(validate_mesh(points, "points.ply"));
+}
+
+TEST(ValidateMesh, NamesEachProblem) {
+  EXPECT_EQ(message_of(Mesh{}), "m.obj: mesh has no vertices");
+  Mesh nan = test::cube();
+  nan.vertices(2, 2) = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(message_of(nan), "m.obj: vertex 2 has a non-finite coordinate (0, 1, inf)");
+  Mesh range = test::cube();
+  range.triangles(4, 1) = 8;
+  EXPECT_EQ(message_of(range), "m.obj: triangle 4 references vertex 8, but the mesh has 8 vertices");
+  EXPECT_THROW(check_vertex_count(kMaxVertexCount + 1, "big.ply"), InvalidInputError);
+  EXPECT_NO_THROW(check_vertex_count(kMaxVertexCount, "big.ply"));
+}
+
+TEST(ValidateMesh, ChecksSkinShapes) {
+  Mesh mesh = test::cube();
+  Skin skin;
+  skin.joint_names = {"a", "b"};
+  skin.joint_parents = {-1, 0};
+  skin.inverse_bind_matrices.assign(2, Eigen::Matrix4f::Identity());
+  skin.vertex_joints = JointIndices::Zero(8, 1);
+  skin.vertex_weights = JointWeights::Ones(8, 1);
+  mesh.skin = skin;
+  EXPECT_NO_THROW(validate_mesh(mesh, "m.glb"));
+  mesh.skin->vertex_joints(3, 0) = 5;
+  EXPECT_EQ(message_of(mesh), "m.obj: vertex 3 is weighted to joint 5, but the skin has 2 joints");
+  mesh.skin->vertex_joints(3, 0) = 0;
+  mesh.skin->joint_parents[1] = 1;
+  EXPECT_EQ(message_of(mesh), "m.obj: joint 'b' has invalid parent index 1");
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,132 @@
+#include "support/test_meshes.h"
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace skinpose::test {
+
+Mesh icosphere(int subdivisions) {
+  const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+  std::vector<Eigen::Vector3f> points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                           {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                           {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                           {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (auto& p : points) p.normalize();
+  for (int s = 0; s < subdivisions; ++s) {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto middle = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto found = midpoint.find(key);
+      if (found != midpoint.end()) return found->second;
+      points.push_back((points[a] + points[b]).normalized());
+      return midpoint[key] = static_cast<int>(points.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> refined;
+    for (const auto& f : faces) {
+      const int ab = middle(f[0], f[1]), bc = middle(f[1], f[2]), ca = middle(f[2], f[0]);
+      refined.push_back({f[0], ab, ca});
+      refined.push_back({f[1], bc, ab});
+      refined.push_back({f[2], ca, bc});
+      refined.push_back({ab, bc, ca});
+    }
+    faces = std::move(refined);
+  }
+  Mesh mesh;
+  mesh.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v) mesh.vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+  mesh.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    mesh.triangles.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  }
+  return mesh;
+}
+
+Mesh grid(int nx, int ny) {
+  Mesh mesh;
+  mesh.vertices.resize((nx + 1) * (ny + 1), 3);
+  auto index = [nx](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) mesh.vertices.row(index(i, j)) << static_cast<float>(i) / nx, static_cast<float>(j) / ny, 0.0f;
+  }
+  mesh.triangles.resize(2 * nx * ny, 3);
+  int f = 0;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      mesh.triangles.row(f++) << index(i, j), index(i + 1, j), index(i + 1, j + 1);
+      mesh.triangles.row(f++) << index(i, j), index(i + 1, j + 1), index(i, j + 1);
+    }
+  }
+  return mesh;
+}
+
+Mesh cube(bool open_top) {
+  Mesh mesh;
+  mesh.vertices.resize(8, 3);
+  for (int v = 0; v < 8; ++v) mesh.vertices.row(v) << static_cast<float>(v & 1), static_cast<float>((v >> 1) & 1), static_cast<float>((v >> 2) & 1);
+  // Quads, outward: x=0, x=1, y=0, y=1 (top, last), z=0, z=1.
+  const int ordered[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  std::vector<int> faces_used = {0, 1, 2, 4, 5};
+  if (!open_top) faces_used.insert(faces_used.begin() + 3, 3);
+  mesh.triangles.resize(static_cast<Eigen::Index>(faces_used.size() * 2), 3);
+  int f = 0;
+  for (const int q : faces_used) {
+    mesh.triangles.row(f++) << ordered[q][0], ordered[q][1], ordered[q][2];
+    mesh.triangles.row(f++) << ordered[q][0], ordered[q][2], ordered[q][3];
+  }
+  return mesh;
+}
+
+Mesh seam_split_cube() {
+  const Mesh closed = cube();
+  Mesh split;
+  split.vertices.resize(24, 3);
+  split.triangles.resize(12, 3);
+  for (int q = 0; q < 6; ++q) {
+    // Triangles 2q and 2q+1 share corners 0 and 2 of the quad.
+    const auto first = closed.triangles.row(2 * q);
+    const auto second = closed.triangles.row(2 * q + 1);
+    const int corners[4] = {first(0), first(1), first(2), second(2)};
+    for (int c = 0; c < 4; ++c) split.vertices.row(4 * q + c) = closed.vertices.row(corners[c]);
+    split.triangles.row(2 * q) << 4 * q, 4 * q + 1, 4 * q + 2;
+    split.triangles.row(2 * q + 1) << 4 * q, 4 * q + 2, 4 * q + 3;
+  }
+  return split;
+}
+
+Mesh two_tetrahedra() {
+  Mesh mesh;
+  mesh.vertices.resize(8, 3);
+  mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 0, 0, 6, 0, 0, 5, 1, 0, 5, 0, 1;
+  mesh.triangles.resize(8, 3);
+  mesh.triangles << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3, 4, 6, 5, 4, 5, 7, 4, 7, 6, 5, 6, 7;
+  return mesh;
+}
+
+ScratchDir::ScratchDir() {
+  std::random_device entropy;
+  root_ = std::filesystem::temp_directory_path() / fmt::format("skinpose-test-{:08x}{:08x}", entropy(), entropy());
+  std::filesystem::create_directories(root_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(root_, ignored);
+}
+
+std::filesystem::path ScratchDir::write(std::string_view name, std::string_view content) const {
+  const std::filesystem::path file = path(name);
+  std::ofstream stream(file, std::ios::binary);
+  stream.write(content.data(), static_cast<std::streamsize>(content.size()));
+  return file;
+}
+
+}  // namespace skinpose::test

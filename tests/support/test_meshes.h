@@ -1,0 +1,47 @@
+#pragma once
+/// \file test_meshes.h
+/// Small procedural meshes with hand-countable topology, and a scratch folder, for tests.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "skinpose/mesh/mesh.h"
+
+namespace skinpose::test {
+
+/// Icosahedron (subdivisions 0: V=12, E=30, F=20) refined by 4-to-1 splits projected to the
+/// unit sphere: V = 10·4^s + 2, E = 30·4^s, F = 20·4^s.
+Mesh icosphere(int subdivisions);
+
+/// Unit square split into nx × ny quads, each cut by the diagonal (i,j)–(i+1,j+1):
+/// V = (nx+1)(ny+1), F = 2·nx·ny, E = nx(ny+1) + ny(nx+1) + nx·ny. Lies in z = 0.
+Mesh grid(int nx, int ny);
+
+/// Axis-aligned unit cube [0,1]³, 8 vertices and 12 outward triangles; with `open_top`
+/// the two triangles of the y = 1 face are left out (a hole with 4 boundary edges).
+Mesh cube(bool open_top = false);
+
+/// The cube with every face's corners duplicated (24 vertices), as exporters that split
+/// at normal seams write it.
+Mesh seam_split_cube();
+
+/// Two disjoint tetrahedra (8 vertices, 8 triangles, 2 components).
+Mesh two_tetrahedra();
+
+/// A fresh folder under the system temp directory, removed with its content on destruction.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::filesystem::path path(std::string_view name) const { return root_ / std::string(name); }
+  /// Writes `content` to `name` inside the folder and returns its path.
+  std::filesystem::path write(std::string_view name, std::string_view content) const;
+
+ private:
+  std::filesystem::path root_;
+};
+
+}  // namespace skinpose::test
