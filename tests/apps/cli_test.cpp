@@ -62,13 +62,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, CliInfo, ::testing::Values("s.obj", "s.ply", "
 TEST(Cli, InfoTextShowsSkin) {
   test::ScratchDir dir;
   Mesh mesh = test::cube();
-  Skin skin;
-  skin.joint_names = {"root", "tip"};
-  skin.joint_parents = {-1, 0};
-  skin.inverse_bind_matrices.assign(2, Eigen::Matrix4f::Identity());
-  skin.vertex_joints = JointIndices::Zero(8, 1);
-  skin.vertex_weights = JointWeights::Ones(8, 1);
-  mesh.skin = skin;
+  mesh.skin = test::chain_skin(8, 2);
   write_mesh(dir.path("rig.glb"), mesh);
   const CliRun run = run_cli(dir, fmt::format("info '{}'", dir.path("rig.glb").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -5,6 +5,7 @@
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weld.h"
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -55,12 +56,8 @@ TEST(AssimpIo, KnowsItsExtensions) {
 TEST(AssimpIo, BrokenFileIsParseErrorNamingIt) {
   test::ScratchDir dir;
   const auto path = dir.write("broken.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries>");
-  try {
-    read_with_assimp(path);
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": not a readable mesh file", 0), 0u) << error.what();
-  }
+  const std::string message = test::error_message<ParseError>([&] { read_with_assimp(path); });
+  EXPECT_TRUE(test::starts_with(message, path.string() + ": not a readable mesh file")) << message;
   EXPECT_THROW(read_with_assimp(dir.path("missing.fbx")), IoError);
 }
 

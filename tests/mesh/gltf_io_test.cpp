@@ -10,6 +10,7 @@
 
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
+#include "support/expect_error.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -181,12 +182,8 @@ TEST(GltfIo, TruncatedGlbIsParseError) {
   write_gltf(dir.path("full.glb"), test::icosphere(1));
   std::string bytes = read_file_bytes(dir.path("full.glb"));
   bytes.resize(bytes.size() / 2);
-  try {
-    read_gltf(dir.write("cut.glb", bytes));
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(std::string(error.what()).rfind(dir.path("cut.glb").string() + ": ", 0), 0u) << error.what();
-  }
+  const std::string message = test::error_message<ParseError>([&] { read_gltf(dir.write("cut.glb", bytes)); });
+  EXPECT_TRUE(test::starts_with(message, dir.path("cut.glb").string() + ": ")) << message;
 }
 
 TEST(GltfIo, NotJsonIsParseError) {

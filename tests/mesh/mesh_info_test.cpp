@@ -33,9 +33,7 @@ TEST(MeshInfo, JsonCarriesEveryField) {
 
 TEST(MeshInfo, TextNamesSkinJointCount) {
   Mesh mesh = test::cube();
-  Skin skin;
-  skin.joint_names = {"a", "b", "c"};
-  mesh.skin = skin;
+  mesh.skin = test::chain_skin(8, 3);
   const std::string text = mesh_info_text(describe_mesh(mesh, "rigged.glb"));
   EXPECT_NE(text.find("skin          3 joints"), std::string::npos) << text;
   EXPECT_NE(text.find("closed        yes"), std::string::npos) << text;

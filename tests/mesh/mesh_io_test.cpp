@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -22,12 +23,8 @@ INSTANTIATE_TEST_SUITE_P(Formats, MeshIoRoundTrip, ::testing::Values("a.obj", "b
 
 TEST(MeshIo, MissingFileAndDirectoryAreIoErrors) {
   test::ScratchDir dir;
-  try {
-    read_mesh(dir.path("nope.obj"));
-    FAIL() << "expected IoError";
-  } catch (const IoError& error) {
-    EXPECT_EQ(std::string(error.what()), dir.path("nope.obj").string() + ": no such file");
-  }
+  const std::string message = test::error_message<IoError>([&] { read_mesh(dir.path("nope.obj")); });
+  EXPECT_EQ(message, dir.path("nope.obj").string() + ": no such file");
   std::filesystem::create_directory(dir.path("folder.obj"));
   EXPECT_THROW(read_mesh(dir.path("folder.obj")), IoError);
 }
@@ -35,12 +32,8 @@ TEST(MeshIo, MissingFileAndDirectoryAreIoErrors) {
 TEST(MeshIo, UnknownExtensionIsIoError) {
   test::ScratchDir dir;
   const auto path = dir.write("mesh.xyz", "1 2 3\n");
-  try {
-    read_mesh(path);
-    FAIL() << "expected IoError";
-  } catch (const IoError& error) {
-    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": unknown mesh format '.xyz'", 0), 0u);
-  }
+  const std::string message = test::error_message<IoError>([&] { read_mesh(path); });
+  EXPECT_TRUE(test::starts_with(message, path.string() + ": unknown mesh format '.xyz'"));
   EXPECT_THROW(write_mesh(dir.path("out.stl"), test::cube()), IoError);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -67,21 +68,13 @@ TEST(ObjIo, CrlfLineEndingsParse) {
 }
 
 TEST(ObjIo, TruncatedVertexLineNamesFileAndLine) {
-  try {
-    parse_obj("v 0 0 0\nv 1 0 0\nv 0 1", "cut.obj");
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_STREQ(error.what(), "cut.obj:3: vertex has fewer than 3 coordinates (truncated file?)");
-  }
+  const std::string message = test::error_message<ParseError>([&] { parse_obj("v 0 0 0\nv 1 0 0\nv 0 1", "cut.obj"); });
+  EXPECT_EQ(message, "cut.obj:3: vertex has fewer than 3 coordinates (truncated file?)");
 }
 
 TEST(ObjIo, FaceIndexOutOfRangeIsRejected) {
-  try {
-    parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj");
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_STREQ(error.what(), "range.obj:4: vertex index 9 out of range (3 defined so far)");
-  }
+  const std::string message = test::error_message<ParseError>([&] { parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "range.obj"); });
+  EXPECT_EQ(message, "range.obj:4: vertex index 9 out of range (3 defined so far)");
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "zero.obj"), ParseError);
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 1 2\n", "neg.obj"), ParseError);
 }
@@ -92,12 +85,8 @@ TEST(ObjIo, MalformedNumbersAndShortFacesAreRejected) {
 }
 
 TEST(ObjIo, NanAndEmptyAreInvalidInput) {
-  try {
-    parse_obj("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj");
-    FAIL() << "expected InvalidInputError";
-  } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find("nan.obj: vertex 1 has a non-finite coordinate"), std::string::npos);
-  }
+  const std::string message = test::error_message<InvalidInputError>([&] { parse_obj("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "nan.obj"); });
+  EXPECT_NE(message.find("nan.obj: vertex 1 has a non-finite coordinate"), std::string::npos);
   EXPECT_THROW(parse_obj("v inf 0 0\n", "inf.obj"), InvalidInputError);
   EXPECT_THROW(parse_obj("# nothing here\n", "empty.obj"), InvalidInputError);
 }

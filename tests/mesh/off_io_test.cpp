@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -27,12 +28,8 @@ TEST(OffIo, CountsOnHeaderLineCommentsColorsAndPolygons) {
 }
 
 TEST(OffIo, TruncatedFileSaysWhatIsMissing) {
-  try {
-    parse_off("OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n", "cut.off");
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_STREQ(error.what(), "cut.off: truncated: expected 2 faces, found 1");
-  }
+  const std::string message = test::error_message<ParseError>([&] { parse_off("OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n", "cut.off"); });
+  EXPECT_EQ(message, "cut.off: truncated: expected 2 faces, found 1");
   EXPECT_THROW(parse_off("OFF\n3 1 0\n0 0 0\n", "cutv.off"), ParseError);
   EXPECT_THROW(parse_off("OFF\n", "nocounts.off"), ParseError);
 }

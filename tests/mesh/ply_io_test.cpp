@@ -7,6 +7,7 @@
 
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
+#include "support/expect_error.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -61,22 +62,14 @@ TEST(PlyIo, TruncatedBinaryNamesTheElement) {
   write_ply(dir.path("full.ply"), test::icosphere(1), PlyFormat::binary_little_endian);
   std::string bytes = read_file_bytes(dir.path("full.ply"));
   bytes.resize(bytes.size() - 30);
-  try {
-    parse_ply(bytes, "cut.ply");
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_STREQ(error.what(), "cut.ply: truncated: data ends inside face 77 of 80");
-  }
+  const std::string message = test::error_message<ParseError>([&] { parse_ply(bytes, "cut.ply"); });
+  EXPECT_EQ(message, "cut.ply: truncated: data ends inside face 77 of 80");
 }
 
 TEST(PlyIo, TruncatedAsciiNamesTheMissingVertex) {
   const std::string text = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n";
-  try {
-    parse_ply(text, "short.ply");
-    FAIL() << "expected ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_STREQ(error.what(), "short.ply: truncated: vertex 2 of 3 is missing");
-  }
+  const std::string message = test::error_message<ParseError>([&] { parse_ply(text, "short.ply"); });
+  EXPECT_EQ(message, "short.ply: truncated: vertex 2 of 3 is missing");
 }
 
 TEST(PlyIo, BadHeadersAreParseErrors) {
@@ -87,12 +80,8 @@ TEST(PlyIo, BadHeadersAreParseErrors) {
 }
 
 TEST(PlyIo, TooManyVerticesIsRejectedBeforeReading) {
-  try {
-    parse_ply("ply\nformat binary_little_endian 1.0\nelement vertex 6000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n", "huge.ply");
-    FAIL() << "expected InvalidInputError";
-  } catch (const InvalidInputError& error) {
-    EXPECT_STREQ(error.what(), "huge.ply: 6000000 vertices is more than the limit of 5000000");
-  }
+  const std::string message = test::error_message<InvalidInputError>([&] { parse_ply("ply\nformat binary_little_endian 1.0\nelement vertex 6000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n", "huge.ply"); });
+  EXPECT_EQ(message, "huge.ply: 6000000 vertices is more than the limit of 5000000");
 }
 
 TEST(PlyIo, FaceIndexOutOfRangeIsInvalidInput) {

@@ -5,18 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
 namespace {
 
 std::string message_of(const Mesh& mesh) {
-  try {
-    validate_mesh(mesh, "m.obj");
-  } catch (const InvalidInputError& error) {
-    return error.what();
-  }
-  return "";
+  return test::error_message<InvalidInputError>([&] { validate_mesh(mesh, "m.obj"); });
 }
 
 TEST(ValidateMesh, AcceptsGoodMeshesAndPointClouds) {
@@ -40,19 +36,13 @@ TEST(ValidateMesh, NamesEachProblem) {
 
 TEST(ValidateMesh, ChecksSkinShapes) {
   Mesh mesh = test::cube();
-  Skin skin;
-  skin.joint_names = {"a", "b"};
-  skin.joint_parents = {-1, 0};
-  skin.inverse_bind_matrices.assign(2, Eigen::Matrix4f::Identity());
-  skin.vertex_joints = JointIndices::Zero(8, 1);
-  skin.vertex_weights = JointWeights::Ones(8, 1);
-  mesh.skin = skin;
+  mesh.skin = test::chain_skin(8, 2);
   EXPECT_NO_THROW(validate_mesh(mesh, "m.glb"));
   mesh.skin->vertex_joints(3, 0) = 5;
   EXPECT_EQ(message_of(mesh), "m.obj: vertex 3 is weighted to joint 5, but the skin has 2 joints");
   mesh.skin->vertex_joints(3, 0) = 0;
   mesh.skin->joint_parents[1] = 1;
-  EXPECT_EQ(message_of(mesh), "m.obj: joint 'b' has invalid parent index 1");
+  EXPECT_EQ(message_of(mesh), "m.obj: joint 'joint_1' has invalid parent index 1");
 }
 
 }  // namespace

@@ -111,6 +111,18 @@ Mesh two_tetrahedra() {
   return mesh;
 }
 
+Skin chain_skin(int vertex_count, int joint_count) {
+  Skin skin;
+  for (int j = 0; j < joint_count; ++j) {
+    skin.joint_names.push_back(fmt::format("joint_{}", j));
+    skin.joint_parents.push_back(j - 1);
+  }
+  skin.inverse_bind_matrices.assign(static_cast<std::size_t>(joint_count), Eigen::Matrix4f::Identity());
+  skin.vertex_joints = JointIndices::Zero(vertex_count, 1);
+  skin.vertex_weights = JointWeights::Ones(vertex_count, 1);
+  return skin;
+}
+
 ScratchDir::ScratchDir() {
   std::random_device entropy;
   root_ = std::filesystem::temp_directory_path() / fmt::format("skinpose-test-{:08x}{:08x}", entropy(), entropy());

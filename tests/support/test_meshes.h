@@ -29,6 +29,10 @@ Mesh seam_split_cube();
 /// Two disjoint tetrahedra (8 vertices, 8 triangles, 2 components).
 Mesh two_tetrahedra();
 
+/// A chain of `joint_count` joints named "joint_0", "joint_1", … (each the parent of the
+/// next), identity inverse bind matrices, every vertex weighted 1 to joint 0.
+Skin chain_skin(int vertex_count, int joint_count);
+
 /// A fresh folder under the system temp directory, removed with its content on destruction.
 class ScratchDir {
  public:

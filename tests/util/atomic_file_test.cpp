@@ -4,6 +4,7 @@
 
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
+#include "support/expect_error.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -30,12 +31,8 @@ TEST(AtomicFile, ThrowingWriterLeavesOldFileAndNoTemporary) {
 }
 
 TEST(ReadFile, MissingFileMessage) {
-  try {
-    read_file_bytes("/nonexistent/skinpose/x.obj");
-    FAIL();
-  } catch (const IoError& error) {
-    EXPECT_STREQ(error.what(), "/nonexistent/skinpose/x.obj: no such file");
-  }
+  const std::string message = test::error_message<IoError>([&] { read_file_bytes("/nonexistent/skinpose/x.obj"); });
+  EXPECT_EQ(message, "/nonexistent/skinpose/x.obj: no such file");
 }
 
 }  // namespace
