@@ -7,6 +7,12 @@ find_package(nlohmann_json 3.11 REQUIRED)  # nlohmann-json3-dev
 find_package(fmt REQUIRED)            # libfmt-dev
 find_package(CLI11 REQUIRED)          # libcli11-dev
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)           # zlib1g-dev (MakeHuman's .target.gz)
+# libzip-dev (.npz archives). Its CMake config wants the zipcmp tools, which Debian ships
+# separately, so it is found through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(meshoptimizer REQUIRED)  # libmeshoptimizer-dev
 if(SKINPOSE_BUILD_TESTS)
   find_package(GTest REQUIRED)        # libgtest-dev, libgmock-dev
 endif()

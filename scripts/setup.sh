@@ -9,7 +9,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libtorch-dev libopenblas0-pthread      # LibTorch 1.13 (CPU) with the threaded OpenBLAS
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
-  libtinygltf-dev libstb-dev libassimp-dev
+  libtinygltf-dev libstb-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev libzip-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   app.parse_complete_callback([&threads] { skinpose::set_thread_count(threads); });
   skinpose::cli::add_info_command(app);
+  skinpose::cli::add_generate_command(app);
+  skinpose::cli::add_render_command(app);
 
   try {
     app.parse(argc, argv);

@@ -5,9 +5,13 @@
 add_library(skinpose_util
   util/atomic_file.cpp
   util/file_extension.cpp
+  util/gzip_file.cpp
+  util/npz.cpp
+  util/parallel_for.cpp
+  util/progress_bar.cpp
   util/read_file.cpp)
 target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(skinpose_util PUBLIC fmt::fmt)
+target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
 
 # mesh/: the Mesh type, file formats, topology, canonical frame.
@@ -21,6 +25,8 @@ add_library(skinpose_mesh
   mesh/obj_io.cpp
   mesh/off_io.cpp
   mesh/ply_io.cpp
+  mesh/rig.cpp
+  mesh/simplify.cpp
   mesh/text_lines.cpp
   mesh/topology.cpp
   mesh/triangulate.cpp
@@ -28,8 +34,37 @@ add_library(skinpose_mesh
   mesh/weld.cpp)
 target_link_libraries(skinpose_mesh
   PUBLIC skinpose_util Eigen3::Eigen
-  PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json)
+  PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 skinpose_enable_warnings(skinpose_mesh)
+
+# body/: the 24-joint skeleton, poses, LBS, MakeHuman and SMPL body models.
+add_library(skinpose_body
+  body/body_model.cpp
+  body/lbs.cpp
+  body/makehuman_body.cpp
+  body/makehuman_data.cpp
+  body/makehuman_shape.cpp
+  body/makehuman_target.cpp
+  body/pose.cpp
+  body/pose_sampler.cpp
+  body/skeleton.cpp
+  body/smpl_body.cpp)
+target_link_libraries(skinpose_body PUBLIC skinpose_mesh nlohmann_json::nlohmann_json)
+skinpose_enable_warnings(skinpose_body)
+
+# data/: training pairs and data sets on disk.
+add_library(skinpose_data
+  data/pair_dataset.cpp
+  data/pair_generator.cpp)
+target_link_libraries(skinpose_data PUBLIC skinpose_body)
+skinpose_enable_warnings(skinpose_data)
+
+# render/: PNG pictures of meshes.
+add_library(skinpose_render
+  render/image.cpp
+  render/mesh_renderer.cpp)
+target_link_libraries(skinpose_render PUBLIC skinpose_mesh)
+skinpose_enable_warnings(skinpose_render)
 
 # runtime/: process-wide compute settings (threads) for LibTorch.
 add_library(skinpose_runtime runtime/threads.cpp)
@@ -38,4 +73,4 @@ skinpose_enable_warnings(skinpose_runtime)
 
 # Everything, for the command line and for users of the library.
 add_library(skinpose INTERFACE)
-target_link_libraries(skinpose INTERFACE skinpose_mesh skinpose_runtime)
+target_link_libraries(skinpose INTERFACE skinpose_data skinpose_render skinpose_runtime)

@@ -1,0 +1,47 @@
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "skinpose/body/body_model.h"
+#include "skinpose/data/pair_dataset.h"
+#include "skinpose/data/pair_generator.h"
+#include "skinpose/runtime/threads.h"
+
+namespace skinpose::cli {
+
+void add_generate_command(CLI::App& app) {
+  struct Options {
+    std::string out;
+    int pairs = 100;
+    std::uint64_t seed = 1;
+    std::string body = "makehuman";
+    int vertices = kDefaultNetworkVertexCount;
+    bool full_resolution = false;
+    float noise = 0.0f;
+    float yaw = 0.0f;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("generate", "Write a test set of (source, reference, target) pairs with ground-truth rigs");
+  command->add_option("--out", options->out, "output folder (created)")->required();
+  command->add_option("--pairs", options->pairs, "number of pairs")->check(CLI::Range(1, 10'000'000));
+  command->add_option("--seed", options->seed, "random seed; the same seed gives identical files");
+  command->add_option("--body", options->body, "makehuman, makehuman:DIR or smpl:FILE.npz");
+  auto* vertices = command->add_option("--vertices", options->vertices, "network resolution (vertices per body)")->check(CLI::Range(100, 1'000'000));
+  command->add_flag("--full-resolution", options->full_resolution, "the body model's own resolution")->excludes(vertices);
+  command->add_option("--noise", options->noise, "std. dev. of Gaussian noise on source and reference vertices (meters)")->check(CLI::Range(0.0f, 0.1f));
+  command->add_option("--yaw", options->yaw, "random turn of each body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
+  command->callback([options] {
+    std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices);
+    PairGeneratorOptions generator_options;
+    generator_options.input_noise = options->noise;
+    generator_options.poses.max_yaw_degrees = options->yaw;
+    const PairGenerator generator(body, generator_options);
+    PairDatasetOptions dataset;
+    dataset.pairs = options->pairs;
+    dataset.seed = options->seed;
+    dataset.threads = thread_count();
+    write_pair_dataset(options->out, generator, dataset);
+  });
+}
+
+}  // namespace skinpose::cli

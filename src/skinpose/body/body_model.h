@@ -1,0 +1,67 @@
+#pragma once
+/// \file body_model.h
+/// What the pair generator needs of a parametric body (MakeHuman, SMPL): shapes to sample,
+/// a rest mesh and skeleton per shape, fixed skinning weights, and posing.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "skinpose/body/pose.h"
+#include "skinpose/mesh/rig.h"
+#include "skinpose/util/random.h"
+
+namespace skinpose {
+
+/// One body shape at rest, in meters, Y up, facing +Z.
+struct ShapedBody {
+  Vertices vertices;      ///< [V,3] at the model's resolution
+  JointPositions joints;  ///< [24,3] rest joints of this shape
+};
+
+/// A shaped body in a pose.
+struct PosedBody {
+  Vertices vertices;      ///< [V,3]
+  JointPositions joints;  ///< [24,3] posed joint positions
+};
+
+class BodyModel {
+ public:
+  virtual ~BodyModel() = default;
+
+  /// "makehuman:DIR (2000 of 13380 vertices)": for manifests and logs.
+  virtual std::string description() const = 0;
+
+  /// triangles [F,3] over the model's V vertices
+  virtual const Triangles& triangles() const = 0;
+  /// Skinning weights over the 24 joints, at most 4 per vertex, rows summing to 1
+  ///   vertex_joints / vertex_weights [V,4]
+  virtual const JointIndices& vertex_joints() const = 0;
+  virtual const JointWeights& vertex_weights() const = 0;
+  int vertex_count() const { return static_cast<int>(vertex_weights().rows()); }
+
+  /// Shape parameters: a small vector that round-trips through JSON.
+  virtual std::vector<float> sample_shape(Random& random) const = 0;
+  virtual nlohmann::json shape_to_json(const std::vector<float>& shape) const = 0;
+  virtual std::vector<float> shape_from_json(const nlohmann::json& json) const = 0;
+
+  virtual ShapedBody shaped(const std::vector<float>& shape) const = 0;
+  /// The body posed by LBS (plus pose-dependent corrections where the model has them).
+  virtual PosedBody posed(const ShapedBody& body, const Pose& pose) const = 0;
+
+  /// The ground-truth rig: the 24 joints at `joints` [24,3] (rest or posed) with the
+  /// model's weights.
+  Rig rig(const JointPositions& joints) const;
+};
+
+/// The network resolution bodies are generated at unless told otherwise (chosen in
+/// docs/network_resolution.md).
+inline constexpr int kDefaultNetworkVertexCount = 2000;
+
+/// `makehuman`, `makehuman:DIR` or `smpl:FILE.npz`, at `vertices` network resolution
+/// (0: the model's full resolution). Throws InvalidInputError for an unknown kind.
+std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices);
+
+}  // namespace skinpose

@@ -1,0 +1,56 @@
+#include "skinpose/body/lbs.h"
+
+#include <fmt/format.h>
+
+#include "skinpose/util/error.h"
+
+namespace skinpose {
+
+Transforms skinning_transforms(const JointPositions& joints, const std::vector<int>& parents,
+                               const std::vector<Eigen::Matrix3f>& local_rotations, const Eigen::Vector3f& translation) {
+  const auto count = static_cast<std::size_t>(joints.rows());
+  if (parents.size() != count || local_rotations.size() != count) {
+    throw InvalidInputError(fmt::format("lbs: {} joints, {} parents, {} rotations", count, parents.size(), local_rotations.size()));
+  }
+  Transforms global(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const int parent = parents[j];
+    if (parent >= static_cast<int>(j)) throw InvalidInputError("lbs: parents must precede their children");
+    Eigen::Matrix4f local = Eigen::Matrix4f::Identity();
+    local.topLeftCorner<3, 3>() = local_rotations[j];
+    const Eigen::Vector3f joint = joints.row(static_cast<Eigen::Index>(j)).transpose();
+    local.topRightCorner<3, 1>() = parent < 0 ? Eigen::Vector3f(joint + translation)
+                                              : Eigen::Vector3f(joint - joints.row(parent).transpose());
+    global[j] = parent < 0 ? local : Eigen::Matrix4f(global[parent] * local);
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    // A_j = G_j · [I | −J_j]: only the translation changes.
+    const Eigen::Vector3f joint = joints.row(static_cast<Eigen::Index>(j)).transpose();
+    global[j].topRightCorner<3, 1>() -= global[j].topLeftCorner<3, 3>() * joint;
+  }
+  return global;
+}
+
+JointPositions posed_joints(const JointPositions& joints, const Transforms& transforms) {
+  JointPositions posed(joints.rows(), 3);
+  for (Eigen::Index j = 0; j < joints.rows(); ++j) {
+    posed.row(j) = (transforms[j].topLeftCorner<3, 3>() * joints.row(j).transpose() + transforms[j].topRightCorner<3, 1>()).transpose();
+  }
+  return posed;
+}
+
+Vertices skin_vertices(const Vertices& vertices, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
+                       const Transforms& transforms) {
+  Vertices posed(vertices.rows(), 3);
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
+    Eigen::Matrix<float, 3, 4> blended = Eigen::Matrix<float, 3, 4>::Zero();
+    for (Eigen::Index k = 0; k < vertex_weights.cols(); ++k) {
+      const float weight = vertex_weights(v, k);
+      if (weight != 0.0f) blended += weight * transforms[vertex_joints(v, k)].topRows<3>();
+    }
+    posed.row(v) = (blended.leftCols<3>() * vertices.row(v).transpose() + blended.col(3)).transpose();
+  }
+  return posed;
+}
+
+}  // namespace skinpose

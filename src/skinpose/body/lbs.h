@@ -1,0 +1,33 @@
+#pragma once
+/// \file lbs.h
+/// Linear blend skinning over a joint tree with world-aligned joint frames (SMPL's way):
+/// G_j = G_parent(j) · [R_j | J_j − J_parent(j)],  A_j = G_j · [I | −J_j],
+/// v' = Σ_k w_k · A_{j_k} · v.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "skinpose/mesh/rig.h"
+
+namespace skinpose {
+
+using Transforms = std::vector<Eigen::Matrix4f>;
+
+/// The skinning matrices A_j [J] that take rest-pose points to posed ones.
+///   joints  [J,3] rest positions;  parents [J] with parents before children
+///   local_rotations  [J] world-aligned local rotations
+///   translation  added to the root (the whole body moves)
+Transforms skinning_transforms(const JointPositions& joints, const std::vector<int>& parents,
+                               const std::vector<Eigen::Matrix3f>& local_rotations,
+                               const Eigen::Vector3f& translation = Eigen::Vector3f::Zero());
+
+/// Posed joint positions [J,3]: A_j applied to the rest joint J_j.
+JointPositions posed_joints(const JointPositions& joints, const Transforms& transforms);
+
+/// Blends the transforms per vertex.
+///   vertices [V,3]; vertex_joints / vertex_weights [V,K] → posed vertices [V,3]
+Vertices skin_vertices(const Vertices& vertices, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
+                       const Transforms& transforms);
+
+}  // namespace skinpose

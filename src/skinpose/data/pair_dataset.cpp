@@ -1,0 +1,113 @@
+#include "skinpose/data/pair_dataset.h"
+
+#include <atomic>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "skinpose/mesh/obj_io.h"
+#include "skinpose/util/atomic_file.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/parallel_for.h"
+#include "skinpose/util/progress_bar.h"
+#include "skinpose/util/read_file.h"
+
+namespace skinpose {
+
+namespace {
+
+constexpr const char* kManifestFormat = "skinpose-pairs";
+constexpr int kManifestVersion = 1;
+
+std::string stem(long long index) { return fmt::format("{:05}", index); }
+
+nlohmann::json parameters_json(const BodyModel& body, const BodyParameters& parameters) {
+  return {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}};
+}
+
+}  // namespace
+
+void write_pair_dataset(const std::filesystem::path& directory, const PairGenerator& generator, const PairDatasetOptions& options) {
+  if (options.pairs < 1) throw InvalidInputError(fmt::format("--pairs: expected at least 1, got {}", options.pairs));
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error || !std::filesystem::is_directory(directory)) {
+    throw IoError(fmt::format("{}: cannot create the folder ({})", directory.string(), error.message()));
+  }
+  std::vector<nlohmann::json> items(static_cast<std::size_t>(options.pairs));
+  ProgressBar progress("generate", options.pairs, options.show_progress ? stderr : nullptr);
+  std::atomic<long long> done{0};
+  std::mutex progress_mutex;
+  parallel_for(options.pairs, options.threads, [&](long long i) {
+    const TrainingPair pair = generator.generate(options.seed, static_cast<std::uint64_t>(i));
+    const std::string name = stem(i);
+    write_obj(directory / (name + "_source.obj"), pair.source);
+    write_obj(directory / (name + "_reference.obj"), pair.reference);
+    write_obj(directory / (name + "_target.obj"), pair.target);
+    write_rig(directory / (name + "_source.rig.json"), pair.source_rig);
+    write_rig(directory / (name + "_reference.rig.json"), pair.reference_rig);
+    items[static_cast<std::size_t>(i)] = {
+        {"index", i},
+        {"source", name + "_source.obj"},
+        {"reference", name + "_reference.obj"},
+        {"target", name + "_target.obj"},
+        {"source_rig", name + "_source.rig.json"},
+        {"reference_rig", name + "_reference.rig.json"},
+        {"source_parameters", parameters_json(generator.body(), pair.source_parameters)},
+        {"reference_parameters", parameters_json(generator.body(), pair.reference_parameters)},
+    };
+    const long long finished = ++done;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    progress.update(finished);
+  });
+  progress.finish();
+
+  const PairGeneratorOptions& generator_options = generator.options();
+  const nlohmann::json manifest = {
+      {"format", kManifestFormat},
+      {"version", kManifestVersion},
+      {"seed", options.seed},
+      {"pairs", options.pairs},
+      {"body", generator.body().description()},
+      {"vertices", generator.body().vertex_count()},
+      {"units", "meters, Y up, facing +Z, feet on the rest pose's floor"},
+      {"generator",
+       {{"permute_vertices", generator_options.permute_vertices},
+        {"input_noise", generator_options.input_noise},
+        {"max_yaw_degrees", generator_options.poses.max_yaw_degrees},
+        {"calm_probability", generator_options.poses.calm_probability}}},
+      {"items", items},
+  };
+  const std::string text = manifest.dump(1);
+  write_file_atomically(directory / "manifest.json", [&](std::ostream& stream) { stream << text << '\n'; });
+}
+
+std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory) {
+  const std::filesystem::path path = directory / "manifest.json";
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(read_file_bytes(path));
+  } catch (const nlohmann::json::parse_error& error) {
+    throw ParseError(fmt::format("{}: not valid JSON (byte {})", path.string(), error.byte));
+  }
+  if (!manifest.is_object() || manifest.value("format", "") != kManifestFormat) {
+    throw ParseError(fmt::format("{}: not a skinpose pair manifest", path.string()));
+  }
+  if (manifest.value("version", 0) != kManifestVersion) {
+    throw InvalidInputError(fmt::format("{}: manifest version {} is not supported (expected {})", path.string(), manifest.value("version", 0), kManifestVersion));
+  }
+  std::vector<PairFiles> pairs;
+  try {
+    for (const auto& item : manifest.at("items")) {
+      pairs.push_back({directory / item.at("source").get<std::string>(), directory / item.at("reference").get<std::string>(),
+                       directory / item.at("target").get<std::string>(), directory / item.at("source_rig").get<std::string>(),
+                       directory / item.at("reference_rig").get<std::string>()});
+    }
+  } catch (const nlohmann::json::exception& error) {
+    throw ParseError(fmt::format("{}: malformed manifest ({})", path.string(), error.what()));
+  }
+  return pairs;
+}
+
+}  // namespace skinpose
