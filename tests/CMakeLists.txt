@@ -9,7 +9,7 @@ function(skinpose_add_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-skinpose_add_tests(util_tests util/atomic_file_test.cpp)
+skinpose_add_tests(util_tests util/atomic_file_test.cpp util/npz_test.cpp util/random_test.cpp)
 
 skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
@@ -25,12 +25,31 @@ skinpose_add_tests(mesh_tests
   mesh/obj_io_test.cpp
   mesh/off_io_test.cpp
   mesh/ply_io_test.cpp
+  mesh/rig_test.cpp
+  mesh/simplify_test.cpp
   mesh/topology_test.cpp
   mesh/validate_test.cpp
   mesh/weld_test.cpp)
 target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
 # Tests that need MakeHuman data read it from $SKINPOSE_MAKEHUMAN, else from beside the repo.
 target_compile_definitions(mesh_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
+
+skinpose_add_tests(body_tests
+  body/lbs_test.cpp
+  body/makehuman_body_test.cpp
+  body/makehuman_shape_test.cpp
+  body/pose_test.cpp
+  body/skeleton_test.cpp
+  body/smpl_body_test.cpp)
+target_compile_definitions(body_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
+
+skinpose_add_tests(data_tests
+  data/pair_dataset_test.cpp
+  data/pair_generator_test.cpp)
+target_link_libraries(data_tests PRIVATE skinpose_data nlohmann_json::nlohmann_json)
+
+skinpose_add_tests(render_tests render/mesh_renderer_test.cpp)
+target_link_libraries(render_tests PRIVATE skinpose_render)
 
 skinpose_add_tests(cli_tests apps/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -12,23 +12,25 @@ Transforms skinning_transforms(const JointPositions& joints, const std::vector<i
   if (parents.size() != count || local_rotations.size() != count) {
     throw InvalidInputError(fmt::format("lbs: {} joints, {} parents, {} rotations", count, parents.size(), local_rotations.size()));
   }
-  Transforms global(count);
+  std::vector<Eigen::Matrix4d> global(count);
   for (std::size_t j = 0; j < count; ++j) {
     const int parent = parents[j];
     if (parent >= static_cast<int>(j)) throw InvalidInputError("lbs: parents must precede their children");
-    Eigen::Matrix4f local = Eigen::Matrix4f::Identity();
-    local.topLeftCorner<3, 3>() = local_rotations[j];
-    const Eigen::Vector3f joint = joints.row(static_cast<Eigen::Index>(j)).transpose();
-    local.topRightCorner<3, 1>() = parent < 0 ? Eigen::Vector3f(joint + translation)
-                                              : Eigen::Vector3f(joint - joints.row(parent).transpose());
-    global[j] = parent < 0 ? local : Eigen::Matrix4f(global[parent] * local);
+    Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
+    local.topLeftCorner<3, 3>() = local_rotations[j].cast<double>();
+    const Eigen::Vector3d joint = joints.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
+    local.topRightCorner<3, 1>() = parent < 0 ? Eigen::Vector3d(joint + translation.cast<double>())
+                                              : Eigen::Vector3d(joint - joints.row(parent).transpose().cast<double>());
+    global[j] = parent < 0 ? local : Eigen::Matrix4d(global[parent] * local);
   }
+  Transforms transforms(count);
   for (std::size_t j = 0; j < count; ++j) {
     // A_j = G_j · [I | −J_j]: only the translation changes.
-    const Eigen::Vector3f joint = joints.row(static_cast<Eigen::Index>(j)).transpose();
+    const Eigen::Vector3d joint = joints.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
     global[j].topRightCorner<3, 1>() -= global[j].topLeftCorner<3, 3>() * joint;
+    transforms[j] = global[j].cast<float>();
   }
-  return global;
+  return transforms;
 }
 
 JointPositions posed_joints(const JointPositions& joints, const Transforms& transforms) {
@@ -41,14 +43,20 @@ JointPositions posed_joints(const JointPositions& joints, const Transforms& tran
 
 Vertices skin_vertices(const Vertices& vertices, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
                        const Transforms& transforms) {
+  // Each transform minus the identity: zero wherever a joint does not move.
+  std::vector<Eigen::Matrix<float, 3, 4>> motion(transforms.size());
+  for (std::size_t j = 0; j < transforms.size(); ++j) {
+    motion[j] = transforms[j].topRows<3>();
+    motion[j].leftCols<3>() -= Eigen::Matrix3f::Identity();
+  }
   Vertices posed(vertices.rows(), 3);
   for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
     Eigen::Matrix<float, 3, 4> blended = Eigen::Matrix<float, 3, 4>::Zero();
     for (Eigen::Index k = 0; k < vertex_weights.cols(); ++k) {
       const float weight = vertex_weights(v, k);
-      if (weight != 0.0f) blended += weight * transforms[vertex_joints(v, k)].topRows<3>();
+      if (weight != 0.0f) blended += weight * motion[vertex_joints(v, k)];
     }
-    posed.row(v) = (blended.leftCols<3>() * vertices.row(v).transpose() + blended.col(3)).transpose();
+    posed.row(v) = vertices.row(v) + (blended.leftCols<3>() * vertices.row(v).transpose() + blended.col(3)).transpose();
   }
   return posed;
 }

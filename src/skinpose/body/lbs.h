@@ -14,7 +14,8 @@ namespace skinpose {
 
 using Transforms = std::vector<Eigen::Matrix4f>;
 
-/// The skinning matrices A_j [J] that take rest-pose points to posed ones.
+/// The skinning matrices A_j [J] that take rest-pose points to posed ones (accumulated in
+/// double, so the rest pose gives exact identities).
 ///   joints  [J,3] rest positions;  parents [J] with parents before children
 ///   local_rotations  [J] world-aligned local rotations
 ///   translation  added to the root (the whole body moves)
@@ -26,7 +27,9 @@ Transforms skinning_transforms(const JointPositions& joints, const std::vector<i
 JointPositions posed_joints(const JointPositions& joints, const Transforms& transforms);
 
 /// Blends the transforms per vertex.
-///   vertices [V,3]; vertex_joints / vertex_weights [V,K] → posed vertices [V,3]
+///   vertices [V,3]; vertex_joints / vertex_weights [V,K] (rows summing to 1) → posed [V,3]
+/// Computed as v + Σ w_k (A_k v − v), which equals Σ w_k A_k v for normalised weights and
+/// leaves a vertex bit-exactly in place wherever its transforms are the identity.
 Vertices skin_vertices(const Vertices& vertices, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
                        const Transforms& transforms);
 

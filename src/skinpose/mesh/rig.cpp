@@ -43,7 +43,7 @@ void validate_rig(const Rig& rig, const std::string& source) {
       sum += weight;
     }
     if (std::abs(sum - 1.0) > 1e-4) {
-      throw InvalidInputError(fmt::format("{}: weights of vertex {} sum to {}, expected 1", source, v, sum));
+      throw InvalidInputError(fmt::format("{}: weights of vertex {} sum to {:.6g}, expected 1", source, v, sum));
     }
   }
 }

@@ -1,0 +1,93 @@
+#include "skinpose/data/pair_generator.h"
+
+#include <gtest/gtest.h>
+
+#include "skinpose/body/smpl_body.h"
+#include "support/synthetic_smpl.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+class PairGeneratorTest : public ::testing::Test {
+ protected:
+  test::ScratchDir dir;
+  std::shared_ptr<const BodyModel> body = std::make_shared<SmplBody>(test::write_synthetic_smpl(dir.path("smpl.npz")));
+
+  static Vertices grounded(const BodyModel& model, const ShapedBody& shaped, const Pose& pose) {
+    Vertices posed = model.posed(shaped, pose).vertices;
+    posed.col(1).array() += shaped.vertices.col(1).minCoeff() - posed.col(1).minCoeff();
+    return posed;
+  }
+};
+
+TEST_F(PairGeneratorTest, TargetVertexIsTheSourceVertexInTheReferencePose) {
+  const PairGenerator generator(body);
+  const TrainingPair pair = generator.generate(/*seed=*/3, /*index=*/5);
+  const ShapedBody shape_a = body->shaped(pair.source_parameters.shape);
+  const ShapedBody shape_b = body->shaped(pair.reference_parameters.shape);
+  const Vertices source = grounded(*body, shape_a, pair.source_parameters.pose);
+  const Vertices reference = grounded(*body, shape_b, pair.reference_parameters.pose);
+  const Vertices target = grounded(*body, shape_a, pair.reference_parameters.pose);
+  ASSERT_EQ(pair.source.vertex_count(), body->vertex_count());
+  for (int i = 0; i < body->vertex_count(); ++i) {
+    EXPECT_EQ(pair.source.vertices.row(i), source.row(pair.source_order[i]));
+    EXPECT_EQ(pair.target.vertices.row(i), target.row(pair.source_order[i]));
+    EXPECT_EQ(pair.reference.vertices.row(i), reference.row(pair.reference_order[i]));
+    EXPECT_EQ(pair.source_rig.vertex_weights.row(i), body->vertex_weights().row(pair.source_order[i]));
+  }
+  // The orders are real, independent permutations; triangles follow them.
+  EXPECT_NE(pair.source_order, pair.reference_order);
+  std::vector<std::int32_t> sorted = pair.source_order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < body->vertex_count(); ++i) EXPECT_EQ(sorted[i], i);
+  for (int f = 0; f < body->triangles().rows(); ++f) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(pair.source_order[pair.source.triangles(f, c)], body->triangles()(f, c));
+  }
+  EXPECT_EQ(pair.target.triangles, pair.source.triangles);
+}
+
+TEST_F(PairGeneratorTest, GroundTruthJointsArePosed) {
+  const PairGenerator generator(body);
+  const TrainingPair pair = generator.generate(3, 1);
+  const ShapedBody shape_b = body->shaped(pair.reference_parameters.shape);
+  const PosedBody posed = body->posed(shape_b, pair.reference_parameters.pose);
+  const float lift = shape_b.vertices.col(1).minCoeff() - posed.vertices.col(1).minCoeff();
+  EXPECT_TRUE(pair.reference_rig.joints.isApprox(posed.joints.rowwise() + Eigen::RowVector3f(0, lift, 0), 1e-6f));
+}
+
+TEST_F(PairGeneratorTest, SameSeedSameBytesOnAnyThreadCount) {
+  const PairGenerator generator(body);
+  const std::vector<TrainingPair> one = generator.generate_batch(7, 10, 6, 1);
+  const std::vector<TrainingPair> two = generator.generate_batch(7, 10, 6, 2);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(one[i].index, 10u + i);
+    EXPECT_EQ(one[i].source.vertices, two[i].source.vertices);
+    EXPECT_EQ(one[i].reference.vertices, two[i].reference.vertices);
+    EXPECT_EQ(one[i].target.vertices, two[i].target.vertices);
+    EXPECT_EQ(one[i].source_order, two[i].source_order);
+  }
+  EXPECT_NE(one[0].source.vertices, generator.generate(8, 10).source.vertices);  // another seed, another pair
+}
+
+TEST_F(PairGeneratorTest, NoiseGoesOnInputsOnly) {
+  PairGeneratorOptions options;
+  options.input_noise = 0.01f;
+  const TrainingPair noisy = PairGenerator(body, options).generate(2, 0);
+  const TrainingPair clean = PairGenerator(body).generate(2, 0);
+  EXPECT_EQ(noisy.target.vertices, clean.target.vertices);
+  const Vertices difference = noisy.source.vertices - clean.source.vertices;
+  const float deviation = std::sqrt(difference.squaredNorm() / static_cast<float>(difference.size()));
+  EXPECT_NEAR(deviation, 0.01f, 0.0015f);
+}
+
+TEST_F(PairGeneratorTest, PermutationCanBeTurnedOff) {
+  PairGeneratorOptions options;
+  options.permute_vertices = false;
+  const TrainingPair pair = PairGenerator(body, options).generate(2, 0);
+  for (int i = 0; i < body->vertex_count(); ++i) EXPECT_EQ(pair.source_order[i], i);
+  EXPECT_EQ(pair.source.triangles, body->triangles());
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,48 @@
+#include "skinpose/mesh/rig.h"
+
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+#include "support/expect_error.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+Rig three_joint_rig() {
+  Rig rig;
+  rig.joint_names = {"root", "mid", "tip"};
+  rig.joint_parents = {-1, 0, 1};
+  rig.joints = (JointPositions(3, 3) << 0, 0, 0, 0.123456789f, 1, 0, 0, 2, 1e-7f).finished();
+  rig.vertex_joints = (JointIndices(2, 2) << 0, 1, 2, 1).finished();
+  rig.vertex_weights = (JointWeights(2, 2) << 0.3f, 0.7f, 0.9f, 0.1f).finished();
+  return rig;
+}
+
+TEST(Rig, JsonRoundTripIsExact) {
+  test::ScratchDir dir;
+  const Rig rig = three_joint_rig();
+  write_rig(dir.path("a.rig.json"), rig);
+  const Rig back = read_rig(dir.path("a.rig.json"));
+  EXPECT_EQ(back.joint_names, rig.joint_names);
+  EXPECT_EQ(back.joint_parents, rig.joint_parents);
+  EXPECT_EQ(back.joints, rig.joints);
+  EXPECT_EQ(back.vertex_joints, rig.vertex_joints);
+  EXPECT_EQ(back.vertex_weights, rig.vertex_weights);
+  EXPECT_EQ(dominant_joints(back), (std::vector<int>{1, 2}));
+}
+
+TEST(Rig, ValidationNamesTheProblem) {
+  Rig rig = three_joint_rig();
+  rig.vertex_weights(1, 1) = 0.2f;
+  EXPECT_TRUE(test::starts_with(test::error_message<InvalidInputError>([&] { validate_rig(rig, "r.json"); }), "r.json: weights of vertex 1 sum to 1.1, expected 1"));
+  rig = three_joint_rig();
+  rig.joint_parents = {-1, 2, 1};
+  EXPECT_THROW(validate_rig(rig, "r.json"), InvalidInputError);
+  test::ScratchDir dir;
+  EXPECT_THROW(read_rig(dir.write("x.json", "{\"format\": \"skinpose-rig\", \"version\": 99}")), InvalidInputError);
+  EXPECT_THROW(read_rig(dir.write("y.json", "[1, 2")), ParseError);
+}
+
+}  // namespace
+}  // namespace skinpose
