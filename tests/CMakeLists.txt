@@ -35,6 +35,7 @@ target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_
 target_compile_definitions(mesh_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
 skinpose_add_tests(body_tests
+  body/bvh_test.cpp
   body/lbs_test.cpp
   body/makehuman_body_test.cpp
   body/makehuman_shape_test.cpp

@@ -19,6 +19,7 @@ void add_generate_command(CLI::App& app) {
     bool full_resolution = false;
     float noise = 0.0f;
     float yaw = 0.0f;
+    double library = 0.15;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("generate", "Write a test set of (source, reference, target) pairs with ground-truth rigs");
@@ -30,11 +31,14 @@ void add_generate_command(CLI::App& app) {
   command->add_flag("--full-resolution", options->full_resolution, "the body model's own resolution")->excludes(vertices);
   command->add_option("--noise", options->noise, "std. dev. of Gaussian noise on source and reference vertices (meters)")->check(CLI::Range(0.0f, 0.1f));
   command->add_option("--yaw", options->yaw, "random turn of each body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
+  command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
+      ->check(CLI::Range(0.0, 1.0));
   command->callback([options] {
     std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices);
     PairGeneratorOptions generator_options;
     generator_options.input_noise = options->noise;
     generator_options.poses.max_yaw_degrees = options->yaw;
+    generator_options.library_probability = options->library;
     const PairGenerator generator(body, generator_options);
     PairDatasetOptions dataset;
     dataset.pairs = options->pairs;

@@ -40,9 +40,11 @@ skinpose_enable_warnings(skinpose_mesh)
 # body/: the 24-joint skeleton, poses, LBS, MakeHuman and SMPL body models.
 add_library(skinpose_body
   body/body_model.cpp
+  body/bvh.cpp
   body/lbs.cpp
   body/makehuman_body.cpp
   body/makehuman_data.cpp
+  body/makehuman_poses.cpp
   body/makehuman_shape.cpp
   body/makehuman_target.cpp
   body/pose.cpp

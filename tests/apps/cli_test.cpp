@@ -10,6 +10,7 @@
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/mesh/ply_io.h"
 #include "skinpose/util/read_file.h"
+#include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -100,6 +101,41 @@ TEST(Cli, BadArgumentsAreOneLineErrors) {
   expect_one_line_error(run_cli(dir, fmt::format("--threads 0 info '{}'", mesh.string())), "--threads");
   expect_one_line_error(run_cli(dir, "info"), "mesh");
   expect_one_line_error(run_cli(dir, "frobnicate"), "frobnicate");
+}
+
+TEST(Cli, GenerateWithTheSameSeedWritesIdenticalFilesAndRenderDrawsThem) {
+  test::ScratchDir dir;
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  for (const char* out : {"a", "b"}) {
+    const CliRun run = run_cli(dir, fmt::format("--threads {} generate --out '{}' --pairs 3 --seed 5 --body 'smpl:{}' --full-resolution",
+                                                out[0] == 'a' ? 1 : 2, dir.path(out).string(), smpl.string()));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path("a"))) {
+    ++files;
+    EXPECT_EQ(read_file_bytes(entry.path()), read_file_bytes(dir.path("b") / entry.path().filename())) << entry.path();
+  }
+  EXPECT_EQ(files, 3 * 5 + 1);
+  const CliRun render = run_cli(dir, fmt::format("render '{0}/00000_source.obj' '{0}/00000_target.obj' --rig '{0}/00000_source.rig.json' -o '{1}'",
+                                                 dir.path("a").string(), dir.path("pair.png").string()));
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  EXPECT_EQ(read_file_bytes(dir.path("pair.png")).substr(1, 3), "PNG");
+}
+
+TEST(Cli, GenerateAndRenderRejectBadInput) {
+  test::ScratchDir dir;
+  expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body smpl:'{}'", dir.path("o").string(), dir.path("none.npz").string())),
+                        "none.npz: no such file");
+  expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body makehuman:'{}'", dir.path("o").string(), dir.path("nomh").string())),
+                        "nomh");
+  expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body unicorn", dir.path("o").string())), "--body 'unicorn'");
+  write_mesh(dir.path("m.obj"), test::cube());
+  dir.write("bad.rig.json", "{}");
+  expect_one_line_error(run_cli(dir, fmt::format("render '{}' --rig '{}' -o '{}'", dir.path("m.obj").string(), dir.path("bad.rig.json").string(),
+                                                 dir.path("x.png").string())),
+                        "bad.rig.json");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
 }
 
 }  // namespace

@@ -69,8 +69,9 @@ TEST_F(MakeHumanBodyTest, WeightsSumToOneWithAtMostFourInfluences) {
     EXPECT_GE(body_->vertex_weights().row(v).minCoeff(), 0.0f);
   }
   const WeightTruncation& truncation = body_->weight_truncation();
-  EXPECT_LT(truncation.mean_dropped, 0.01);  // the top-4 cut loses little weight mass
-  EXPECT_LT(truncation.max_dropped, 0.35);
+  EXPECT_LT(truncation.mean_dropped, 0.001);  // the top-4 cut loses little weight mass (measured 0.00027)
+  EXPECT_LT(truncation.max_dropped, 0.15);   // measured 0.098
+  EXPECT_GT(truncation.vertices_with_more_than_four, 0);  // the cut did something
 }
 
 TEST_F(MakeHumanBodyTest, LeftAndRightJointsMirrorOnTheSymmetricBody) {
@@ -127,6 +128,24 @@ TEST_F(MakeHumanBodyTest, NinetyDegreeElbowMovesTheHandAndNotTheFeet) {
     EXPECT_EQ(posed.vertices.row(v), body.vertices.row(v));
   }
   EXPECT_GT(foot_vertices, 100);
+}
+
+TEST_F(MakeHumanBodyTest, TPoseFromTheLibraryLiftsWristsToShoulderHeight) {
+  // The data README: applying tpose.bvh with LBS lifts the wrists to shoulder height.
+  ASSERT_EQ(body_->pose_library().size(), 12u);
+  const Pose& tpose = body_->pose_library().back();  // files are sorted: tpose.bvh is last
+  const ShapedBody body = body_->shaped(shape_with({}));
+  const PosedBody posed = body_->posed(body, tpose);
+  for (const char* side : {"left", "right"}) {
+    const int shoulder = skeleton_joint_index(std::string(side) + "_shoulder"), wrist = skeleton_joint_index(std::string(side) + "_wrist");
+    EXPECT_LT(body.joints(wrist, 1), body.joints(shoulder, 1) - 0.3f) << side;  // A-pose at rest: wrists well below
+    EXPECT_NEAR(posed.joints(wrist, 1), posed.joints(shoulder, 1), 0.05f) << side;
+  }
+  // Upright: the head stays above the pelvis in every library pose.
+  for (const Pose& pose : body_->pose_library()) {
+    const PosedBody p = body_->posed(body, pose);
+    EXPECT_GT(p.joints(skeleton_joint_index("head"), 1), p.joints(0, 1));
+  }
 }
 
 TEST(MakeHumanData, IncompleteFolderNamesTheMissingFile) {

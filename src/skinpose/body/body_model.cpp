@@ -10,6 +10,11 @@
 
 namespace skinpose {
 
+const std::vector<Pose>& BodyModel::pose_library() const {
+  static const std::vector<Pose> none;
+  return none;
+}
+
 Rig BodyModel::rig(const JointPositions& joints) const {
   Rig rig;
   rig.joint_names = skeleton_joint_name_list();

@@ -51,6 +51,9 @@ class BodyModel {
   /// The body posed by LBS (plus pose-dependent corrections where the model has them).
   virtual PosedBody posed(const ShapedBody& body, const Pose& pose) const = 0;
 
+  /// Poses that come with the model (MakeHuman's BVH files); empty when it has none.
+  virtual const std::vector<Pose>& pose_library() const;
+
   /// The ground-truth rig: the 24 joints at `joints` [24,3] (rest or posed) with the
   /// model's weights.
   Rig rig(const JointPositions& joints) const;

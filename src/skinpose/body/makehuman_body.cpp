@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/body/lbs.h"
+#include "skinpose/body/makehuman_poses.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"
@@ -154,6 +155,8 @@ MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vec
   for (std::size_t i = 0; i < morphed_vertices_.size(); ++i) {
     morphed_base_.row(static_cast<Eigen::Index>(i)) = data_->base_vertices().row(morphed_vertices_[i]);
   }
+
+  pose_library_ = makehuman_pose_library(*data_);
 
   // Every target, restricted to the morphed set, read on all cores (≈800 files).
   std::vector<std::int32_t> local_of(static_cast<std::size_t>(data_->base_vertices().rows()), -1);

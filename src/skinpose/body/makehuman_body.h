@@ -45,6 +45,7 @@ class MakeHumanBody final : public BodyModel {
   std::vector<float> shape_from_json(const nlohmann::json& json) const override { return space_.from_json(json); }
   ShapedBody shaped(const std::vector<float>& shape) const override;
   PosedBody posed(const ShapedBody& body, const Pose& pose) const override;
+  const std::vector<Pose>& pose_library() const override { return pose_library_; }
 
   const MakeHumanShapeSpace& shape_space() const { return space_; }
   const WeightTruncation& weight_truncation() const { return truncation_; }
@@ -64,6 +65,7 @@ class MakeHumanBody final : public BodyModel {
   JointIndices vertex_joints_;
   JointWeights vertex_weights_;
   WeightTruncation truncation_;
+  std::vector<Pose> pose_library_;
   // The morphed set: the model's vertices first, then the joint-defining vertices.
   std::vector<std::int32_t> morphed_vertices_;
   Vertices morphed_base_;

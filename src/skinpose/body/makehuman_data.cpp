@@ -71,6 +71,9 @@ MakeHumanData::MakeHumanData(const std::filesystem::path& directory) : directory
       entry.parent = bone.at("parent").is_null() ? "" : bone.at("parent").get<std::string>();
       entry.head = bone.at("head").get<std::string>();
       entry.tail = bone.at("tail").get<std::string>();
+      const auto plane = skeleton.at("planes").at(bone.at("rotation_plane").get<std::string>()).get<std::vector<std::string>>();
+      if (plane.size() != 3) throw ParseError(fmt::format("{}: plane of bone '{}' does not have 3 joints", skeleton_path.string(), name));
+      entry.plane = {plane[0], plane[1], plane[2]};
       bone_index_[name] = bones_.size();
       bones_.push_back(std::move(entry));
     }
@@ -85,7 +88,7 @@ MakeHumanData::MakeHumanData(const std::filesystem::path& directory) : directory
     throw ParseError(fmt::format("{}: malformed skeleton ({})", skeleton_path.string(), error.what()));
   }
   for (const MakeHumanBone& bone : bones_) {
-    for (const std::string& joint : {bone.head, bone.tail}) {
+    for (const std::string& joint : {bone.head, bone.tail, bone.plane[0], bone.plane[1], bone.plane[2]}) {
       if (!joints_.contains(joint)) throw ParseError(fmt::format("{}: bone '{}' uses undefined joint '{}'", skeleton_path.string(), bone.name, joint));
     }
     if (!bone.parent.empty() && !bone_index_.contains(bone.parent)) {
@@ -118,6 +121,12 @@ MakeHumanData::MakeHumanData(const std::filesystem::path& directory) : directory
     }
   }
   std::sort(target_names_.begin(), target_names_.end());
+  if (std::filesystem::is_directory(directory / "poses")) {
+    for (const auto& entry : std::filesystem::directory_iterator(directory / "poses")) {
+      if (entry.is_regular_file() && entry.path().extension() == ".bvh") pose_files_.push_back(entry.path());
+    }
+    std::sort(pose_files_.begin(), pose_files_.end());
+  }
   if (target_names_.empty()) throw IoError(fmt::format("{}: no .target.gz files (MakeHuman data folder incomplete)", targets_path.string()));
 }
 

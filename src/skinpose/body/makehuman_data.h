@@ -4,6 +4,7 @@
 /// mesh, the morph targets, the default skeleton and its skin weights. Units are
 /// decimetres here; MakeHumanBody converts to meters.
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -25,6 +26,8 @@ struct MakeHumanBone {
   std::string parent;  ///< "" for the root
   std::string head;    ///< joint names; a joint's position is the mean of its vertices
   std::string tail;
+  /// the rotation plane's three joints (p1, p2, p3): they orient the bone's rest frame
+  std::array<std::string, 3> plane;
 };
 
 class MakeHumanData {
@@ -51,6 +54,8 @@ class MakeHumanData {
   /// ("macrodetails/height/female-young-…-maxheight"), sorted.
   const std::vector<std::string>& target_names() const { return target_names_; }
   MorphTarget read_target(const std::string& name) const;
+  /// The .bvh files under poses/, sorted; empty when the folder has none.
+  const std::vector<std::filesystem::path>& pose_files() const { return pose_files_; }
 
  private:
   std::filesystem::path directory_;
@@ -61,6 +66,7 @@ class MakeHumanData {
   std::map<std::string, std::vector<std::int32_t>> joints_;
   std::map<std::string, std::vector<std::pair<std::int32_t, float>>> bone_weights_;
   std::vector<std::string> target_names_;
+  std::vector<std::filesystem::path> pose_files_;
 };
 
 }  // namespace skinpose

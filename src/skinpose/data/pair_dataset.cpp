@@ -76,7 +76,9 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
        {{"permute_vertices", generator_options.permute_vertices},
         {"input_noise", generator_options.input_noise},
         {"max_yaw_degrees", generator_options.poses.max_yaw_degrees},
-        {"calm_probability", generator_options.poses.calm_probability}}},
+        {"calm_probability", generator_options.poses.calm_probability},
+        {"library_probability", generator_options.library_probability},
+        {"library_poses", generator.body().pose_library().size()}}},
       {"items", items},
   };
   const std::string text = manifest.dump(1);

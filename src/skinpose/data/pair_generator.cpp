@@ -58,12 +58,21 @@ PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pos
   return posed;
 }
 
+Pose PairGenerator::sample_pose(Random& random) const {
+  const std::vector<Pose>& library = body_->pose_library();
+  if (library.empty() || !random.chance(options_.library_probability)) return poses_.sample(random);
+  const Pose& pose = library[random.below(library.size())];
+  return random.chance(0.5) ? mirrored(pose) : pose;
+}
+
 TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) const {
   Random random(item_seed(seed, index));
   TrainingPair pair;
   pair.index = index;
-  pair.source_parameters = {body_->sample_shape(random), poses_.sample(random)};
-  pair.reference_parameters = {body_->sample_shape(random), poses_.sample(random)};
+  pair.source_parameters.shape = body_->sample_shape(random);
+  pair.source_parameters.pose = sample_pose(random);
+  pair.reference_parameters.shape = body_->sample_shape(random);
+  pair.reference_parameters.pose = sample_pose(random);
 
   const ShapedBody source_body = body_->shaped(pair.source_parameters.shape);
   const ShapedBody reference_body = body_->shaped(pair.reference_parameters.shape);

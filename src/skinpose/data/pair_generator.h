@@ -19,6 +19,9 @@ namespace skinpose {
 
 struct PairGeneratorOptions {
   PoseSamplerOptions poses;
+  /// Probability that a pose comes from the body model's pose library (when it has one),
+  /// mirrored half of the time, instead of the sampler.
+  double library_probability = 0.15;
   bool permute_vertices = true;
   /// Standard deviation (meters) of Gaussian noise added to source and reference vertices.
   float input_noise = 0.0f;
@@ -59,6 +62,7 @@ class PairGenerator {
  private:
   /// The body posed and re-grounded: its lowest point stays at the rest pose's height.
   PosedBody posed_on_ground(const ShapedBody& body, const Pose& pose) const;
+  Pose sample_pose(Random& random) const;
 
   std::shared_ptr<const BodyModel> body_;
   PairGeneratorOptions options_;

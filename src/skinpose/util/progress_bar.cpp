@@ -33,6 +33,7 @@ void ProgressBar::update(long long done, const std::string& status) {
   if (interactive_) {
     if (now - last_draw_ < std::chrono::milliseconds(200)) return;
   } else {
+    if (done >= total_) return;  // finish() prints the final line
     const long long decile = done * 10 / total_;
     if (decile == last_logged_decile_) return;
     last_logged_decile_ = decile;

@@ -1,0 +1,58 @@
+#include "skinpose/body/bvh.h"
+
+#include <numbers>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+
+namespace skinpose {
+namespace {
+
+constexpr const char* kTwoJoints = R"(HIERARCHY
+ROOT hips
+{
+	OFFSET 0 0 0
+	CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+	JOINT knee
+	{
+		OFFSET 0 -1 0
+		CHANNELS 3 Xrotation Yrotation Zrotation
+		End Site
+		{
+			OFFSET 0 -1 0
+		}
+	}
+}
+MOTION
+Frames: 2
+Frame Time: 0.04
+1 2 3 90 0 0 0 0 0
+0 0 0 0 0 0 30 0 45
+)";
+
+TEST(Bvh, ReadsHierarchyAndComposesChannelsInOrder) {
+  const BvhFrame first = parse_bvh(kTwoJoints, "a.bvh", 0);
+  ASSERT_EQ(first.joints.size(), 2u);
+  EXPECT_EQ(first.frame_count, 2);
+  EXPECT_EQ(first.joints[1].name, "knee");
+  EXPECT_EQ(first.joints[1].parent, 0);
+  EXPECT_TRUE((first.joints[0].rotation * Eigen::Vector3f::UnitX()).isApprox(Eigen::Vector3f::UnitY(), 1e-6f));  // 90° about Z
+  const BvhFrame second = parse_bvh(kTwoJoints, "a.bvh", 1);
+  const float d = std::numbers::pi_v<float> / 180.0f;
+  const Eigen::Matrix3f expected = (Eigen::AngleAxisf(30 * d, Eigen::Vector3f::UnitX()) * Eigen::AngleAxisf(45 * d, Eigen::Vector3f::UnitZ())).toRotationMatrix();
+  EXPECT_TRUE(second.joints[1].rotation.isApprox(expected, 1e-6f));  // "X Y Z" gives Rx·Ry·Rz
+}
+
+TEST(Bvh, MalformedFilesAreParseErrors) {
+  EXPECT_THROW(parse_bvh(kTwoJoints, "a.bvh", 2), ParseError);
+  std::string short_frame = kTwoJoints;
+  short_frame.replace(short_frame.find("1 2 3 90 0 0 0 0 0"), 18, "1 2 3");
+  EXPECT_THROW(parse_bvh(short_frame, "b.bvh"), ParseError);
+  EXPECT_THROW(parse_bvh("HIERARCHY\nROOT a\n{\n", "c.bvh"), ParseError);
+  EXPECT_THROW(parse_bvh("nothing", "d.bvh"), ParseError);
+}
+
+}  // namespace
+}  // namespace skinpose
