@@ -49,6 +49,14 @@ skinpose_add_tests(data_tests
   data/pair_generator_test.cpp)
 target_link_libraries(data_tests PRIVATE skinpose_data nlohmann_json::nlohmann_json)
 
+skinpose_add_tests(nn_tests
+  nn/layers_test.cpp
+  nn/skinpose_model_test.cpp)
+target_link_libraries(nn_tests PRIVATE skinpose_nn)
+
+skinpose_add_tests(train_tests train/trainer_test.cpp)
+target_link_libraries(train_tests PRIVATE skinpose_train)
+
 skinpose_add_tests(render_tests render/mesh_renderer_test.cpp)
 target_link_libraries(render_tests PRIVATE skinpose_render)
 

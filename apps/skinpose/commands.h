@@ -9,5 +9,6 @@ namespace skinpose::cli {
 void add_info_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_train_command(CLI::App& app);
 
 }  // namespace skinpose::cli

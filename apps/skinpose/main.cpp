@@ -9,9 +9,11 @@
 
 #include "commands.h"
 #include "skinpose/util/error.h"
+#include "skinpose/runtime/allocator.h"
 #include "skinpose/runtime/threads.h"
 
 int main(int argc, char** argv) {
+  skinpose::keep_freed_memory_for_reuse();
   CLI::App app("skinpose: pose transfer between character meshes, and automatic rigging");
   app.require_subcommand(1);
   int threads = skinpose::hardware_thread_count();
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
   skinpose::cli::add_info_command(app);
   skinpose::cli::add_generate_command(app);
   skinpose::cli::add_render_command(app);
+  skinpose::cli::add_train_command(app);
 
   try {
     app.parse(argc, argv);

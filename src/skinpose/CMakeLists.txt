@@ -61,6 +61,37 @@ add_library(skinpose_data
 target_link_libraries(skinpose_data PUBLIC skinpose_body)
 skinpose_enable_warnings(skinpose_data)
 
+# nn/: the networks (LibTorch). Uses mesh/ only for topology as tensors.
+add_library(skinpose_nn
+  nn/edge_conv.cpp
+  nn/gk_edge_conv.cpp
+  nn/knn.cpp
+  nn/mesh_topology.cpp
+  nn/network_config.cpp
+  nn/rigging_net.cpp
+  nn/skeleton_edge_conv.cpp
+  nn/skinning_pool.cpp
+  nn/skinpose_model.cpp
+  nn/sparse_softmax.cpp
+  nn/transfer_net.cpp)
+target_link_libraries(skinpose_nn PUBLIC skinpose_mesh torch nlohmann_json::nlohmann_json)
+skinpose_enable_warnings(skinpose_nn)
+
+# train/: losses, the three stages, checkpoints.
+add_library(skinpose_train
+  train/cosine_schedule.cpp
+  train/losses.cpp
+  train/trainer.cpp
+  train/training_batch.cpp)
+target_link_libraries(skinpose_train PUBLIC skinpose_nn skinpose_data)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SKINPOSE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SKINPOSE_GIT_REVISION)
+  set(SKINPOSE_GIT_REVISION "unknown")
+endif()
+target_compile_definitions(skinpose_train PRIVATE SKINPOSE_GIT_REVISION="${SKINPOSE_GIT_REVISION}")
+skinpose_enable_warnings(skinpose_train)
+
 # render/: PNG pictures of meshes.
 add_library(skinpose_render
   render/image.cpp
@@ -69,10 +100,10 @@ target_link_libraries(skinpose_render PUBLIC skinpose_mesh)
 skinpose_enable_warnings(skinpose_render)
 
 # runtime/: process-wide compute settings (threads) for LibTorch.
-add_library(skinpose_runtime runtime/threads.cpp)
+add_library(skinpose_runtime runtime/allocator.cpp runtime/threads.cpp)
 target_link_libraries(skinpose_runtime PUBLIC skinpose_util torch)
 skinpose_enable_warnings(skinpose_runtime)
 
 # Everything, for the command line and for users of the library.
 add_library(skinpose INTERFACE)
-target_link_libraries(skinpose INTERFACE skinpose_data skinpose_render skinpose_runtime)
+target_link_libraries(skinpose INTERFACE skinpose_data skinpose_nn skinpose_render skinpose_runtime skinpose_train)

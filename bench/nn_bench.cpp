@@ -1,0 +1,105 @@
+// Speed of the networks at the network resolution on this machine's cores: forward and
+// forward+backward per sample, next to the textbook EdgeConv formulation (per-edge MLP).
+#include <benchmark/benchmark.h>
+
+#include <ATen/Parallel.h>
+#include <torch/torch.h>
+
+#include "skinpose/nn/gk_edge_conv.h"
+#include "skinpose/nn/mesh_topology.h"
+#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/runtime/allocator.h"
+#include "skinpose/mesh/simplify.h"
+#include "support/test_meshes.h"
+
+#include <map>
+
+namespace skinpose {
+namespace {
+
+constexpr int kBatch = 4;
+
+/// A sphere simplified to `vertices` (the network resolution is the second benchmark
+/// argument), its rings, batched.
+struct Inputs {
+  torch::Tensor vertices, rings;
+  explicit Inputs(int count) {
+    torch::manual_seed(0);
+    const Mesh mesh = simplify_to_vertex_count(test::icosphere(5), count).mesh;
+    vertices = vertex_tensor(mesh.vertices).unsqueeze(0).repeat({kBatch, 1, 1}) * 0.8;
+    rings = ring_neighbors(mesh.vertices, mesh.triangles).unsqueeze(0).repeat({kBatch, 1, 1});
+  }
+};
+
+const Inputs* current = nullptr;
+const Inputs& inputs() { return *current; }
+
+void set_threads(benchmark::State& state) {
+  static std::map<int, Inputs> made;
+  static const bool configured = (keep_freed_memory_for_reuse(), true);  // as the command line does
+  (void)configured;
+  at::set_num_threads(static_cast<int>(state.range(0)));
+  const int count = state.range(1) > 0 ? static_cast<int>(state.range(1)) : 2000;
+  current = &made.try_emplace(count, count).first->second;
+  state.counters["vertices"] = static_cast<double>(current->vertices.size(1));
+}
+
+void gk_layer(benchmark::State& state, bool reference, bool backward) {
+  set_threads(state);
+  GKEdgeConv layer(64, 64, 16);
+  const torch::Tensor x = torch::randn({kBatch, inputs().vertices.size(1), 64}, torch::requires_grad(backward));
+  for (auto _ : state) {
+    torch::Tensor y = reference ? layer->forward_reference(x, inputs().rings) : layer->forward(x, inputs().rings);
+    if (backward) y.sum().backward();
+    benchmark::DoNotOptimize(y.data_ptr());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+void BM_GKEdgeConv64_Forward(benchmark::State& s) { gk_layer(s, false, false); }
+void BM_GKEdgeConv64_Forward_Reference(benchmark::State& s) { gk_layer(s, true, false); }
+void BM_GKEdgeConv64_Backward(benchmark::State& s) { gk_layer(s, false, true); }
+void BM_GKEdgeConv64_Backward_Reference(benchmark::State& s) { gk_layer(s, true, true); }
+BENCHMARK(BM_GKEdgeConv64_Forward)->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GKEdgeConv64_Forward_Reference)->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GKEdgeConv64_Backward)->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GKEdgeConv64_Backward_Reference)->Args({2, 2000})->Unit(benchmark::kMillisecond);
+
+void full_model(benchmark::State& state, bool transfer, bool backward) {
+  set_threads(state);
+  SkinposeModel model(NetworkConfig::standard());
+  const torch::Tensor weights = torch::softmax(torch::randn({kBatch, inputs().vertices.size(1), 24}), -1);
+  const torch::Tensor joints = torch::randn({kBatch, 24, 3}) * 0.3;
+  for (auto _ : state) {
+    torch::Tensor loss;
+    if (transfer) {
+      const TransferInput in{inputs().vertices, inputs().rings, weights, joints, inputs().vertices, inputs().rings, weights, joints};
+      loss = model->transfer->forward(in).pow(2).mean();
+    } else {
+      const RigPrediction rig = model->rigging->forward(inputs().vertices, inputs().rings);
+      loss = rig.weights.pow(2).mean() + rig.joints.pow(2).mean();
+    }
+    if (backward) loss.backward();
+    benchmark::DoNotOptimize(loss.data_ptr());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+void BM_RiggingNet_Forward(benchmark::State& s) { const torch::NoGradGuard g; full_model(s, false, false); }
+void BM_RiggingNet_ForwardBackward(benchmark::State& s) { full_model(s, false, true); }
+void BM_TransferNet_Forward(benchmark::State& s) { const torch::NoGradGuard g; full_model(s, true, false); }
+void BM_TransferNet_ForwardBackward(benchmark::State& s) { full_model(s, true, true); }
+BENCHMARK(BM_RiggingNet_Forward)->Args({2, 1000})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RiggingNet_ForwardBackward)->Args({2, 1000})->Args({2, 1500})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransferNet_Forward)->Args({2, 1000})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransferNet_ForwardBackward)->Args({2, 1000})->Args({2, 1500})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+
+/// The machine's dense matmul rate, the yardstick for the networks' FLOPs.
+void BM_Matmul512(benchmark::State& state) {
+  set_threads(state);
+  const torch::Tensor a = torch::randn({512, 512}), b = torch::randn({512, 512});
+  for (auto _ : state) benchmark::DoNotOptimize(torch::mm(a, b).data_ptr());
+  state.counters["GFLOPs"] = benchmark::Counter(2.0 * 512 * 512 * 512 * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Matmul512)->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,28 @@
+#pragma once
+/// \file mesh_topology.h
+/// A mesh's static neighbourhoods as tensors for the networks, computed once per mesh.
+
+#include <ATen/Tensor.h>
+
+#include "skinpose/mesh/mesh.h"
+
+namespace skinpose {
+
+/// The 1-ring of every vertex [V,R] int64, R = the largest degree, padded by repeating a
+/// vertex's first neighbour (a repeat leaves a max unchanged). For a point cloud (no
+/// triangles) and for isolated vertices, the ring is the `fallback_k` nearest points in
+/// xyz instead (DESIGN §5).
+at::Tensor ring_neighbors(const Vertices& vertices, const Triangles& triangles, int fallback_k = 8);
+
+/// Unique edges [E,2] int64 (for the edge-length loss).
+at::Tensor edge_tensor(const Triangles& triangles);
+
+/// vertices [V,3] → float32 tensor [V,3] (a copy).
+at::Tensor vertex_tensor(const Vertices& vertices);
+
+/// Rings of several meshes stacked to [B,V,R_max], each padded to the widest.
+at::Tensor stack_rings(const std::vector<at::Tensor>& rings);
+/// Two batches of rings [B1,V,R1], [B2,V,R2] joined to [B1+B2,V,max(R1,R2)].
+at::Tensor concat_rings(const at::Tensor& first, const at::Tensor& second);
+
+}  // namespace skinpose

@@ -1,0 +1,48 @@
+#pragma once
+/// \file network_config.h
+/// Every hyper-parameter of the two networks, in one place: saved in the model file and
+/// never hard-coded twice. The paper gives the structure; the widths, k and layer counts
+/// are ours (docs/networks.md).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace skinpose {
+
+/// The seed paper's Table 2 ablations.
+struct AblationSwitches {
+  bool plain_softmax = false;    ///< N(S): softmax instead of Sparse-Softmax
+  bool cross_entropy = false;    ///< N(K): cross-entropy instead of the top-k KL loss
+  bool all_ones_weights = false; ///< N(W): an all-ones weight matrix in the transfer branch
+};
+
+struct NetworkConfig {
+  /// The skeleton: names and parents (parents precede children), SMPL's 24 by default.
+  std::vector<std::string> joint_names;
+  std::vector<int> joint_parents;
+  int network_vertices = 2000;  ///< the resolution meshes are resampled to
+  int knn = 16;                 ///< neighbours of the dynamic kNN in feature space
+  int sparse_top_k = 4;         ///< K of Sparse-Softmax (eqs. 5–6)
+  std::vector<int> rig_widths = {64, 64, 128};       ///< the 3 GKEdgeConv of each rigging branch
+  int rig_global_width = 256;   ///< width of the global (max-pooled) shape feature
+  int rig_head_width = 128;     ///< hidden width of the per-vertex weight MLP
+  std::vector<int> joint_skeleton_widths = {128, 128};  ///< Skeleton EdgeConv of joint regression
+  std::vector<int> transfer_widths = {64, 64, 128};     ///< the shared transfer encoder
+  std::vector<int> transfer_skeleton_widths = {256, 256};  ///< Skeleton EdgeConv → T [J, h_t]
+  int decoder_width = 256;      ///< hidden width of the vertex decoder MLP (3 layers)
+  AblationSwitches ablation;
+
+  int joint_count() const { return static_cast<int>(joint_names.size()); }
+  int latent_transform_width() const { return transfer_skeleton_widths.back(); }
+
+  /// SMPL's 24-joint skeleton with the defaults above.
+  static NetworkConfig standard();
+};
+
+nlohmann::json config_to_json(const NetworkConfig& config);
+/// Throws InvalidInputError naming a missing or inconsistent field.
+NetworkConfig config_from_json(const nlohmann::json& json);
+
+}  // namespace skinpose

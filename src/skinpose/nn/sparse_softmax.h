@@ -1,0 +1,16 @@
+#pragma once
+/// \file sparse_softmax.h
+/// Sparse-Softmax (eqs. 5–6): softmax over each row's K largest entries, exactly zero
+/// elsewhere, so its gradient outside the top K is zero.
+
+#include <ATen/Tensor.h>
+
+namespace skinpose {
+
+/// confidences [..., J] → weights [..., J], each row non-negative with K non-zeros summing
+/// to 1 − O(ε). W_ij = σ_ij e^{A_ij} / (Σ_j σ_ij e^{A_ij} + ε), σ_ij = [A_ij ≥ q_i], q_i the
+/// row's K-th largest value. Computed stably (the row maximum is subtracted first, which
+/// changes eq. 5 only in where ε applies).
+at::Tensor sparse_softmax(const at::Tensor& confidences, int k, double epsilon = 1e-10);
+
+}  // namespace skinpose

@@ -1,0 +1,22 @@
+#pragma once
+/// \file cosine_schedule.h
+/// Cosine annealing (LibTorch's C++ API has none): lr(t) = lr_min + ½(lr_0 − lr_min)(1 + cos(πt/T)).
+
+#include <torch/optim/optimizer.h>
+
+namespace skinpose {
+
+class CosineSchedule {
+ public:
+  CosineSchedule(double initial, long long total_steps, double minimum = 0.0);
+  double rate(long long step) const;
+  /// Sets every parameter group of `optimizer` (Adam) to rate(step).
+  void apply(torch::optim::Optimizer& optimizer, long long step) const;
+
+ private:
+  double initial_;
+  long long total_;
+  double minimum_;
+};
+
+}  // namespace skinpose

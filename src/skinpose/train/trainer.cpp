@@ -1,0 +1,348 @@
+#include "skinpose/train/trainer.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <torch/cuda.h>
+#include <torch/types.h>
+#include <torch/nn/utils/clip_grad.h>
+#include <torch/optim/adam.h>
+#include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
+
+#include "skinpose/nn/mesh_topology.h"
+#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/train/cosine_schedule.h"
+#include "skinpose/train/losses.h"
+#include "skinpose/train/training_batch.h"
+#include "skinpose/util/atomic_file.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/progress_bar.h"
+
+namespace skinpose {
+
+StageSettings stage_settings(int stage) {
+  StageSettings s;
+  s.stage = stage;
+  switch (stage) {
+    case 1: s.alpha = 1, s.beta = 1, s.gamma = 0, s.delta = 0, s.learning_rate = 1e-4, s.train_rigging = true, s.train_transfer = false; break;
+    case 2: s.alpha = 0, s.beta = 0, s.gamma = 1, s.delta = 5e-4, s.learning_rate = 5e-5, s.train_rigging = false, s.train_transfer = true; break;
+    case 3: s.alpha = 0.1, s.beta = 0.1, s.gamma = 1, s.delta = 5e-4, s.learning_rate = 5e-5, s.train_rigging = true, s.train_transfer = true; break;
+    default: throw InvalidInputError(fmt::format("--stage: {} is not 1, 2 or 3", stage));
+  }
+  return s;
+}
+
+namespace {
+
+/// Makes the batches of one stage in order on a background thread, a few steps ahead.
+/// Batch s holds pairs s·B … s·B+B−1 of the stage's stream, so the data never depends on
+/// timing, and resuming at step s sees exactly what an uninterrupted run would.
+class BatchPrefetcher {
+ public:
+  BatchPrefetcher(const PairGenerator& generator, std::uint64_t seed, int batch, int joints, int knn, long long first, long long last)
+      : worker_([this, &generator, seed, batch, joints, knn, first, last] {
+          for (long long step = first; step < last; ++step) {
+            TrainingBatch made;
+            try {
+              made = make_training_batch(generator.generate_batch(seed, static_cast<std::uint64_t>(step * batch), batch, 1), joints, knn);
+            } catch (...) {
+              const std::lock_guard<std::mutex> lock(mutex_);
+              error_ = std::current_exception();
+              ready_.notify_all();
+              return;
+            }
+            std::unique_lock<std::mutex> lock(mutex_);
+            space_.wait(lock, [this] { return queue_.size() < 3 || stop_; });
+            if (stop_) return;
+            queue_.push_back(std::move(made));
+            ready_.notify_all();
+          }
+        }) {}
+  ~BatchPrefetcher() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+      space_.notify_all();
+    }
+    worker_.join();
+  }
+  TrainingBatch next() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [this] { return !queue_.empty() || error_; });
+    if (queue_.empty()) std::rethrow_exception(error_);
+    TrainingBatch batch = std::move(queue_.front());
+    queue_.pop_front();
+    space_.notify_all();
+    return batch;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<TrainingBatch> queue_;
+  std::exception_ptr error_;
+  bool stop_ = false;
+  std::thread worker_;  // last: starts after the members it uses exist
+};
+
+struct Losses {
+  torch::Tensor total, weights, joints, vertices, edges;
+};
+
+/// One forward pass and the stage's loss (eq. 15).
+Losses compute_losses(SkinposeModel& model, const TrainingBatch& batch, const StageSettings& stage) {
+  const NetworkConfig& config = model->config();
+  Losses losses;
+  const torch::Tensor zero = torch::zeros({}, batch.target.options());
+  losses.weights = losses.joints = losses.vertices = losses.edges = zero;
+  // Source and reference have the same resolution in training: one rigging pass for both.
+  auto rig_both = [&] {
+    const torch::Tensor vertices = torch::cat({batch.input.source_vertices, batch.input.reference_vertices});
+    const torch::Tensor rings = concat_rings(batch.input.source_rings, batch.input.reference_rings);
+    return model->rigging->forward(vertices, rings, torch::cat({batch.input.source_knn, batch.input.reference_knn}));
+  };
+  RigPrediction rig;
+  if (stage.train_rigging) {
+    rig = rig_both();
+  } else {
+    const torch::NoGradGuard frozen;
+    rig = rig_both();
+  }
+  if (stage.alpha > 0 || stage.beta > 0) {
+    const torch::Tensor truth_weights = torch::cat({batch.source_weights, batch.reference_weights});
+    const torch::Tensor truth_joints = torch::cat({batch.source_joints, batch.reference_joints});
+    losses.weights = skinning_weight_loss(rig.weights, truth_weights, config.sparse_top_k, config.ablation.cross_entropy);  // eq. (17)
+    losses.joints = joint_loss(rig.joints, truth_joints);                                                                 // eq. (18)
+  }
+  if (stage.gamma > 0 || stage.delta > 0) {
+    const int b = batch.size();
+    TransferInput input = batch.input;
+    input.source_weights = rig.weights.narrow(0, 0, b);
+    input.reference_weights = rig.weights.narrow(0, b, b);
+    input.source_joints = rig.joints.narrow(0, 0, b);
+    input.reference_joints = rig.joints.narrow(0, b, b);
+    const torch::Tensor predicted = model->transfer->forward(input);
+    losses.vertices = vertex_loss(predicted, batch.target);                         // eq. (19)
+    losses.edges = edge_length_loss(predicted, batch.target, batch.source_edges);  // eq. (20)
+  }
+  losses.total = stage.alpha * losses.weights + stage.beta * losses.joints + stage.gamma * losses.vertices + stage.delta * losses.edges;
+  return losses;
+}
+
+/// PMD, joint error and weight error on the fixed validation batches (DESIGN §6).
+ValidationResult validate(SkinposeModel& model, const std::vector<TrainingBatch>& batches) {
+  const torch::NoGradGuard no_grad;
+  double pmd = 0, identity = 0, joints = 0, weights = 0;
+  long long samples = 0;
+  for (const TrainingBatch& batch : batches) {
+    const int b = batch.size();
+    const RigPrediction rig = model->rigging->forward(batch.input.source_vertices, batch.input.source_rings, batch.input.source_knn);
+    const RigPrediction reference_rig = model->rigging->forward(batch.input.reference_vertices, batch.input.reference_rings, batch.input.reference_knn);
+    TransferInput input = batch.input;
+    input.source_weights = rig.weights;
+    input.source_joints = rig.joints;
+    input.reference_weights = reference_rig.weights;
+    input.reference_joints = reference_rig.joints;
+    torch::Tensor predicted = model->transfer->forward(input);
+    // Metrics compare bbox-centred meshes.
+    predicted = predicted - 0.5 * (std::get<0>(predicted.max(1, true)) + std::get<0>(predicted.min(1, true)));
+    pmd += (predicted - batch.target).pow(2).mean({1, 2}).sum().item<double>();
+    identity += (batch.input.source_vertices - batch.target).pow(2).mean({1, 2}).sum().item<double>();
+    joints += (rig.joints - batch.source_joints).norm(2, -1).mean(1).sum().item<double>();
+    weights += (rig.weights - batch.source_weights).abs().sum(-1).mean(1).sum().item<double>();
+    samples += b;
+  }
+  const double n = static_cast<double>(std::max(samples, 1LL));
+  return {pmd / n, identity / n, 1000.0 * joints / n, weights / n};
+}
+
+nlohmann::json validation_json(const ValidationResult& v) {
+  return {{"pmd_1e4", v.pmd * 1e4}, {"identity_pmd_1e4", v.identity_pmd * 1e4}, {"joint_error_mm", v.joint_error_mm}, {"weight_l1", v.weight_l1}};
+}
+
+/// What a stage optimises for its "best" checkpoint: the rig in stage 1, the transfer after.
+double objective(const ValidationResult& v, const StageSettings& stage) {
+  return stage.train_transfer ? v.pmd : v.joint_error_mm / 1000.0 + 0.01 * v.weight_l1;
+}
+
+std::vector<torch::Tensor> stage_parameters(SkinposeModel& model, const StageSettings& stage) {
+  std::vector<torch::Tensor> parameters;
+  if (stage.train_rigging) for (auto& p : model->rigging->parameters()) parameters.push_back(p);
+  if (stage.train_transfer) for (auto& p : model->transfer->parameters()) parameters.push_back(p);
+  return parameters;
+}
+
+std::filesystem::path beside(const std::filesystem::path& out, const char* suffix) {
+  std::filesystem::path path = out;
+  path += suffix;
+  return path;
+}
+
+struct Checkpoint {
+  long long stage_index = 0;
+  long long step = 0;
+  double best = 1e30;
+};
+
+void save_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam& optimizer, const Checkpoint& checkpoint) {
+  torch::serialize::OutputArchive archive;
+  archive.write("stage_index", torch::tensor(static_cast<int64_t>(checkpoint.stage_index)));
+  archive.write("step", torch::tensor(static_cast<int64_t>(checkpoint.step)));
+  archive.write("best", torch::tensor(checkpoint.best, torch::kDouble));
+  const std::string config = config_to_json(model->config()).dump();
+  archive.write("config", torch::from_blob(const_cast<char*>(config.data()), {static_cast<int64_t>(config.size())}, torch::kUInt8).clone());
+  torch::serialize::OutputArchive weights, state;
+  model->save(weights);
+  optimizer.save(state);
+  archive.write("weights", weights);
+  archive.write("optimizer", state);
+  write_file_atomically(path, [&](std::ostream& stream) { archive.save_to(stream); });
+}
+
+Checkpoint load_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam* optimizer) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+  } catch (const c10::Error&) {
+    throw ParseError(fmt::format("{}: not a skinpose checkpoint (truncated or another format)", path.string()));
+  }
+  Checkpoint checkpoint;
+  torch::Tensor value, config;
+  archive.read("config", config);
+  const torch::Tensor bytes = config.contiguous();
+  const std::string text(reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()), static_cast<std::size_t>(bytes.numel()));
+  if (nlohmann::json::parse(text) != config_to_json(model->config())) {
+    throw InvalidInputError(fmt::format("{}: checkpoint was made with another network config or ablation", path.string()));
+  }
+  archive.read("stage_index", value);
+  checkpoint.stage_index = value.item<int64_t>();
+  archive.read("step", value);
+  checkpoint.step = value.item<int64_t>();
+  archive.read("best", value);
+  checkpoint.best = value.item<double>();
+  torch::serialize::InputArchive weights;
+  archive.read("weights", weights);
+  model->load(weights);
+  if (optimizer != nullptr) {
+    torch::serialize::InputArchive state;
+    archive.read("optimizer", state);
+    optimizer->load(state);
+  }
+  return checkpoint;
+}
+
+}  // namespace
+
+ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGenerator> generator) {
+  if (options.stages.empty() || options.stages.size() != options.steps.size()) throw InvalidInputError("train: one step count per stage");
+  if (options.batch < 1) throw InvalidInputError(fmt::format("--batch: expected at least 1, got {}", options.batch));
+  const torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
+  if (device.is_cuda() && !torch::cuda::is_available()) {
+    throw InvalidInputError("--device cuda: this LibTorch build has no CUDA, or no GPU is visible");
+  }
+  const auto started = std::chrono::steady_clock::now();
+  SkinposeModel model(options.network);
+  if (!options.init.empty()) {
+    LoadedModel initial = load_model(options.init);
+    if (config_to_json(initial.model->config()) != config_to_json(options.network)) {
+      throw InvalidInputError(fmt::format("{}: --init model has another network config", options.init.string()));
+    }
+    model = initial.model;
+  }
+  model->to(device);
+  const int joints = options.network.joint_count();
+
+  std::vector<TrainingBatch> validation;
+  const std::uint64_t validation_seed = mix_seed(options.seed ^ 0x76616c6964ull);
+  for (int first = 0; first < options.validation_pairs; first += options.batch) {
+    const int count = std::min(options.batch, options.validation_pairs - first);
+    validation.push_back(make_training_batch(generator->generate_batch(validation_seed, static_cast<std::uint64_t>(first), count, 2), joints, options.network.knn).to(device));
+  }
+
+  Checkpoint position;
+  const std::filesystem::path checkpoint_path = beside(options.out, ".ckpt");
+  if (options.resume) {
+    if (!std::filesystem::exists(checkpoint_path)) throw IoError(fmt::format("{}: no checkpoint to resume from", checkpoint_path.string()));
+    position = load_checkpoint(checkpoint_path, model, nullptr);
+  }
+  std::ofstream log(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
+  ValidationResult last;
+  long long steps_this_run = 0;
+  bool stopped = false;
+  for (std::size_t index = static_cast<std::size_t>(position.stage_index); index < options.stages.size(); ++index) {
+    const StageSettings stage = stage_settings(options.stages[index]);
+    const long long steps = options.steps[index];
+    torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
+    long long step = 0;
+    double best = 1e30;
+    if (options.resume && static_cast<long long>(index) == position.stage_index) {
+      const Checkpoint again = load_checkpoint(checkpoint_path, model, &optimizer);
+      step = again.step;
+      best = again.best;
+    }
+    const CosineSchedule schedule(stage.learning_rate, steps);
+    const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
+    BatchPrefetcher batches(*generator, stage_seed, options.batch, joints, options.network.knn, step, steps);
+    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr);
+    for (; step < steps; ++step) {
+      schedule.apply(optimizer, step);
+      const TrainingBatch batch = batches.next().to(device);
+      optimizer.zero_grad();
+      const Losses losses = compute_losses(model, batch, stage);
+      losses.total.backward();
+      torch::nn::utils::clip_grad_norm_(stage_parameters(model, stage), options.gradient_clip);
+      optimizer.step();
+      const long long done = step + 1;
+      if (done % options.log_every == 0 || done == steps) {
+        log << nlohmann::json{{"stage", stage.stage}, {"step", done}, {"loss", losses.total.item<double>()},
+                              {"weights", losses.weights.item<double>()}, {"joints", losses.joints.item<double>()},
+                              {"vertices", losses.vertices.item<double>()}, {"edges", losses.edges.item<double>()},
+                              {"lr", schedule.rate(step)},
+                              {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}}
+                   .dump()
+            << '\n' << std::flush;
+      }
+      progress.update(done, fmt::format("loss {:.3e}", losses.total.item<double>()));
+      ++steps_this_run;
+      stopped = options.stop_after >= 0 && steps_this_run >= options.stop_after;
+      if (done % options.validate_every == 0 || done == steps || stopped) {
+        last = validate(model, validation);
+        nlohmann::json line = validation_json(last);
+        line["stage"] = stage.stage;
+        line["step"] = done;
+        line["validation"] = true;
+        log << line.dump() << '\n' << std::flush;
+        if (objective(last, stage) < best) {
+          best = objective(last, stage);
+          save_model(beside(options.out, ".best"), model, {{"stage", stage.stage}, {"step", done}, {"validation", validation_json(last)}});
+        }
+        const bool stage_done = done == steps;
+        save_checkpoint(checkpoint_path, model, optimizer,
+                        {static_cast<long long>(stage_done ? index + 1 : index), stage_done ? 0 : done, stage_done ? 1e30 : best});
+      }
+      if (stopped) break;
+    }
+    if (stopped) break;
+    progress.finish(fmt::format("PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", last.pmd * 1e4, last.identity_pmd * 1e4, last.joint_error_mm));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  save_model(options.out, model,
+             {{"data", options.data_description},
+              {"stages", options.stages},
+              {"steps", options.steps},
+              {"batch", options.batch},
+              {"seed", options.seed},
+              {"device", options.device},
+              {"wall_seconds_last_run", seconds},
+              {"validation", validation_json(last)},
+              {"revision", SKINPOSE_GIT_REVISION}});
+  return last;
+}
+
+}  // namespace skinpose

@@ -1,0 +1,62 @@
+#pragma once
+/// \file trainer.h
+/// The seed's three-stage training (§4), on pairs generated on the fly in a background
+/// thread, with validation, a JSONL log, atomic checkpoints and exact resumption.
+///   stage 1: rigging only, L = L_s + L_c                       (α = β = 1)
+///   stage 2: rigging frozen, L = L_v + 5e-4 · L_e              (γ = 1, δ = 5e-4)
+///   stage 3: everything, L = 0.1 L_s + 0.1 L_c + L_v + 5e-4 L_e
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "skinpose/data/pair_generator.h"
+#include "skinpose/nn/network_config.h"
+
+namespace skinpose {
+
+struct StageSettings {
+  int stage = 1;
+  double alpha = 1, beta = 1, gamma = 0, delta = 0;  ///< eq. (15)
+  double learning_rate = 1e-4;
+  bool train_rigging = true;
+  bool train_transfer = false;
+};
+/// The paper's weights and learning rates for stage 1, 2 or 3.
+StageSettings stage_settings(int stage);
+
+struct TrainOptions {
+  std::filesystem::path out;           ///< the model file; OUT.ckpt, OUT.best and OUT.log.jsonl beside it
+  std::vector<int> stages = {1, 2, 3};
+  std::vector<long long> steps = {3000, 5000, 2000};  ///< per stage, same length as `stages`
+  int batch = 4;
+  bool resume = false;                 ///< continue from OUT.ckpt exactly
+  long long stop_after = -1;           ///< end this run after so many steps (checkpointed); -1: run to the end
+  std::filesystem::path init;          ///< start from this model file's weights (optional)
+  std::string device = "cpu";
+  std::uint64_t seed = 1;              ///< training pairs; validation uses a seed derived from it
+  int validation_pairs = 16;
+  long long validate_every = 250;
+  long long log_every = 10;
+  double gradient_clip = 1.0;
+  bool show_progress = true;
+  NetworkConfig network = NetworkConfig::standard();
+  nlohmann::json data_description;     ///< recorded in the model file
+};
+
+struct ValidationResult {
+  double pmd = 0;           ///< (1/3V)Σ‖Δv‖², bbox-centred (DESIGN §6)
+  double identity_pmd = 0;  ///< the same for the source unchanged
+  double joint_error_mm = 0;
+  double weight_l1 = 0;     ///< mean over vertices of Σ_j |W − Ŵ|
+};
+
+/// Runs the stages; returns the last validation. Throws skinpose errors for bad options or
+/// an unreadable checkpoint.
+ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGenerator> generator);
+
+}  // namespace skinpose

@@ -1,0 +1,127 @@
+#include "skinpose/train/trainer.h"
+
+#include <fstream>
+#include <numbers>
+
+#include <torch/optim/adam.h>
+#include <torch/torch.h>
+
+#include <gtest/gtest.h>
+
+#include "skinpose/body/smpl_body.h"
+#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/train/cosine_schedule.h"
+#include "skinpose/train/losses.h"
+#include "skinpose/train/training_batch.h"
+#include "support/synthetic_smpl.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+NetworkConfig tiny() {
+  NetworkConfig config = NetworkConfig::standard();
+  config.knn = 6;
+  config.rig_widths = {8, 8, 8};
+  config.rig_global_width = 8;
+  config.rig_head_width = 16;
+  config.joint_skeleton_widths = {8};
+  config.transfer_widths = {16, 16, 16};
+  config.transfer_skeleton_widths = {32};
+  config.decoder_width = 64;
+  return config;
+}
+
+TEST(Losses, MatchHandComputation) {
+  const torch::Tensor predicted = torch::tensor({{{0.5f, 0.5f, 0.0f}}});
+  const torch::Tensor truth = torch::tensor({{{1.0f, 0.0f, 0.0f}}});
+  // top-2 of the prediction: joints 0 and 1; KL term = −(1·log(0.5/1)) / (n·m) = log 2 / 3.
+  EXPECT_NEAR(skinning_weight_loss(predicted, truth, 2).item<float>(), std::log(2.0f) / 3.0f, 1e-6f);
+  EXPECT_NEAR(skinning_weight_loss(predicted, truth, 2, /*cross_entropy=*/true).item<float>(), std::log(2.0f) / 3.0f, 1e-6f);
+  EXPECT_NEAR(skinning_weight_loss(truth, truth, 2).item<float>(), 0.0f, 1e-6f);
+  const torch::Tensor a = torch::tensor({{{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}}});
+  const torch::Tensor b = torch::tensor({{{0.0f, 0.0f, 0.0f}, {3.0f, 0.0f, 0.0f}}});
+  EXPECT_FLOAT_EQ(vertex_loss(a, b).item<float>(), 2.0f);  // (0 + 4) / 2
+  EXPECT_FLOAT_EQ(joint_loss(a, b).item<float>(), 2.0f);
+  const torch::Tensor edges = torch::tensor({{{0, 1}}}, torch::kLong);
+  EXPECT_FLOAT_EQ(edge_length_loss(a, b, edges).item<float>(), 4.0f);  // (1 − 3)²
+}
+
+TEST(CosineSchedule, AnnealsFromStartToMinimum) {
+  const CosineSchedule schedule(1e-3, 100, 1e-5);
+  EXPECT_DOUBLE_EQ(schedule.rate(0), 1e-3);
+  EXPECT_NEAR(schedule.rate(50), 0.5 * (1e-3 + 1e-5), 1e-12);
+  EXPECT_DOUBLE_EQ(schedule.rate(100), 1e-5);
+  EXPECT_DOUBLE_EQ(schedule.rate(500), 1e-5);
+}
+
+class SyntheticTraining : public ::testing::Test {
+ protected:
+  test::ScratchDir dir;
+  std::shared_ptr<const PairGenerator> generator =
+      std::make_shared<const PairGenerator>(std::make_shared<SmplBody>(test::write_synthetic_smpl(dir.path("smpl.npz"))));
+};
+
+TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
+  torch::manual_seed(0);
+  at::set_num_threads(2);
+  SkinposeModel model(tiny());
+  const TrainingBatch batch = make_training_batch(generator->generate_batch(4, 0, 2, 1), 24, tiny().knn);
+  torch::optim::Adam optimizer(model->transfer->parameters(), torch::optim::AdamOptions(2e-3));
+  double first = 0, last = 0;
+  for (int step = 0; step < 300; ++step) {
+    optimizer.zero_grad();
+    const torch::Tensor loss = vertex_loss(model->transfer->forward(batch.input), batch.target);  // ground-truth rigs in
+    loss.backward();
+    optimizer.step();
+    if (step == 0) first = loss.item<double>();
+    last = loss.item<double>();
+  }
+  EXPECT_LT(last, first / 10.0) << "first " << first << " last " << last;
+}
+
+std::vector<double> logged_losses(const std::filesystem::path& log) {
+  std::vector<double> losses;
+  std::ifstream stream(log);
+  for (std::string line; std::getline(stream, line);) {
+    const nlohmann::json json = nlohmann::json::parse(line);
+    if (!json.contains("validation")) losses.push_back(json.at("loss").get<double>());
+  }
+  return losses;
+}
+
+TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
+  at::set_num_threads(1);
+  TrainOptions options;
+  options.stages = {1, 3};
+  options.steps = {4, 4};
+  options.batch = 2;
+  options.validation_pairs = 2;
+  options.validate_every = 100;
+  options.log_every = 1;
+  options.show_progress = false;
+  options.network = tiny();
+  torch::manual_seed(5);
+  options.out = dir.path("straight.pt");
+  train(options, generator);
+  const std::vector<double> straight = logged_losses(dir.path("straight.pt.log.jsonl"));
+  ASSERT_EQ(straight.size(), 8u);
+
+  torch::manual_seed(5);
+  options.out = dir.path("resumed.pt");
+  options.stop_after = 6;  // stops inside stage 3, after its second step
+  train(options, generator);
+  options.stop_after = -1;
+  options.resume = true;
+  torch::manual_seed(99);  // resuming must not depend on the initial weights
+  train(options, generator);
+  const std::vector<double> resumed = logged_losses(dir.path("resumed.pt.log.jsonl"));
+  ASSERT_EQ(resumed.size(), 8u);
+  for (std::size_t i = 0; i < straight.size(); ++i) EXPECT_DOUBLE_EQ(resumed[i], straight[i]) << "step " << i;
+  EXPECT_TRUE(std::filesystem::exists(dir.path("resumed.pt")));
+  EXPECT_TRUE(std::filesystem::exists(dir.path("resumed.pt.best")));
+  EXPECT_NO_THROW(load_model(dir.path("resumed.pt")));
+}
+
+}  // namespace
+}  // namespace skinpose
