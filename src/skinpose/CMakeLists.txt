@@ -64,6 +64,7 @@ skinpose_enable_warnings(skinpose_data)
 # nn/: the networks (LibTorch). Uses mesh/ only for topology as tensors.
 add_library(skinpose_nn
   nn/edge_conv.cpp
+  nn/gather_max.cpp
   nn/gk_edge_conv.cpp
   nn/knn.cpp
   nn/mesh_topology.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/nn/edge_conv.h"
+#include "skinpose/nn/gather_max.h"
 #include "skinpose/nn/gk_edge_conv.h"
 #include "skinpose/nn/knn.h"
 #include "skinpose/nn/mesh_topology.h"
@@ -85,6 +86,21 @@ TEST(EdgeConv, DecomposedFormEqualsThePerEdgeMlp) {
   const torch::Tensor out = gk->forward(y, rings);
   EXPECT_EQ(out.sizes(), (std::vector<int64_t>{2, sphere.vertex_count(), 8}));
   EXPECT_TRUE(torch::allclose(out, gk->forward_reference(y, rings), 1e-5, 1e-5));
+}
+
+TEST(GatherMax, EqualsGatherThenMaxWithTheSameGradient) {
+  torch::manual_seed(2);
+  const torch::Tensor values = torch::randn({2, 40, 6}, torch::requires_grad());
+  const torch::Tensor neighbors = torch::randint(0, 40, {2, 25, 5}, torch::kLong);
+  const torch::Tensor probe = torch::randn({2, 25, 6});
+  const torch::Tensor fused = gather_max(values, neighbors);
+  (fused * probe).sum().backward();
+  const torch::Tensor fused_grad = values.grad().clone();
+  values.grad().zero_();
+  const torch::Tensor textbook = std::get<0>(gather_neighbors(values, neighbors).max(2));
+  (textbook * probe).sum().backward();
+  EXPECT_TRUE(torch::equal(fused, textbook));
+  EXPECT_TRUE(torch::allclose(fused_grad, values.grad(), 1e-6, 1e-6));
 }
 
 TEST(MeshTopology, RingsArePaddedOneRingsAndPointCloudsUseKnn) {

@@ -1,5 +1,7 @@
 #include "skinpose/nn/edge_conv.h"
 
+#include "skinpose/nn/gather_max.h"
+
 #include <torch/nn/functional/activation.h>
 
 namespace skinpose {
@@ -22,7 +24,7 @@ EdgeConvImpl::EdgeConvImpl(int in_channels, int out_channels) {
 
 torch::Tensor EdgeConvImpl::forward(const torch::Tensor& features, const torch::Tensor& neighbors) {
   const torch::Tensor projected = neighbor->forward(features);                              // W_b·x_j, once per point
-  const torch::Tensor nearest = std::get<0>(gather_neighbors(projected, neighbors).max(2)); // max over j
+  const torch::Tensor nearest = gather_max(projected, neighbors);                           // max over j, fused
   return leaky(center->forward(features) + nearest);
 }
 
