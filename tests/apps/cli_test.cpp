@@ -123,6 +123,21 @@ TEST(Cli, GenerateWithTheSameSeedWritesIdenticalFilesAndRenderDrawsThem) {
   EXPECT_EQ(read_file_bytes(dir.path("pair.png")).substr(1, 3), "PNG");
 }
 
+TEST(Cli, TrainWritesModelCheckpointAndLog) {
+  test::ScratchDir dir;
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  const CliRun run = run_cli(dir, fmt::format("--threads 1 train --out '{}' --body 'smpl:{}' --stage 1 --steps 2 --batch 1 "
+                                              "--validation-pairs 1 --validate-every 1",
+                                              dir.path("m.pt").string(), smpl.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("validation PMD"), std::string::npos) << run.out;
+  for (const char* file : {"m.pt", "m.pt.ckpt", "m.pt.best", "m.pt.log.jsonl"}) EXPECT_TRUE(std::filesystem::exists(dir.path(file))) << file;
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --device cuda --steps 1", dir.path("g.pt").string(), smpl.string())),
+                        "--device cuda");
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --resume --steps 1", dir.path("none.pt").string(), smpl.string())),
+                        "no checkpoint to resume from");
+}
+
 TEST(Cli, GenerateAndRenderRejectBadInput) {
   test::ScratchDir dir;
   expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body smpl:'{}'", dir.path("o").string(), dir.path("none.npz").string())),
