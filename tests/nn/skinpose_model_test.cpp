@@ -9,23 +9,10 @@
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 #include "support/test_meshes.h"
+#include "support/tiny_network.h"
 
 namespace skinpose {
 namespace {
-
-/// Tiny widths: the structure is what these tests check.
-NetworkConfig tiny() {
-  NetworkConfig config = NetworkConfig::standard();
-  config.knn = 6;
-  config.rig_widths = {8, 8, 8};
-  config.rig_global_width = 8;
-  config.rig_head_width = 16;
-  config.joint_skeleton_widths = {8};
-  config.transfer_widths = {8, 8, 8};
-  config.transfer_skeleton_widths = {16};
-  config.decoder_width = 16;
-  return config;
-}
 
 /// An icosphere jittered so no two kNN distances tie (ties would make the kNN depend on
 /// vertex order, which the permutation test must not see).
@@ -39,7 +26,7 @@ TEST(NetworkConfig, MatchesTheBodySkeletonAndRoundTrips) {
   const NetworkConfig config = NetworkConfig::standard();
   EXPECT_EQ(config.joint_names, skeleton_joint_name_list());
   EXPECT_EQ(config.joint_parents, skeleton_joint_parent_list());
-  EXPECT_EQ(config_to_json(config_from_json(config_to_json(tiny()))), config_to_json(tiny()));
+  EXPECT_EQ(config_to_json(config_from_json(config_to_json(test::tiny_network()))), config_to_json(test::tiny_network()));
   nlohmann::json broken = config_to_json(config);
   broken["joint_parents"][3] = 7;
   EXPECT_THROW(config_from_json(broken), InvalidInputError);
@@ -47,7 +34,7 @@ TEST(NetworkConfig, MatchesTheBodySkeletonAndRoundTrips) {
 
 TEST(SkinposeModel, OutputShapesAndSparseWeights) {
   torch::manual_seed(0);
-  SkinposeModel model(tiny());
+  SkinposeModel model(test::tiny_network());
   const Sphere s;
   const RigPrediction rig = model->rigging->forward(s.vertices, s.rings);
   const int64_t v = s.mesh.vertex_count();
@@ -61,7 +48,7 @@ TEST(SkinposeModel, OutputShapesAndSparseWeights) {
 
 TEST(SkinposeModel, InvariantToVertexPermutation) {
   torch::manual_seed(0);
-  SkinposeModel model(tiny());
+  SkinposeModel model(test::tiny_network());
   const Sphere s;
   const int64_t v = s.mesh.vertex_count();
   const torch::Tensor order = torch::randperm(v, torch::kLong);
@@ -83,7 +70,7 @@ TEST(SkinposeModel, InvariantToVertexPermutation) {
 TEST(SkinposeModel, SaveLoadGivesIdenticalOutputs) {
   torch::manual_seed(0);
   test::ScratchDir dir;
-  SkinposeModel model(tiny());
+  SkinposeModel model(test::tiny_network());
   save_model(dir.path("m.pt"), model, {{"note", "test"}});
   LoadedModel loaded = load_model(dir.path("m.pt"));
   EXPECT_EQ(loaded.metadata["note"], "test");
@@ -94,7 +81,7 @@ TEST(SkinposeModel, SaveLoadGivesIdenticalOutputs) {
 
 TEST(SkinposeModel, BadModelFilesAreOneLineErrors) {
   test::ScratchDir dir;
-  SkinposeModel model(tiny());
+  SkinposeModel model(test::tiny_network());
   save_model(dir.path("m.pt"), model);
   std::string bytes = read_file_bytes(dir.path("m.pt"));
   bytes.resize(bytes.size() / 2);

@@ -15,22 +15,10 @@
 #include "skinpose/train/training_batch.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
+#include "support/tiny_network.h"
 
 namespace skinpose {
 namespace {
-
-NetworkConfig tiny() {
-  NetworkConfig config = NetworkConfig::standard();
-  config.knn = 6;
-  config.rig_widths = {8, 8, 8};
-  config.rig_global_width = 8;
-  config.rig_head_width = 16;
-  config.joint_skeleton_widths = {8};
-  config.transfer_widths = {16, 16, 16};
-  config.transfer_skeleton_widths = {32};
-  config.decoder_width = 64;
-  return config;
-}
 
 TEST(Losses, MatchHandComputation) {
   const torch::Tensor predicted = torch::tensor({{{0.5f, 0.5f, 0.0f}}});
@@ -65,8 +53,8 @@ class SyntheticTraining : public ::testing::Test {
 TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
   torch::manual_seed(0);
   at::set_num_threads(2);
-  SkinposeModel model(tiny());
-  const TrainingBatch batch = make_training_batch(generator->generate_batch(4, 0, 2, 1), 24, tiny().knn);
+  SkinposeModel model(test::tiny_network());
+  const TrainingBatch batch = make_training_batch(generator->generate_batch(4, 0, 2, 1), 24, test::tiny_network().knn);
   torch::optim::Adam optimizer(model->transfer->parameters(), torch::optim::AdamOptions(2e-3));
   double first = 0, last = 0;
   for (int step = 0; step < 300; ++step) {
@@ -100,7 +88,7 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   options.validate_every = 100;
   options.log_every = 1;
   options.show_progress = false;
-  options.network = tiny();
+  options.network = test::tiny_network();
   torch::manual_seed(5);
   options.out = dir.path("straight.pt");
   train(options, generator);
