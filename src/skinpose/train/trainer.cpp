@@ -248,7 +248,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
   }
   const auto started = std::chrono::steady_clock::now();
   SkinposeModel model(options.network);
-  if (!options.init.empty()) {
+  if (!options.init.empty() && !options.resume) {  // a checkpoint already holds every weight
     LoadedModel initial = load_model(options.init);
     if (config_to_json(initial.model->config()) != config_to_json(options.network)) {
       throw InvalidInputError(fmt::format("{}: --init model has another network config", options.init.string()));
