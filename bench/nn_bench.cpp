@@ -64,6 +64,36 @@ BENCHMARK(BM_GKEdgeConv64_Forward_Reference)->Args({2, 2000})->Unit(benchmark::k
 BENCHMARK(BM_GKEdgeConv64_Backward)->Args({2, 2000})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GKEdgeConv64_Backward_Reference)->Args({2, 2000})->Unit(benchmark::kMillisecond);
 
+/// Multiply-add FLOPs (×2) of one GKEdgeConv layer's dense parts on V points: the kNN
+/// distance matmul, two EdgeConv projections each, and the mixing layer.
+double gk_flops(double v, double in, double out) { return 2.0 * (v * v * in + 4.0 * v * in * out + v * 2.0 * out * out); }
+
+/// Forward FLOPs per sample of the rigging or transfer network at V vertices (the gathers,
+/// maxes and top-k are memory-bound and not counted).
+double network_flops(const NetworkConfig& c, double v, bool transfer) {
+  double flops = 0.0;
+  const double joints = c.joint_count();
+  const auto encoder = [&](const std::vector<int>& widths) {
+    double in = 3.0, total = 0.0, sum = 0.0;
+    for (const int w : widths) total += gk_flops(v, in, w), in = w, sum += w;
+    return std::make_pair(total, sum);
+  };
+  if (!transfer) {
+    const auto [weights, local] = encoder(c.rig_widths);
+    const auto [joint_encoder, features] = encoder(c.rig_widths);
+    flops += weights + joint_encoder;
+    flops += 2.0 * v * (local * c.rig_global_width + (local + c.rig_global_width) * c.rig_head_width + c.rig_head_width * c.rig_head_width +
+                        c.rig_head_width * joints);
+    flops += 2.0 * v * joints * (features + 3.0);  // pooling
+  } else {
+    const auto [encoder_flops, features] = encoder(c.transfer_widths);
+    flops += 2.0 * encoder_flops + 2.0 * 2.0 * v * joints * features;  // source and reference, pooling
+    flops += 2.0 * v * joints * c.latent_transform_width();            // unpooling
+    flops += 2.0 * v * ((c.latent_transform_width() + 3.0) * c.decoder_width + c.decoder_width * c.decoder_width / 2.0 + c.decoder_width / 2.0 * 3.0);
+  }
+  return flops;
+}
+
 void full_model(benchmark::State& state, bool transfer, bool backward) {
   set_threads(state);
   SkinposeModel model(NetworkConfig::standard());
@@ -82,6 +112,9 @@ void full_model(benchmark::State& state, bool transfer, bool backward) {
     benchmark::DoNotOptimize(loss.data_ptr());
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
+  const double flops = network_flops(model->config(), static_cast<double>(inputs().vertices.size(1)), transfer) * (backward ? 3.0 : 1.0);
+  state.counters["GFLOP_per_sample"] = flops / 1e9;
+  state.counters["GFLOPs"] = benchmark::Counter(flops * kBatch * static_cast<double>(state.iterations()) / 1e9, benchmark::Counter::kIsRate);
 }
 void BM_RiggingNet_Forward(benchmark::State& s) { const torch::NoGradGuard g; full_model(s, false, false); }
 void BM_RiggingNet_ForwardBackward(benchmark::State& s) { full_model(s, false, true); }
