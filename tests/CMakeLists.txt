@@ -27,6 +27,7 @@ skinpose_add_tests(mesh_tests
   mesh/ply_io_test.cpp
   mesh/rig_test.cpp
   mesh/simplify_test.cpp
+  mesh/subset_interpolation_test.cpp
   mesh/topology_test.cpp
   mesh/validate_test.cpp
   mesh/weld_test.cpp)
@@ -35,12 +36,14 @@ target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_
 target_compile_definitions(mesh_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
 skinpose_add_tests(body_tests
+  body/bone_alignment_test.cpp
   body/bvh_test.cpp
   body/lbs_test.cpp
   body/makehuman_body_test.cpp
   body/makehuman_shape_test.cpp
   body/pose_test.cpp
   body/skeleton_test.cpp
+  body/skinning_fit_test.cpp
   body/smpl_body_test.cpp)
 target_compile_definitions(body_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
@@ -54,6 +57,12 @@ skinpose_add_tests(nn_tests
   nn/skinpose_model_test.cpp)
 target_link_libraries(nn_tests PRIVATE skinpose_nn)
 
+skinpose_add_tests(infer_tests infer/pose_transfer_test.cpp)
+target_link_libraries(infer_tests PRIVATE skinpose_infer)
+
+skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp)
+target_link_libraries(eval_tests PRIVATE skinpose_eval)
+
 skinpose_add_tests(train_tests train/trainer_test.cpp)
 target_link_libraries(train_tests PRIVATE skinpose_train)
 
@@ -64,3 +73,8 @@ skinpose_add_tests(cli_tests apps/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
 add_dependencies(cli_tests skinpose_cli)
+
+skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp)
+target_link_libraries(cli_model_tests PRIVATE skinpose_nn assimp::assimp nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_model_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
+add_dependencies(cli_model_tests skinpose_cli)

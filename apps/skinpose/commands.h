@@ -10,5 +10,8 @@ void add_info_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_rig_command(CLI::App& app);
+void add_transfer_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace skinpose::cli

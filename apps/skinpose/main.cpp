@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   skinpose::cli::add_info_command(app);
   skinpose::cli::add_generate_command(app);
   skinpose::cli::add_render_command(app);
+  skinpose::cli::add_rig_command(app);
+  skinpose::cli::add_transfer_command(app);
+  skinpose::cli::add_eval_command(app);
   skinpose::cli::add_train_command(app);
 
   try {

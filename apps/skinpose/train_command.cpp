@@ -30,6 +30,8 @@ void add_train_command(CLI::App& app) {
     long long validate_every = 250;
     int validation_pairs = 16;
     AblationSwitches ablation;
+    double learning_rate_scale = 1.0;
+    bool paper_weight_loss = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("train", "Train the rigging and transfer networks (the seed's three stages)");
@@ -46,6 +48,8 @@ void add_train_command(CLI::App& app) {
   command->add_option("--noise", options->noise, "Gaussian noise on input vertices (meters)")->check(CLI::Range(0.0f, 0.05f));
   command->add_option("--validate-every", options->validate_every, "steps between validations and checkpoints")->check(CLI::Range(1LL, 1'000'000LL));
   command->add_option("--validation-pairs", options->validation_pairs, "size of the fixed validation set")->check(CLI::Range(1, 10'000));
+  command->add_option("--lr-scale", options->learning_rate_scale, "multiplies the paper's learning rate of every stage")->check(CLI::Range(1e-3, 1e3));
+  command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
   command->add_flag("--cross-entropy", options->ablation.cross_entropy, "ablation N(K): cross-entropy weight loss instead of KL");
   command->add_flag("--all-ones-weights", options->ablation.all_ones_weights, "ablation N(W): all-ones weights in the transfer branch");
@@ -71,6 +75,8 @@ void add_train_command(CLI::App& app) {
     train_options.seed = options->seed;
     train_options.validate_every = options->validate_every;
     train_options.validation_pairs = options->validation_pairs;
+    train_options.learning_rate_scale = options->learning_rate_scale;
+    train_options.paper_weight_loss = options->paper_weight_loss;
     train_options.network = NetworkConfig::standard();
     train_options.network.network_vertices = body->vertex_count();
     train_options.network.ablation = options->ablation;

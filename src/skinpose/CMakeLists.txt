@@ -27,6 +27,7 @@ add_library(skinpose_mesh
   mesh/ply_io.cpp
   mesh/rig.cpp
   mesh/simplify.cpp
+  mesh/subset_interpolation.cpp
   mesh/text_lines.cpp
   mesh/topology.cpp
   mesh/triangulate.cpp
@@ -40,6 +41,7 @@ skinpose_enable_warnings(skinpose_mesh)
 # body/: the 24-joint skeleton, poses, LBS, MakeHuman and SMPL body models.
 add_library(skinpose_body
   body/body_model.cpp
+  body/bone_alignment.cpp
   body/bvh.cpp
   body/lbs.cpp
   body/makehuman_body.cpp
@@ -50,6 +52,7 @@ add_library(skinpose_body
   body/pose.cpp
   body/pose_sampler.cpp
   body/skeleton.cpp
+  body/skinning_fit.cpp
   body/smpl_body.cpp)
 target_link_libraries(skinpose_body PUBLIC skinpose_mesh nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_body)
@@ -93,6 +96,21 @@ endif()
 target_compile_definitions(skinpose_train PRIVATE SKINPOSE_GIT_REVISION="${SKINPOSE_GIT_REVISION}")
 skinpose_enable_warnings(skinpose_train)
 
+# infer/: the networks on a user's meshes: network resolution and back, rigs, pose transfer.
+add_library(skinpose_infer
+  infer/network_mesh.cpp
+  infer/pose_transfer.cpp
+  infer/rig_prediction.cpp)
+target_link_libraries(skinpose_infer PUBLIC skinpose_nn skinpose_body)
+skinpose_enable_warnings(skinpose_infer)
+
+# eval/: DESIGN §6 metrics and the report of every method on generated pairs.
+add_library(skinpose_eval
+  eval/evaluation.cpp
+  eval/metrics.cpp)
+target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data nlohmann_json::nlohmann_json)
+skinpose_enable_warnings(skinpose_eval)
+
 # render/: PNG pictures of meshes.
 add_library(skinpose_render
   render/image.cpp
@@ -107,4 +125,4 @@ skinpose_enable_warnings(skinpose_runtime)
 
 # Everything, for the command line and for users of the library.
 add_library(skinpose INTERFACE)
-target_link_libraries(skinpose INTERFACE skinpose_data skinpose_nn skinpose_render skinpose_runtime skinpose_train)
+target_link_libraries(skinpose INTERFACE skinpose_data skinpose_eval skinpose_infer skinpose_nn skinpose_render skinpose_runtime skinpose_train)

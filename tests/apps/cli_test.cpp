@@ -1,12 +1,9 @@
 // Runs the real `skinpose` executable, as scripts outside the project do.
-#include <sys/wait.h>
-
-#include <cstdlib>
-
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_run.h"
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/mesh/ply_io.h"
 #include "skinpose/util/read_file.h"
@@ -15,32 +12,6 @@
 
 namespace skinpose {
 namespace {
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const test::ScratchDir& dir, const std::string& arguments) {
-  const std::string command = fmt::format("'{}' {} > '{}' 2> '{}' < /dev/null", SKINPOSE_CLI_PATH, arguments,
-                                          dir.path("stdout").string(), dir.path("stderr").string());
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = read_file_bytes(dir.path("stdout"));
-  run.err = read_file_bytes(dir.path("stderr"));
-  return run;
-}
-
-/// Non-zero exit and exactly one stderr line "skinpose: error: …" that contains `needle`.
-void expect_one_line_error(const CliRun& run, const std::string& needle) {
-  EXPECT_NE(run.exit_code, 0);
-  EXPECT_EQ(run.err.rfind("skinpose: error: ", 0), 0u) << run.err;
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  EXPECT_NE(run.err.find(needle), std::string::npos) << run.err;
-  EXPECT_EQ(run.out, "");
-}
 
 class CliInfo : public ::testing::TestWithParam<const char*> {};
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -56,6 +58,27 @@ std::vector<int> dominant_joints(const Rig& rig) {
     dominant[v] = rig.vertex_joints(v, best);
   }
   return dominant;
+}
+
+Skin rig_skin(const Rig& rig, const std::vector<Eigen::Matrix4f>& joint_frames) {
+  if (!joint_frames.empty() && static_cast<int>(joint_frames.size()) != rig.joint_count()) {
+    throw InvalidInputError(fmt::format("rig skin: {} joint frames for {} joints", joint_frames.size(), rig.joint_count()));
+  }
+  Skin skin;
+  skin.joint_names = rig.joint_names;
+  skin.joint_parents = rig.joint_parents;
+  skin.vertex_joints = rig.vertex_joints;
+  skin.vertex_weights = rig.vertex_weights;
+  for (int j = 0; j < rig.joint_count(); ++j) {
+    Eigen::Matrix4f frame = Eigen::Matrix4f::Identity();
+    if (joint_frames.empty()) {
+      frame.topRightCorner<3, 1>() = rig.joints.row(j).transpose();
+    } else {
+      frame = joint_frames[static_cast<std::size_t>(j)];
+    }
+    skin.inverse_bind_matrices.push_back(frame.inverse());
+  }
+  return skin;
 }
 
 void write_rig(const std::filesystem::path& path, const Rig& rig) {

@@ -33,6 +33,11 @@ void validate_rig(const Rig& rig, const std::string& source);
 /// The joint with the largest weight at each vertex [V].
 std::vector<int> dominant_joints(const Rig& rig);
 
+/// The rig as a glTF/FBX-style skin. Joint frames are world-aligned at the joints (the
+/// frames LBS uses), unless `joint_frames` [J] gives each joint's world frame (for a rig
+/// bound in a pose: A_j · translate(joint_j)); inverse bind matrices are their inverses.
+Skin rig_skin(const Rig& rig, const std::vector<Eigen::Matrix4f>& joint_frames = {});
+
 /// JSON: {"format": "skinpose-rig", "version": 1, "joint_names", "joint_parents", "joints",
 /// "vertex_joints", "vertex_weights"}. Floats print round-trip exact. Atomic write.
 void write_rig(const std::filesystem::path& path, const Rig& rig);

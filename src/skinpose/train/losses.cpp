@@ -15,6 +15,12 @@ at::Tensor skinning_weight_loss(const at::Tensor& predicted, const at::Tensor& t
   return -terms.sum({1, 2}).mean() / normaliser;  // eq. (17)
 }
 
+at::Tensor weight_support_loss(const at::Tensor& confidences, const at::Tensor& truth, double epsilon) {
+  const double normaliser = static_cast<double>(confidences.size(1)) * static_cast<double>(confidences.size(2));
+  const at::Tensor terms = truth * (confidences.log_softmax(-1) - (truth + epsilon).log());
+  return -terms.sum({1, 2}).mean() / normaliser;
+}
+
 at::Tensor joint_loss(const at::Tensor& predicted, const at::Tensor& truth) { return (predicted - truth).pow(2).sum(-1).mean(); }
 
 at::Tensor vertex_loss(const at::Tensor& predicted, const at::Tensor& truth) { return (predicted - truth).pow(2).sum(-1).mean(); }

@@ -13,6 +13,12 @@ namespace skinpose {
 at::Tensor skinning_weight_loss(const at::Tensor& predicted, const at::Tensor& truth, int k, bool cross_entropy = false,
                                 double epsilon = 1e-10);
 
+/// Ours, added to eq. (17) in training: KL(Ŵ_i ‖ softmax(C_i)) over all joints, with eq. (17)'s
+/// 1/(n·m). Sparse-Softmax passes no gradient outside the predicted top-k, so eq. (17) alone
+/// never raises a true joint that starts outside it; the dense softmax of the same confidences
+/// does, and its top-k renormalised is exactly the Sparse-Softmax output.   confidences, truth [B,V,J]
+at::Tensor weight_support_loss(const at::Tensor& confidences, const at::Tensor& truth, double epsilon = 1e-10);
+
 /// eq. (18): mean over joints of ‖C − Ĉ‖².   [B,J,3]
 at::Tensor joint_loss(const at::Tensor& predicted, const at::Tensor& truth);
 

@@ -118,6 +118,7 @@ Losses compute_losses(SkinposeModel& model, const TrainingBatch& batch, const St
     const torch::Tensor truth_weights = torch::cat({batch.source_weights, batch.reference_weights});
     const torch::Tensor truth_joints = torch::cat({batch.source_joints, batch.reference_joints});
     losses.weights = skinning_weight_loss(rig.weights, truth_weights, config.sparse_top_k, config.ablation.cross_entropy);  // eq. (17)
+    if (stage.weight_support) losses.weights = losses.weights + weight_support_loss(rig.confidences, truth_weights);
     losses.joints = joint_loss(rig.joints, truth_joints);                                                                 // eq. (18)
   }
   if (stage.gamma > 0 || stage.delta > 0) {
@@ -276,7 +277,9 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
   long long steps_this_run = 0;
   bool stopped = false;
   for (std::size_t index = static_cast<std::size_t>(position.stage_index); index < options.stages.size(); ++index) {
-    const StageSettings stage = stage_settings(options.stages[index]);
+    StageSettings stage = stage_settings(options.stages[index]);
+    stage.learning_rate *= options.learning_rate_scale;
+    stage.weight_support = !options.paper_weight_loss;
     const long long steps = options.steps[index];
     torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
     long long step = 0;
@@ -337,6 +340,8 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
               {"stages", options.stages},
               {"steps", options.steps},
               {"batch", options.batch},
+              {"learning_rate_scale", options.learning_rate_scale},
+              {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
               {"seed", options.seed},
               {"device", options.device},
               {"wall_seconds_last_run", seconds},

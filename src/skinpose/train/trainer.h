@@ -25,6 +25,7 @@ struct StageSettings {
   double learning_rate = 1e-4;
   bool train_rigging = true;
   bool train_transfer = false;
+  bool weight_support = true;  ///< add weight_support_loss to eq. (17) (ours; see losses.h)
 };
 /// The paper's weights and learning rates for stage 1, 2 or 3.
 StageSettings stage_settings(int stage);
@@ -43,6 +44,8 @@ struct TrainOptions {
   long long validate_every = 250;
   long long log_every = 10;
   double gradient_clip = 1.0;
+  double learning_rate_scale = 1.0;    ///< multiplies every stage's paper learning rate
+  bool paper_weight_loss = false;      ///< eq. (17) alone, without the dense support term
   bool show_progress = true;
   NetworkConfig network = NetworkConfig::standard();
   nlohmann::json data_description;     ///< recorded in the model file

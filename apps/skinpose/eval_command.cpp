@@ -1,0 +1,41 @@
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "model_option.h"
+#include "skinpose/eval/evaluation.h"
+#include "skinpose/util/atomic_file.h"
+
+namespace skinpose::cli {
+
+void add_eval_command(CLI::App& app) {
+  struct Options {
+    std::string pairs, json;
+    std::vector<std::string> models;
+    int max_pairs = -1;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2)");
+  command->add_option("--pairs", options->pairs, "folder written by `skinpose generate`")->required();
+  command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
+  command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
+  command->add_option("--json", options->json, "also write the report as JSON");
+  command->callback([options] {
+    EvaluationOptions evaluation;
+    evaluation.pairs = options->pairs;
+    evaluation.max_pairs = options->max_pairs;
+    if (options->models.empty()) options->models.push_back(default_model_path());
+    for (const std::string& model : options->models) evaluation.models.emplace_back(model);
+    const EvaluationReport report = evaluate(evaluation);
+    fmt::print("{}", format_report(report));
+    if (!options->json.empty()) {
+      const std::string text = report_json(report).dump(1);
+      write_file_atomically(options->json, [&](std::ostream& stream) { stream << text << '\n'; });
+    }
+  });
+}
+
+}  // namespace skinpose::cli

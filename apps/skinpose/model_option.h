@@ -1,0 +1,22 @@
+#pragma once
+/// \file model_option.h
+/// `--model M` for the commands that run the networks: the shipped model by default.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "skinpose/nn/skinpose_model.h"
+
+namespace skinpose::cli {
+
+/// $SKINPOSE_MODEL if set, else the shipped model in the source tree's models/.
+std::string default_model_path();
+
+/// Registers `--model` on `command`, writing into `path` (preset to the default).
+void add_model_option(CLI::App* command, std::string& path);
+
+/// Loads a model for inference (eval mode); errors name the file.
+SkinposeModel load_inference_model(const std::string& path);
+
+}  // namespace skinpose::cli

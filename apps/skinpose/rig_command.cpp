@@ -1,0 +1,42 @@
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "model_option.h"
+#include "skinpose/infer/rig_prediction.h"
+#include "skinpose/util/file_extension.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/util/error.h"
+
+namespace skinpose::cli {
+
+void add_rig_command(CLI::App& app) {
+  struct Options {
+    std::string mesh, out, model;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
+  command->add_option("mesh", options->mesh, "mesh file")->required();
+  command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
+  add_model_option(command, options->model);
+  command->callback([options] {
+    const std::string extension = lowercase_extension(options->out);
+    if (extension != ".json" && extension != ".glb" && extension != ".gltf") {
+      throw InvalidInputError(fmt::format("{}: rig output must be .json, .glb or .gltf", options->out));
+    }
+    const Mesh mesh = read_mesh(options->mesh);
+    SkinposeModel model = load_inference_model(options->model);
+    const Rig rig = predict_rig(model, mesh, options->mesh);
+    if (extension == ".json") {
+      write_rig(options->out, rig);
+    } else {
+      Mesh skinned = mesh;
+      skinned.skin = rig_skin(rig);
+      write_mesh(options->out, skinned);
+    }
+  });
+}
+
+}  // namespace skinpose::cli

@@ -1,0 +1,153 @@
+#include "skinpose/eval/evaluation.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "skinpose/body/bone_alignment.h"
+#include "skinpose/data/pair_dataset.h"
+#include "skinpose/eval/metrics.h"
+#include "skinpose/infer/pose_transfer.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/progress_bar.h"
+
+namespace skinpose {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Pair {
+  Mesh source, reference, target;
+  Rig source_rig, reference_rig;
+};
+
+/// Sums of a method's per-pair scores; divided by the pair count at the end.
+struct Accumulator {
+  MethodScores sum;
+  int rigged = 0;
+
+  void add(const Vertices& predicted, const Pair& pair, double seconds, const Rig* rig) {
+    sum.pmd += point_mean_squared_distance(predicted, pair.target.vertices);
+    sum.edge_length += edge_length_error(predicted, pair.target.vertices, pair.source.triangles);
+    sum.chamfer += chamfer_distance(predicted, pair.target.vertices);
+    sum.max_distance += max_vertex_distance(predicted, pair.target.vertices);
+    sum.seconds_per_pair += seconds;
+    if (rig != nullptr) {
+      sum.joint_error_mm += 1000.0 * mean_joint_error(rig->joints, pair.source_rig.joints);
+      sum.weight_l1 += skinning_weight_l1(*rig, pair.source_rig);
+      ++rigged;
+    }
+  }
+
+  MethodScores mean(int pairs) const {
+    MethodScores m = sum;
+    const double n = std::max(pairs, 1);
+    m.pmd /= n, m.edge_length /= n, m.chamfer /= n, m.max_distance /= n, m.seconds_per_pair /= n;
+    m.joint_error_mm = rigged > 0 ? sum.joint_error_mm / rigged : -1;
+    m.weight_l1 = rigged > 0 ? sum.weight_l1 / rigged : -1;
+    return m;
+  }
+};
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Vertices skeleton_lbs(const Mesh& source, const Rig& source_rig, const Rig& reference_rig) {
+  const Transforms transforms = bone_aligning_transforms(source_rig.joints, reference_rig.joints, source_rig.joint_parents);
+  return skin_vertices(source.vertices, source_rig.vertex_joints, source_rig.vertex_weights, transforms);
+}
+
+std::string method_name(const std::filesystem::path& path, const NetworkConfig& config) {
+  std::string tag;
+  if (config.ablation.plain_softmax) tag += " N(S)";
+  if (config.ablation.cross_entropy) tag += " N(K)";
+  if (config.ablation.all_ones_weights) tag += " N(W)";
+  return path.filename().string() + tag;
+}
+
+}  // namespace
+
+EvaluationReport evaluate(const EvaluationOptions& options) {
+  if (options.models.empty()) throw InvalidInputError("eval: no model given");
+  std::vector<PairFiles> files = read_pair_manifest(options.pairs);
+  if (options.max_pairs >= 0 && static_cast<int>(files.size()) > options.max_pairs) files.resize(static_cast<std::size_t>(options.max_pairs));
+  if (files.empty()) throw InvalidInputError(fmt::format("{}: the data set has no pairs", options.pairs.string()));
+
+  std::vector<SkinposeModel> models;
+  std::vector<std::string> names;
+  for (const auto& path : options.models) {
+    LoadedModel loaded = load_model(path);
+    loaded.model->eval();
+    names.push_back(method_name(path, loaded.model->config()));
+    models.push_back(loaded.model);
+  }
+  std::vector<Accumulator> model_rows(models.size());
+  Accumulator skeleton, oracle, identity;
+
+  ProgressBar progress("pairs", static_cast<long long>(files.size()), options.show_progress ? stderr : nullptr);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    Pair pair{read_mesh(files[i].source), read_mesh(files[i].reference), read_mesh(files[i].target), read_rig(files[i].source_rig),
+              read_rig(files[i].reference_rig)};
+    if (pair.target.vertex_count() != pair.source.vertex_count()) {
+      throw InvalidInputError(fmt::format("{}: {} vertices, the source has {}", files[i].target.string(), pair.target.vertex_count(), pair.source.vertex_count()));
+    }
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      const auto start = Clock::now();
+      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, files[i].source.string(), files[i].reference.string());
+      model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
+      if (m == 0) {
+        const auto skeleton_start = Clock::now();
+        skeleton.add(skeleton_lbs(pair.source, result.source_rig, result.reference_rig), pair, seconds_since(skeleton_start), &result.source_rig);
+      }
+    }
+    const auto oracle_start = Clock::now();
+    oracle.add(skeleton_lbs(pair.source, pair.source_rig, pair.reference_rig), pair, seconds_since(oracle_start), nullptr);
+    identity.add(pair.source.vertices, pair, 0.0, nullptr);
+    progress.update(static_cast<long long>(i + 1),
+                    fmt::format("PMD {:.1f}e-4 (identity {:.1f}e-4)", model_rows[0].sum.pmd / static_cast<double>(i + 1) * 1e4,
+                                identity.sum.pmd / static_cast<double>(i + 1) * 1e4));
+  }
+  progress.finish();
+
+  EvaluationReport report;
+  report.pairs = static_cast<int>(files.size());
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    report.rows.push_back(model_rows[m].mean(report.pairs));
+    report.rows.back().method = names[m];
+  }
+  const auto add_row = [&](const Accumulator& a, const std::string& name) {
+    report.rows.push_back(a.mean(report.pairs));
+    report.rows.back().method = name;
+  };
+  add_row(skeleton, "N(D) skeleton LBS");
+  add_row(oracle, "oracle rig + N(D)");
+  add_row(identity, "identity");
+  return report;
+}
+
+std::string format_report(const EvaluationReport& report) {
+  std::string out = fmt::format("{} pairs; PMD, EL, CD x1e-4 m^2; MaxDist x1e-1 m; joints mm; weights L1; time per pair\n", report.pairs);
+  out += fmt::format("{:<28} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7} {:>9}\n", "method", "PMD", "EL", "CD", "MaxDist", "joints", "W L1", "ms/pair");
+  for (const MethodScores& row : report.rows) {
+    const std::string joints = row.joint_error_mm < 0 ? "-" : fmt::format("{:.1f}", row.joint_error_mm);
+    const std::string weights = row.weight_l1 < 0 ? "-" : fmt::format("{:.3f}", row.weight_l1);
+    out += fmt::format("{:<28} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.3f} {:>8} {:>7} {:>9.1f}\n", row.method, row.pmd * 1e4, row.edge_length * 1e4,
+                       row.chamfer * 1e4, row.max_distance * 10, joints, weights, row.seconds_per_pair * 1e3);
+  }
+  return out;
+}
+
+nlohmann::json report_json(const EvaluationReport& report) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const MethodScores& row : report.rows) {
+    nlohmann::json item = {{"method", row.method}, {"pmd_1e4", row.pmd * 1e4}, {"el_1e4", row.edge_length * 1e4}, {"cd_1e4", row.chamfer * 1e4},
+                           {"max_dist_1e1", row.max_distance * 10}, {"seconds_per_pair", row.seconds_per_pair}};
+    if (row.joint_error_mm >= 0) item["joint_error_mm"] = row.joint_error_mm;
+    if (row.weight_l1 >= 0) item["weight_l1"] = row.weight_l1;
+    rows.push_back(item);
+  }
+  return {{"format", "skinpose-eval"}, {"version", 1}, {"pairs", report.pairs}, {"rows", rows}};
+}
+
+}  // namespace skinpose

@@ -1,0 +1,46 @@
+#pragma once
+/// \file evaluation.h
+/// The evaluation report (the seed's Tables 1–2 on our data): every method on the same
+/// generated pairs, one row each, with DESIGN §6's metrics averaged over pairs.
+///   model rows      the full pipeline of `transfer_pose` with each model given
+///   N(D)            skeleton LBS: bone-aligning transforms between the first model's
+///                   predicted source and reference skeletons, applied with its predicted
+///                   source weights (the seed's N(D), Yang et al. 2023)
+///   oracle rig+N(D) the same with the ground-truth rigs: what the learned transform adds
+///   identity        the source unchanged
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace skinpose {
+
+struct MethodScores {
+  std::string method;
+  double pmd = 0, edge_length = 0, chamfer = 0, max_distance = 0;  ///< meters², meters², meters², meters
+  double joint_error_mm = -1;  ///< source rig; -1 where the method has no rig of its own
+  double weight_l1 = -1;
+  double seconds_per_pair = 0;
+};
+
+struct EvaluationOptions {
+  std::filesystem::path pairs;               ///< a folder written by `skinpose generate`
+  std::vector<std::filesystem::path> models; ///< at least one
+  int max_pairs = -1;                        ///< -1: all
+  bool show_progress = true;
+};
+
+struct EvaluationReport {
+  int pairs = 0;
+  std::vector<MethodScores> rows;
+};
+
+EvaluationReport evaluate(const EvaluationOptions& options);
+
+/// A fixed-width table in the seed's units (PMD, EL, CD ×1e-4; MaxDist ×1e-1).
+std::string format_report(const EvaluationReport& report);
+nlohmann::json report_json(const EvaluationReport& report);
+
+}  // namespace skinpose

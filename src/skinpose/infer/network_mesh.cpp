@@ -1,0 +1,32 @@
+#include "skinpose/infer/network_mesh.h"
+
+#include <fmt/format.h>
+
+#include "skinpose/mesh/geometry.h"
+#include "skinpose/nn/knn.h"
+#include "skinpose/nn/mesh_topology.h"
+#include "skinpose/util/error.h"
+
+namespace skinpose {
+
+NetworkMesh prepare_network_mesh(const Mesh& mesh, const NetworkConfig& config, const std::string& name) {
+  // Below k+1 points the feature-space kNN is undefined.
+  if (mesh.vertex_count() <= config.knn) {
+    throw InvalidInputError(fmt::format("{}: {} vertices; the network needs more than {}", name, mesh.vertex_count(), config.knn));
+  }
+  if (mesh.triangle_count() == 0) throw InvalidInputError(fmt::format("{}: a point cloud (no triangles); skinpose needs a triangle mesh", name));
+  NetworkMesh out;
+  out.simplified = simplify_to_vertex_count(mesh, config.network_vertices);
+  const Mesh& small = out.simplified.mesh;
+  if (small.vertex_count() <= config.knn) {
+    throw InvalidInputError(fmt::format("{}: only {} vertices are used by triangles", name, small.vertex_count()));
+  }
+  out.centre = bounding_box(small.vertices).center();
+  const Vertices centred = small.vertices.rowwise() - out.centre.transpose();
+  out.vertices = vertex_tensor(centred).unsqueeze(0);
+  out.rings = ring_neighbors(centred, small.triangles).unsqueeze(0);
+  out.knn = knn_indices(out.vertices, config.knn);
+  return out;
+}
+
+}  // namespace skinpose

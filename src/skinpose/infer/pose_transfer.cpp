@@ -1,0 +1,69 @@
+#include "skinpose/infer/pose_transfer.h"
+
+#include <torch/nn/module.h>
+#include <torch/types.h>
+#include <torch/utils.h>
+
+#include "skinpose/body/skinning_fit.h"
+#include "skinpose/infer/network_mesh.h"
+#include "skinpose/infer/rig_prediction.h"
+
+namespace skinpose {
+
+namespace {
+
+Vertices to_vertices(const torch::Tensor& tensor) {
+  const torch::Tensor t = tensor.to(torch::kCPU, torch::kFloat32).contiguous();
+  Vertices vertices(t.size(0), 3);
+  std::copy_n(t.data_ptr<float>(), t.numel(), vertices.data());
+  return vertices;
+}
+
+}  // namespace
+
+PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const std::string& source_name,
+                                 const std::string& reference_name) {
+  const NetworkConfig& config = model->config();
+  const NetworkMesh s = prepare_network_mesh(source, config, source_name);
+  const NetworkMesh r = prepare_network_mesh(reference, config, reference_name);
+  const NetworkRig source_rig = run_rigging_net(model, s);
+  const NetworkRig reference_rig = run_rigging_net(model, r);
+
+  torch::Tensor predicted;
+  {
+    const torch::NoGradGuard no_grad;
+    const torch::Device device = model->parameters().front().device();
+    TransferInput input;
+    input.source_vertices = s.vertices.to(device);
+    input.source_rings = s.rings.to(device);
+    input.source_knn = s.knn.to(device);
+    input.source_weights = source_rig.weights.to(device);
+    input.source_joints = source_rig.joints.to(device);
+    input.reference_vertices = r.vertices.to(device);
+    input.reference_rings = r.rings.to(device);
+    input.reference_knn = r.knn.to(device);
+    input.reference_weights = reference_rig.weights.to(device);
+    input.reference_joints = reference_rig.joints.to(device);
+    predicted = model->transfer->forward(input)[0];  // [V',3], network frame
+  }
+
+  PoseTransferResult result;
+  const SubsetInterpolator source_interpolator(source, s.simplified.kept_vertices);
+  result.source_rig = full_resolution_rig(config, s, source_rig, source_interpolator);
+  result.reference_rig = full_resolution_rig(config, r, reference_rig, SubsetInterpolator(reference, r.simplified.kept_vertices));
+
+  // Everything below is in the source's frame; the network frame differs by s.centre only.
+  const Vertices kept_posed = (to_vertices(predicted).rowwise() + s.centre.transpose()).eval();
+  const Rig kept_rig = network_resolution_rig(config, s, source_rig);
+  result.transforms = fit_joint_transforms(s.simplified.mesh.vertices, kept_posed, kept_rig.vertex_joints, kept_rig.vertex_weights,
+                                           config.joint_parents);
+  const Vertices skinned = skin_vertices(source.vertices, result.source_rig.vertex_joints, result.source_rig.vertex_weights, result.transforms);
+  VertexValues residual(kept_posed.rows(), 3);
+  for (Eigen::Index k = 0; k < kept_posed.rows(); ++k) residual.row(k) = kept_posed.row(k) - skinned.row(s.simplified.kept_vertices[static_cast<std::size_t>(k)]);
+  result.posed = source;
+  result.posed.skin.reset();
+  result.posed.vertices = skinned + source_interpolator.interpolate(residual);
+  return result;
+}
+
+}  // namespace skinpose

@@ -1,0 +1,80 @@
+#include "skinpose/infer/rig_prediction.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <torch/nn/module.h>
+#include <torch/types.h>
+#include <torch/utils.h>
+
+namespace skinpose {
+
+namespace {
+
+VertexValues to_values(const torch::Tensor& tensor) {
+  const torch::Tensor t = tensor.to(torch::kCPU, torch::kFloat32).contiguous();
+  VertexValues values(t.size(0), t.size(1));
+  std::copy_n(t.data_ptr<float>(), t.numel(), values.data());
+  return values;
+}
+
+Rig empty_rig(const NetworkConfig& config, const NetworkRig& rig, const Eigen::Vector3f& centre) {
+  Rig out;
+  out.joint_names = config.joint_names;
+  out.joint_parents = config.joint_parents;
+  const VertexValues joints = to_values(rig.joints[0]);
+  out.joints = (joints.rowwise() + centre.transpose()).eval();
+  return out;
+}
+
+}  // namespace
+
+NetworkRig run_rigging_net(SkinposeModel& model, const NetworkMesh& mesh) {
+  const torch::NoGradGuard no_grad;
+  const torch::Device device = model->parameters().front().device();
+  const RigPrediction prediction = model->rigging->forward(mesh.vertices.to(device), mesh.rings.to(device), mesh.knn.to(device));
+  return {prediction.weights.cpu(), prediction.joints.cpu()};
+}
+
+void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
+  const auto vertices = dense.rows();
+  const int slots = std::min<int>(k, static_cast<int>(dense.cols()));
+  rig.vertex_joints = JointIndices::Zero(vertices, slots);
+  rig.vertex_weights = JointWeights::Zero(vertices, slots);
+  std::vector<int> order(static_cast<std::size_t>(dense.cols()));
+  for (Eigen::Index v = 0; v < vertices; ++v) {
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + slots, order.end(), [&](int a, int b) { return dense(v, a) > dense(v, b); });
+    float total = 0;
+    for (int s = 0; s < slots; ++s) total += std::max(0.0f, dense(v, order[static_cast<std::size_t>(s)]));
+    if (total <= 0) {
+      rig.vertex_weights(v, 0) = 1.0f;
+      continue;
+    }
+    for (int s = 0; s < slots; ++s) {
+      rig.vertex_joints(v, s) = order[static_cast<std::size_t>(s)];
+      rig.vertex_weights(v, s) = std::max(0.0f, dense(v, order[static_cast<std::size_t>(s)])) / total;
+    }
+  }
+}
+
+Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig) {
+  Rig out = empty_rig(config, rig, mesh.centre);
+  set_sparse_weights(out, to_values(rig.weights[0]), config.sparse_top_k);
+  return out;
+}
+
+Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
+                        const SubsetInterpolator& interpolator) {
+  Rig out = empty_rig(config, rig, prepared.centre);
+  set_sparse_weights(out, interpolator.interpolate(to_values(rig.weights[0])), config.sparse_top_k);
+  return out;
+}
+
+Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name) {
+  const NetworkMesh prepared = prepare_network_mesh(mesh, model->config(), name);
+  const SubsetInterpolator interpolator(mesh, prepared.simplified.kept_vertices);
+  return full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator);
+}
+
+}  // namespace skinpose

@@ -1,0 +1,38 @@
+#pragma once
+/// \file rig_prediction.h
+/// The rigging network on a user's mesh: 24 joints and sparse skinning weights at every one
+/// of the mesh's own vertices, in the mesh's own coordinates. The network runs at its
+/// resolution; weights reach the other vertices by SubsetInterpolator (geodesic nearest,
+/// then harmonic smoothing), are cut back to the network's top-k and renormalised.
+
+#include <torch/types.h>
+
+#include "skinpose/infer/network_mesh.h"
+#include "skinpose/mesh/rig.h"
+#include "skinpose/mesh/subset_interpolation.h"
+#include "skinpose/nn/skinpose_model.h"
+
+namespace skinpose {
+
+/// The rigging network's output for one prepared mesh, in the network frame.
+struct NetworkRig {
+  torch::Tensor weights;  ///< [1,V',J] (Sparse-Softmax: at most k non-zero per row)
+  torch::Tensor joints;   ///< [1,J,3]
+};
+NetworkRig run_rigging_net(SkinposeModel& model, const NetworkMesh& mesh);
+
+/// Dense weights [V,J] → a Rig's k largest per vertex, renormalised (rows of zeros, which
+/// interpolation never makes, fall back to the root joint).
+void set_sparse_weights(Rig& rig, const VertexValues& dense, int k);
+
+/// The rig at the network's resolution (the kept vertices), in the user's frame.
+Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig);
+
+/// The rig at every vertex of the mesh `prepared` and `interpolator` were made from, in its frame.
+Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
+                        const SubsetInterpolator& interpolator);
+
+/// All of it for one mesh: prepare, run, carry back. `name` prefixes errors.
+Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name);
+
+}  // namespace skinpose

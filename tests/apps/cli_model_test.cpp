@@ -1,0 +1,123 @@
+// The commands that run a model: rig, transfer, eval, on a tiny untrained network (what is
+// checked is the plumbing: files, formats, vertex order, errors; quality is `eval`'s job).
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "apps/cli_run.h"
+#include "skinpose/body/skeleton.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/mesh/rig.h"
+#include "skinpose/nn/skinpose_model.h"
+#include "support/synthetic_smpl.h"
+#include "support/tiny_network.h"
+
+namespace skinpose {
+namespace {
+
+/// A tiny model file and an elongated sphere ("body") to rig, in a scratch folder.
+struct Fixture {
+  test::ScratchDir dir;
+  std::string model = dir.path("tiny.pt").string();
+
+  Fixture() {
+    torch::manual_seed(2);
+    NetworkConfig config = test::tiny_network();
+    config.network_vertices = 300;
+    SkinposeModel network(config);
+    save_model(model, network);
+  }
+
+  std::string body(const std::string& name, int subdivisions, float height) const {
+    Mesh mesh = test::icosphere(subdivisions);
+    mesh.vertices.col(1) *= height;
+    write_mesh(dir.path(name), mesh);
+    return dir.path(name).string();
+  }
+};
+
+TEST(CliModel, RigWritesJsonAndAGlbSkinThatAssimpReads) {
+  const Fixture f;
+  const std::string mesh = f.body("body.obj", 4, 2.0f);  // 2562 vertices, rigged at ~300
+  const CliRun json = run_cli(f.dir, fmt::format("--threads 1 rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.json").string(), f.model));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const Rig rig = read_rig(f.dir.path("r.json"));
+  EXPECT_EQ(rig.vertex_count(), 2562);
+  EXPECT_EQ(rig.joint_names, skeleton_joint_name_list());
+
+  const CliRun glb = run_cli(f.dir, fmt::format("--threads 1 rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.glb").string(), f.model));
+  ASSERT_EQ(glb.exit_code, 0) << glb.err;
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(f.dir.path("r.glb").string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumMeshes, 1u);
+  const aiMesh* out = scene->mMeshes[0];
+  EXPECT_EQ(out->mNumVertices, 2562u);
+  EXPECT_EQ(out->mNumBones, 24u);  // assimp lists every joint the skin names
+  std::vector<float> total(out->mNumVertices, 0.0f);
+  for (unsigned b = 0; b < out->mNumBones; ++b) {
+    EXPECT_GE(skeleton_joint_index(out->mBones[b]->mName.C_Str()), 0) << out->mBones[b]->mName.C_Str();
+    for (unsigned w = 0; w < out->mBones[b]->mNumWeights; ++w) total[out->mBones[b]->mWeights[w].mVertexId] += out->mBones[b]->mWeights[w].mWeight;
+  }
+  for (const float t : total) EXPECT_NEAR(t, 1.0f, 1e-5f);
+  // The joint nodes form the skeleton's tree: the pelvis is the parent of both hips.
+  const aiNode* hip = scene->mRootNode->FindNode("left_hip");
+  ASSERT_NE(hip, nullptr);
+  EXPECT_STREQ(hip->mParent->mName.C_Str(), "pelvis");
+}
+
+class CliTransfer : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliTransfer, KeepsTheSourceVerticesAndFaces) {
+  const Fixture f;
+  const std::string extension = GetParam();
+  const std::string source = f.body("s" + extension, 4, 2.0f);
+  const std::string reference = f.body("r.obj", 3, 1.5f);
+  const std::string out = f.dir.path("out" + extension).string();
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference '{}' -o '{}' --model '{}' --render '{}'", source, reference,
+                                                out, f.model, f.dir.path("view.png").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Mesh in = read_mesh(source), result = read_mesh(out);
+  EXPECT_EQ(result.vertex_count(), in.vertex_count());
+  EXPECT_EQ(result.triangles, in.triangles);
+  EXPECT_TRUE(result.vertices.allFinite());
+  EXPECT_EQ(result.skin.has_value(), extension == ".glb");  // GLB keeps the rig
+  EXPECT_EQ(read_file_bytes(f.dir.path("view.png")).substr(1, 3), "PNG");
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, CliTransfer, ::testing::Values(".obj", ".ply", ".glb"));
+
+TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
+  const Fixture f;
+  const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));
+  ASSERT_EQ(run_cli(f.dir, fmt::format("generate --out '{}' --pairs 2 --seed 3 --body 'smpl:{}' --full-resolution", f.dir.path("pairs").string(),
+                                       smpl.string())).exit_code, 0);
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{}' --model '{}' --json '{}'", f.dir.path("pairs").string(), f.model,
+                                                f.dir.path("report.json").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* row : {"tiny.pt", "N(D) skeleton LBS", "oracle rig + N(D)", "identity"}) EXPECT_NE(run.out.find(row), std::string::npos) << row;
+  const nlohmann::json report = nlohmann::json::parse(read_file_bytes(f.dir.path("report.json")));
+  EXPECT_EQ(report["pairs"], 2);
+  EXPECT_EQ(report["rows"].size(), 4u);
+}
+
+TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {
+  const Fixture f;
+  const std::string mesh = f.body("body.obj", 3, 2.0f);
+  const std::string truncated = f.dir.write("cut.pt", read_file_bytes(f.model).substr(0, 2000)).string();
+  expect_one_line_error(run_cli(f.dir, fmt::format("rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.json").string(), truncated)), "cut.pt");
+  expect_one_line_error(run_cli(f.dir, fmt::format("rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.json").string(), f.dir.path("none.pt").string())),
+                        "none.pt");
+  expect_one_line_error(run_cli(f.dir, fmt::format("rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.txt").string(), f.model)), "r.txt");
+  expect_one_line_error(run_cli(f.dir, fmt::format("transfer --source '{}' --reference '{}' -o '{}' --model '{}'", mesh, f.dir.path("no.obj").string(),
+                                                   f.dir.path("o.obj").string(), f.model)),
+                        "no.obj");
+  EXPECT_FALSE(std::filesystem::exists(f.dir.path("r.json")));
+  EXPECT_FALSE(std::filesystem::exists(f.dir.path("o.obj")));
+}
+
+}  // namespace
+}  // namespace skinpose

@@ -1,0 +1,65 @@
+#include "skinpose/eval/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include "skinpose/util/error.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+TEST(Metrics, PmdIsTheMeanSquaredCoordinateErrorAfterCentring) {
+  const Mesh mesh = test::cube();
+  Vertices moved = mesh.vertices;
+  moved.col(0).array() += 5.0f;                    // a translation: centring removes it
+  EXPECT_NEAR(point_mean_squared_distance(moved, mesh.vertices), 0.0, 1e-12);
+  moved.row(0) += Eigen::RowVector3f(0, 0, -0.3f);  // vertex 0 = (0,0,0) → (5,0,−0.3): bbox grows in −z
+  // The bbox centre shifts by −0.15 in z: vertex 0 is off by 0.15, the 7 others by 0.15 too.
+  EXPECT_NEAR(point_mean_squared_distance(moved, mesh.vertices), 8 * 0.15 * 0.15 / 24.0, 1e-7);
+  EXPECT_NEAR(max_vertex_distance(moved, mesh.vertices), 0.15, 1e-6);
+}
+
+TEST(Metrics, EdgeLengthErrorAveragesOverUniqueEdges) {
+  const Mesh mesh = test::grid(1, 1);  // 4 vertices, 5 edges
+  Vertices stretched = mesh.vertices;
+  stretched.col(0) *= 2.0f;  // horizontal edges 1 → 2; the diagonal √2 → √5; verticals unchanged
+  const double diagonal = std::sqrt(5.0) - std::sqrt(2.0);
+  EXPECT_NEAR(edge_length_error(stretched, mesh.vertices, mesh.triangles), (2 * 1.0 + diagonal * diagonal) / 5.0, 1e-6);
+}
+
+TEST(Metrics, ChamferIgnoresVertexOrder) {
+  const Mesh mesh = test::icosphere(1);
+  const Vertices reversed = mesh.vertices.colwise().reverse();
+  EXPECT_NEAR(chamfer_distance(reversed, mesh.vertices), 0.0, 1e-12);
+  EXPECT_GT(point_mean_squared_distance(reversed, mesh.vertices), 0.1);
+  // Two points against one: 0.5² one way (mean of 0.25 and 0.25) and 0.25 back.
+  Vertices two(2, 3), one(1, 3);
+  two << -0.5f, 0, 0, 0.5f, 0, 0;
+  one << 0, 0, 0;
+  EXPECT_NEAR(chamfer_distance(two, one), 0.25 + 0.25, 1e-7);
+}
+
+TEST(Metrics, RigErrors) {
+  JointPositions a(2, 3), b(2, 3);
+  a << 0, 0, 0, 1, 0, 0;
+  b << 0, 3, 4, 1, 0, 0;
+  EXPECT_NEAR(mean_joint_error(a, b), 2.5, 1e-6);
+
+  Rig predicted, truth;
+  predicted.joint_names = truth.joint_names = {"a", "b", "c"};
+  predicted.joint_parents = truth.joint_parents = {-1, 0, 0};
+  predicted.vertex_joints = (JointIndices(2, 2) << 0, 1, 2, 0).finished();
+  predicted.vertex_weights = (JointWeights(2, 2) << 0.5f, 0.5f, 1, 0).finished();
+  truth.vertex_joints = (JointIndices(2, 1) << 0, 1).finished();
+  truth.vertex_weights = (JointWeights(2, 1) << 1, 1).finished();
+  // vertex 0: |0.5−1| + |0.5−0| = 1; vertex 1: |1−0| (joint 2) + |0−1| (joint 1) = 2.
+  EXPECT_NEAR(skinning_weight_l1(predicted, truth), 1.5, 1e-6);
+}
+
+TEST(Metrics, MismatchedMeshesAreErrors) {
+  EXPECT_THROW(point_mean_squared_distance(Vertices::Zero(3, 3), Vertices::Zero(4, 3)), InvalidInputError);
+  EXPECT_THROW(chamfer_distance(Vertices(0, 3), Vertices::Zero(4, 3)), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace skinpose
