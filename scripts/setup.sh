@@ -29,6 +29,5 @@ jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel "$jobs"
 
-# The main job on built-in defaults. Until a trained model ships, that is a summary of a
-# mesh the project itself carries.
-./build/apps/skinpose/skinpose info examples/octahedron.obj
+# The main job on the shipped defaults: a transfer between two generated bodies, OBJ and PNG.
+bash scripts/main_job.sh

@@ -17,6 +17,7 @@ target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
 skinpose_add_tests(mesh_tests
   mesh/assimp_io_test.cpp
   mesh/canonical_frame_test.cpp
+  mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
   mesh/gltf_io_test.cpp
   mesh/makehuman_mesh_test.cpp

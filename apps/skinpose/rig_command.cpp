@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/util/file_extension.h"
@@ -15,12 +16,14 @@ namespace skinpose::cli {
 void add_rig_command(CLI::App& app) {
   struct Options {
     std::string mesh, out, model;
+    FrameFlags frame;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
   command->add_option("mesh", options->mesh, "mesh file")->required();
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);
+  add_frame_options(command, options->frame);
   command->callback([options] {
     const std::string extension = lowercase_extension(options->out);
     if (extension != ".json" && extension != ".glb" && extension != ".gltf") {
@@ -28,7 +31,7 @@ void add_rig_command(CLI::App& app) {
     }
     const Mesh mesh = read_mesh(options->mesh);
     SkinposeModel model = load_inference_model(options->model);
-    const Rig rig = predict_rig(model, mesh, options->mesh);
+    const Rig rig = predict_rig(model, mesh, options->mesh, options->frame.options());
     if (extension == ".json") {
       write_rig(options->out, rig);
     } else {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/mesh/mesh_io.h"
@@ -32,6 +33,7 @@ std::vector<Eigen::Matrix4f> posed_joint_frames(const Rig& rig, const Transforms
 void add_transfer_command(CLI::App& app) {
   struct Options {
     std::string source, reference, out, model, render;
+    FrameFlags frame;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -40,6 +42,7 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
   add_model_option(command, options->model);
+  add_frame_options(command, options->frame);
   command->callback([options] {
     if (!options->render.empty() && lowercase_extension(options->render) != ".png") {
       throw InvalidInputError(fmt::format("{}: --render writes a .png", options->render));
@@ -47,7 +50,11 @@ void add_transfer_command(CLI::App& app) {
     const Mesh source = read_mesh(options->source);
     const Mesh reference = read_mesh(options->reference);
     SkinposeModel model = load_inference_model(options->model);
-    const PoseTransferResult result = transfer_pose(model, source, reference, options->source, options->reference);
+    PoseTransferOptions transfer;
+    transfer.source_frame = transfer.reference_frame = options->frame.options();
+    transfer.source_name = options->source;
+    transfer.reference_name = options->reference;
+    const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
     if (extension == ".glb" || extension == ".gltf") out.skin = rig_skin(result.source_rig, posed_joint_frames(result.source_rig, result.transforms));

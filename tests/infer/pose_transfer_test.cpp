@@ -5,6 +5,7 @@
 
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
+#include "skinpose/mesh/geometry.h"
 #include "skinpose/util/error.h"
 #include "support/test_meshes.h"
 #include "support/tiny_network.h"
@@ -21,9 +22,11 @@ SkinposeModel tiny_model(int network_vertices) {
   return model;
 }
 
+/// An elongated sphere about a person's surface area, in meters (so its unit is told as such).
 Mesh stretched_sphere(int subdivisions, float height) {
   Mesh mesh = test::icosphere(subdivisions);
   mesh.vertices.col(1) *= height;
+  mesh.vertices *= static_cast<float>(std::sqrt(1.5 / surface_area(mesh)));
   return mesh;
 }
 
@@ -83,6 +86,32 @@ TEST(PoseTransfer, PredictRigMatchesTheTransfersSourceRig) {
   const PoseTransferResult result = transfer_pose(model, source, stretched_sphere(2, 1.0f));
   EXPECT_EQ(rig.vertex_joints, result.source_rig.vertex_joints);
   EXPECT_TRUE(rig.joints.isApprox(result.source_rig.joints));
+}
+
+TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
+  SkinposeModel model = tiny_model(300);
+  const Mesh source = stretched_sphere(4, 2.0f), reference = stretched_sphere(3, 1.2f);
+  const PoseTransferResult meters = transfer_pose(model, source, reference);
+  // The same source as a Z-up file in centimeters, placed elsewhere.
+  CanonicalFrame file;
+  file.rotation = rotation_to_y_up(Axis::positive_z);
+  file.scale = 0.01f;
+  file.center = Eigen::Vector3f(0.3f, -0.2f, 1.0f);
+  Mesh source_file = source;
+  source_file.vertices = from_canonical(file, (source.vertices.rowwise() - bounding_box(source.vertices).center().transpose()).eval());
+  PoseTransferOptions options;
+  options.source_frame.up = Axis::positive_z;  // units told from the area
+  const PoseTransferResult centimeters = transfer_pose(model, source_file, reference, options);
+  const Vertices back = to_canonical(file, centimeters.posed.vertices);
+  const Vertices expected = meters.posed.vertices.rowwise() - bounding_box(source.vertices).center().transpose();
+  // Equal up to float rounding through the networks (under a millimetre on a 1.5 m² body).
+  EXPECT_LT((back - expected).cwiseAbs().maxCoeff(), 1e-3f);
+  EXPECT_EQ(centimeters.source_rig.vertex_joints, meters.source_rig.vertex_joints);
+  // The rig's transforms act in the file's frame: they take the file's source to the result.
+  const Vertices skinned = skin_vertices(source_file.vertices, centimeters.source_rig.vertex_joints, centimeters.source_rig.vertex_weights,
+                                         centimeters.transforms);
+  const Vertices skinned_meters = skin_vertices(source.vertices, meters.source_rig.vertex_joints, meters.source_rig.vertex_weights, meters.transforms);
+  EXPECT_LT((to_canonical(file, skinned) - (skinned_meters.rowwise() - bounding_box(source.vertices).center().transpose())).cwiseAbs().maxCoeff(), 1e-3f);
 }
 
 TEST(PoseTransfer, TooSmallOrPointCloudInputIsAnError) {

@@ -66,6 +66,15 @@ std::string method_name(const std::filesystem::path& path, const NetworkConfig& 
   return path.filename().string() + tag;
 }
 
+/// Generated pairs are in the networks' frame already: meters, +Y up, +Z front.
+PoseTransferOptions transfer_options(const PairFiles& files) {
+  PoseTransferOptions options;
+  options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
+  options.source_name = files.source.string();
+  options.reference_name = files.reference.string();
+  return options;
+}
+
 }  // namespace
 
 EvaluationReport evaluate(const EvaluationOptions& options) {
@@ -94,7 +103,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     }
     for (std::size_t m = 0; m < models.size(); ++m) {
       const auto start = Clock::now();
-      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, files[i].source.string(), files[i].reference.string());
+      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i]));
       model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
       if (m == 0) {
         const auto skeleton_start = Clock::now();

@@ -7,6 +7,7 @@
 #include "skinpose/body/skinning_fit.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
+#include "skinpose/infer/user_frame.h"
 
 namespace skinpose {
 
@@ -21,11 +22,14 @@ Vertices to_vertices(const torch::Tensor& tensor) {
 
 }  // namespace
 
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const std::string& source_name,
-                                 const std::string& reference_name) {
+PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source_file, const Mesh& reference_file, const PoseTransferOptions& options) {
   const NetworkConfig& config = model->config();
-  const NetworkMesh s = prepare_network_mesh(source, config, source_name);
-  const NetworkMesh r = prepare_network_mesh(reference, config, reference_name);
+  const CanonicalFrame source_frame = canonical_frame(source_file, options.source_frame, options.source_name);
+  const CanonicalFrame reference_frame = canonical_frame(reference_file, options.reference_frame, options.reference_name);
+  const Mesh source = to_canonical(source_frame, source_file);
+  const Mesh reference = to_canonical(reference_frame, reference_file);
+  const NetworkMesh s = prepare_network_mesh(source, config, options.source_name);
+  const NetworkMesh r = prepare_network_mesh(reference, config, options.reference_name);
   const NetworkRig source_rig = run_rigging_net(model, s);
   const NetworkRig reference_rig = run_rigging_net(model, r);
 
@@ -52,7 +56,7 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const
   result.source_rig = full_resolution_rig(config, s, source_rig, source_interpolator);
   result.reference_rig = full_resolution_rig(config, r, reference_rig, SubsetInterpolator(reference, r.simplified.kept_vertices));
 
-  // Everything below is in the source's frame; the network frame differs by s.centre only.
+  // Everything below is in the source's canonical frame; the network frame differs by s.centre only.
   const Vertices kept_posed = (to_vertices(predicted).rowwise() + s.centre.transpose()).eval();
   const Rig kept_rig = network_resolution_rig(config, s, source_rig);
   result.transforms = fit_joint_transforms(s.simplified.mesh.vertices, kept_posed, kept_rig.vertex_joints, kept_rig.vertex_weights,
@@ -61,8 +65,10 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const
   VertexValues residual(kept_posed.rows(), 3);
   for (Eigen::Index k = 0; k < kept_posed.rows(); ++k) residual.row(k) = kept_posed.row(k) - skinned.row(s.simplified.kept_vertices[static_cast<std::size_t>(k)]);
   result.posed = source;
-  result.posed.skin.reset();
-  result.posed.vertices = skinned + source_interpolator.interpolate(residual);
+  result.posed.vertices = from_canonical(source_frame, Vertices(skinned + source_interpolator.interpolate(residual)));
+  result.source_rig = from_canonical(source_frame, std::move(result.source_rig));
+  result.reference_rig = from_canonical(reference_frame, std::move(result.reference_rig));
+  result.transforms = from_canonical(source_frame, result.transforms);
   return result;
 }
 

@@ -5,10 +5,13 @@
 /// resolution; the result reaches every source vertex as LBS with per-joint rigid transforms
 /// fitted to the network's output (weighted Kabsch, skinning_fit.h) plus the network's
 /// residual over that LBS, carried by SubsetInterpolator. Where every vertex was kept (a mesh
-/// at the network resolution) the result is the network's output exactly. The result's
-/// bounding-box centre is the source's: the networks work on centred meshes.
+/// at the network resolution) the result is the network's output exactly. Each mesh is put
+/// in the networks' frame first (user_frame.h: axes, units from its area, centre) and the
+/// result goes back to the source's; its bounding-box centre is the source's, as the
+/// networks work on centred meshes.
 
 #include "skinpose/body/lbs.h"
+#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
 
@@ -16,13 +19,16 @@ namespace skinpose {
 
 struct PoseTransferResult {
   Mesh posed;              ///< the source's topology in the reference's pose
-  Rig source_rig;          ///< predicted, at every source vertex, source frame
-  Rig reference_rig;       ///< predicted, at every reference vertex
-  Transforms transforms;   ///< [J] source rest → posed, source frame (the rig's pose)
+  Rig source_rig;          ///< predicted, at every source vertex, in the source's file frame
+  Rig reference_rig;       ///< predicted, at every reference vertex, in the reference's
+  Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
 };
 
-/// `source_name`, `reference_name` prefix errors (file names, usually).
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const std::string& source_name = "source",
-                                 const std::string& reference_name = "reference");
+struct PoseTransferOptions {
+  FrameOptions source_frame, reference_frame;
+  std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
+};
+
+PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
 
 }  // namespace skinpose

@@ -7,6 +7,8 @@
 #include <torch/types.h>
 #include <torch/utils.h>
 
+#include "skinpose/infer/user_frame.h"
+
 namespace skinpose {
 
 namespace {
@@ -71,10 +73,12 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
   return out;
 }
 
-Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name) {
+Rig predict_rig(SkinposeModel& model, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options) {
+  const CanonicalFrame frame = canonical_frame(file_mesh, frame_options, name);
+  const Mesh mesh = to_canonical(frame, file_mesh);
   const NetworkMesh prepared = prepare_network_mesh(mesh, model->config(), name);
   const SubsetInterpolator interpolator(mesh, prepared.simplified.kept_vertices);
-  return full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator);
+  return from_canonical(frame, full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator));
 }
 
 }  // namespace skinpose

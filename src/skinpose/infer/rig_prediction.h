@@ -8,6 +8,7 @@
 #include <torch/types.h>
 
 #include "skinpose/infer/network_mesh.h"
+#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/subset_interpolation.h"
 #include "skinpose/nn/skinpose_model.h"
@@ -32,7 +33,8 @@ Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh,
 Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
                         const SubsetInterpolator& interpolator);
 
-/// All of it for one mesh: prepare, run, carry back. `name` prefixes errors.
-Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name);
+/// All of it for one mesh: into the networks' frame (user_frame.h), prepare, run, carry
+/// back, and the joints back into the file's frame. `name` prefixes errors.
+Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {});
 
 }  // namespace skinpose

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "skinpose/mesh/geometry.h"
@@ -43,13 +45,61 @@ CanonicalFrame canonical_frame(const Vertices& vertices, Axis up) {
   return frame;
 }
 
+namespace {
+
+Eigen::Vector3f axis_vector(Axis axis) {
+  switch (axis) {
+    case Axis::positive_x: return Eigen::Vector3f::UnitX();
+    case Axis::negative_x: return -Eigen::Vector3f::UnitX();
+    case Axis::positive_y: return Eigen::Vector3f::UnitY();
+    case Axis::negative_y: return -Eigen::Vector3f::UnitY();
+    case Axis::positive_z: return Eigen::Vector3f::UnitZ();
+    case Axis::negative_z: return -Eigen::Vector3f::UnitZ();
+  }
+  return Eigen::Vector3f::UnitY();
+}
+
+}  // namespace
+
+Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
+  const Eigen::Vector3f u = axis_vector(up), f = axis_vector(front);
+  if (std::abs(u.dot(f)) > 0.5f) throw InvalidInputError("--up and --front must be different axes");
+  Eigen::Matrix3f r;  // rows: the original directions that become +X, +Y, +Z
+  r.row(0) = u.cross(f).transpose();
+  r.row(1) = u.transpose();
+  r.row(2) = f.transpose();
+  return r;
+}
+
+float meters_per_unit_from_area(double surface_area) {
+  if (!(surface_area > 0) || !std::isfinite(surface_area)) return 1.0f;
+  for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
+    const double square_meters = surface_area * unit * unit;
+    if (square_meters >= 0.25 && square_meters <= 4.0) return static_cast<float>(unit);
+  }
+  return static_cast<float>(std::sqrt(1.7 / surface_area));
+}
+
+CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
+  CanonicalFrame frame = canonical_frame(mesh.vertices, options.up);
+  if (options.front) frame.rotation = rotation_to_canonical(options.up, *options.front);
+  if (options.meters_per_unit > 0) {
+    frame.scale = options.meters_per_unit;
+  } else {
+    const double area = surface_area(mesh);
+    if (!(area > 0)) throw InvalidInputError(fmt::format("{}: no surface area to tell its units from (give --meters-per-unit)", name));
+    frame.scale = meters_per_unit_from_area(area);
+  }
+  return frame;
+}
+
 Vertices to_canonical(const CanonicalFrame& frame, const Vertices& vertices) {
-  // Row vectors: (R (v − c))ᵀ = (v − c)ᵀ Rᵀ.
-  return (vertices.rowwise() - frame.center.transpose()) * frame.rotation.transpose();
+  // Row vectors: (s R (v − c))ᵀ = s (v − c)ᵀ Rᵀ.
+  return frame.scale * ((vertices.rowwise() - frame.center.transpose()) * frame.rotation.transpose());
 }
 
 Vertices from_canonical(const CanonicalFrame& frame, const Vertices& vertices) {
-  return (vertices * frame.rotation).rowwise() + frame.center.transpose();
+  return ((vertices * frame.rotation) / frame.scale).rowwise() + frame.center.transpose();
 }
 
 }  // namespace skinpose

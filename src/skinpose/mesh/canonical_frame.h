@@ -3,6 +3,8 @@
 /// The frame the networks see: centred on the bounding box, Y up, +Z front, meters. The
 /// transform is kept so results go back to where the input came from.
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -22,14 +24,36 @@ Axis parse_axis(std::string_view text);
 /// −Y front) come out +Z front: (x, y, z) → (x, z, −y).
 Eigen::Matrix3f rotation_to_y_up(Axis up);
 
-/// canonical = rotation · (original − center); original = rotationᵀ · canonical + center.
+/// The proper rotation that takes `up` to +Y and `front` (the way the character faces) to
+/// +Z. Throws InvalidInputError when the two are parallel.
+Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front);
+
+/// canonical = scale · rotation · (original − center); original = rotationᵀ · canonical / scale + center.
 struct CanonicalFrame {
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
   Eigen::Vector3f center = Eigen::Vector3f::Zero();  ///< bounding-box centre, original axes
+  float scale = 1.0f;                                ///< meters per file unit
 };
 
 /// The frame of vertices [V,3] (V > 0) whose up axis is `up`: the bounding-box centre.
 CanonicalFrame canonical_frame(const Vertices& vertices, Axis up = Axis::positive_y);
+
+/// Meters per file unit for a human of this surface area (in squared file units), from the
+/// area alone, so any pose gives the same answer: the first of meters, centimeters,
+/// millimeters, decimeters (MakeHuman's own unit) and inches that puts the area in a human
+/// range (0.25–4 m², a small child to a tall adult in clothes); failing all, the scale
+/// that makes it 1.7 m² (an adult's).
+float meters_per_unit_from_area(double surface_area);
+
+struct FrameOptions {
+  Axis up = Axis::positive_y;
+  std::optional<Axis> front;  ///< default: +Z, or −Y when up is ±Z (rotation_to_y_up's choice)
+  float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
+};
+
+/// The frame of a mesh: axes from the options, bounding-box centre, and scale. Throws
+/// InvalidInputError (starting with `name`) for a mesh without area when the scale is detected.
+CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 
 /// vertices [V,3] in original axes and units → canonical frame
 Vertices to_canonical(const CanonicalFrame& frame, const Vertices& vertices);
