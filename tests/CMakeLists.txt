@@ -55,6 +55,7 @@ target_link_libraries(data_tests PRIVATE skinpose_data nlohmann_json::nlohmann_j
 
 skinpose_add_tests(nn_tests
   nn/layers_test.cpp
+  nn/skeleton_prior_test.cpp
   nn/skinpose_model_test.cpp)
 target_link_libraries(nn_tests PRIVATE skinpose_nn)
 

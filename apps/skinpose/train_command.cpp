@@ -31,6 +31,9 @@ void add_train_command(CLI::App& app) {
     int validation_pairs = 16;
     AblationSwitches ablation;
     double learning_rate_scale = 1.0;
+    std::string init_rigging;
+    std::string transfer_prior = "source";
+    long long stop_after = -1;
     bool paper_weight_loss = false;
   };
   auto options = std::make_shared<Options>();
@@ -48,6 +51,10 @@ void add_train_command(CLI::App& app) {
   command->add_option("--noise", options->noise, "Gaussian noise on input vertices (meters)")->check(CLI::Range(0.0f, 0.05f));
   command->add_option("--validate-every", options->validate_every, "steps between validations and checkpoints")->check(CLI::Range(1LL, 1'000'000LL));
   command->add_option("--validation-pairs", options->validation_pairs, "size of the fixed validation set")->check(CLI::Range(1, 10'000));
+  command->add_option("--init-rigging", options->init_rigging, "start only the rigging net from this model (e.g. a stage-1 result)");
+  command->add_option("--transfer-prior", options->transfer_prior, "source (eq. 14 as a displacement) or skeleton_lbs (ours: a correction to skeleton LBS)")
+      ->check(CLI::IsMember({"source", "skeleton_lbs"}));
+  command->add_option("--stop-after", options->stop_after, "end this run after N steps (checkpointed; --resume continues)")->check(CLI::Range(1LL, 100'000'000LL));
   command->add_option("--lr-scale", options->learning_rate_scale, "multiplies the paper's learning rate of every stage")->check(CLI::Range(1e-3, 1e3));
   command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
@@ -71,6 +78,8 @@ void add_train_command(CLI::App& app) {
     train_options.batch = options->batch;
     train_options.resume = options->resume;
     train_options.init = options->init;
+    train_options.init_rigging = options->init_rigging;
+    train_options.stop_after = options->stop_after;
     train_options.device = options->device;
     train_options.seed = options->seed;
     train_options.validate_every = options->validate_every;
@@ -80,6 +89,7 @@ void add_train_command(CLI::App& app) {
     train_options.network = NetworkConfig::standard();
     train_options.network.network_vertices = body->vertex_count();
     train_options.network.ablation = options->ablation;
+    train_options.network.transfer_prior = options->transfer_prior;
     train_options.data_description = {{"body", body->description()}, {"noise", options->noise}, {"library_poses", generator_options.library_probability}};
     const ValidationResult result = train(train_options, generator);
     fmt::print("{}: validation PMD {:.3f}e-4 (identity {:.3f}e-4), joint error {:.1f} mm, weight L1 {:.3f}\n", options->out, result.pmd * 1e4,

@@ -74,6 +74,7 @@ add_library(skinpose_nn
   nn/network_config.cpp
   nn/rigging_net.cpp
   nn/skeleton_edge_conv.cpp
+  nn/skeleton_prior.cpp
   nn/skinning_pool.cpp
   nn/skinpose_model.cpp
   nn/sparse_softmax.cpp

@@ -38,6 +38,7 @@ nlohmann::json config_to_json(const NetworkConfig& c) {
       {"transfer_widths", c.transfer_widths},
       {"transfer_skeleton_widths", c.transfer_skeleton_widths},
       {"decoder_width", c.decoder_width},
+      {"transfer_prior", c.transfer_prior},
       {"ablation",
        {{"plain_softmax", c.ablation.plain_softmax}, {"cross_entropy", c.ablation.cross_entropy}, {"all_ones_weights", c.ablation.all_ones_weights}}},
   };
@@ -58,6 +59,7 @@ NetworkConfig config_from_json(const nlohmann::json& json) {
     c.transfer_widths = json.at("transfer_widths").get<std::vector<int>>();
     c.transfer_skeleton_widths = json.at("transfer_skeleton_widths").get<std::vector<int>>();
     c.decoder_width = json.at("decoder_width").get<int>();
+    c.transfer_prior = json.value("transfer_prior", std::string("source"));  // absent in files before it existed
     const auto& ablation = json.at("ablation");
     c.ablation.plain_softmax = ablation.at("plain_softmax").get<bool>();
     c.ablation.cross_entropy = ablation.at("cross_entropy").get<bool>();
@@ -74,6 +76,9 @@ NetworkConfig config_from_json(const nlohmann::json& json) {
   if (c.knn < 1 || c.sparse_top_k < 1 || c.sparse_top_k > c.joint_count() || c.rig_widths.size() != 3 || c.transfer_widths.size() != 3 ||
       c.joint_skeleton_widths.empty() || c.transfer_skeleton_widths.empty()) {
     throw InvalidInputError("network config: k, top-k or layer counts out of range");
+  }
+  if (c.transfer_prior != "source" && c.transfer_prior != "skeleton_lbs") {
+    throw InvalidInputError(fmt::format("network config: transfer_prior '{}' is not source or skeleton_lbs", c.transfer_prior));
   }
   return c;
 }

@@ -32,6 +32,10 @@ struct NetworkConfig {
   std::vector<int> transfer_widths = {64, 64, 128};     ///< the shared transfer encoder
   std::vector<int> transfer_skeleton_widths = {256, 256};  ///< Skeleton EdgeConv → T [J, h_t]
   int decoder_width = 256;      ///< hidden width of the vertex decoder MLP (3 layers)
+  /// What the decoder's displacement is added to: "source" (the source's own vertices, our
+  /// displacement form of eq. 14) or "skeleton_lbs" (ours: the source posed by skeleton LBS,
+  /// skeleton_prior.h; the decoder then also sees those positions).
+  std::string transfer_prior = "source";
   AblationSwitches ablation;
 
   int joint_count() const { return static_cast<int>(joint_names.size()); }

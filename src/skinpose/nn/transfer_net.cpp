@@ -2,9 +2,12 @@
 
 #include <numeric>
 
+#include <torch/utils.h>
+
 #include "skinpose/nn/gk_edge_conv.h"
 #include "skinpose/nn/rigging_net.h"
 #include "skinpose/nn/skeleton_edge_conv.h"
+#include "skinpose/nn/skeleton_prior.h"
 #include "skinpose/nn/skinning_pool.h"
 
 namespace skinpose {
@@ -23,9 +26,16 @@ TransferNetImpl::TransferNetImpl(const NetworkConfig& config) : config_(config) 
     skeleton_->push_back(SkeletonEdgeConv(in, width, config.joint_parents));
     in = width;
   }
-  decoder1_ = register_module("decoder1", torch::nn::Linear(config.latent_transform_width() + 3, config.decoder_width));
+  const int positions = config.transfer_prior == "skeleton_lbs" ? 6 : 3;
+  decoder1_ = register_module("decoder1", torch::nn::Linear(config.latent_transform_width() + positions, config.decoder_width));
   decoder2_ = register_module("decoder2", torch::nn::Linear(config.decoder_width, config.decoder_width / 2));
   decoder3_ = register_module("decoder3", torch::nn::Linear(config.decoder_width / 2, 3));
+  if (positions == 6) {
+    // Start exactly at skeleton LBS: the correction begins at zero.
+    const torch::NoGradGuard no_grad;
+    decoder3_->weight.zero_();
+    decoder3_->bias.zero_();
+  }
 }
 
 torch::Tensor TransferNetImpl::forward(const TransferInput& input) {
@@ -40,6 +50,12 @@ torch::Tensor TransferNetImpl::forward(const TransferInput& input) {
                                -1);  // eq. (12)
   for (const auto& layer : *skeleton_) x = layer->as<SkeletonEdgeConv>()->forward(x);  // T [B,J,h_t]
   const torch::Tensor per_vertex = skinning_unpool(source_weights, x);               // eq. (13)
+  if (config_.transfer_prior == "skeleton_lbs") {
+    // The prior uses the real weights even under N(W): it is the baseline being corrected.
+    const torch::Tensor prior = skeleton_lbs(input.source_vertices, input.source_weights, input.source_joints, input.reference_joints, config_.joint_parents);
+    const torch::Tensor decoder_input = torch::cat({per_vertex, input.source_vertices, prior}, -1);
+    return prior + decoder3_->forward(leaky(decoder2_->forward(leaky(decoder1_->forward(decoder_input)))));
+  }
   const torch::Tensor hidden = leaky(decoder2_->forward(leaky(decoder1_->forward(torch::cat({per_vertex, input.source_vertices}, -1)))));
   return input.source_vertices + decoder3_->forward(hidden);  // eq. (14), as a displacement
 }

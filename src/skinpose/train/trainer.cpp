@@ -256,6 +256,18 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
     }
     model = initial.model;
   }
+  if (!options.init_rigging.empty() && !options.resume) {
+    LoadedModel initial = load_model(options.init_rigging);
+    const torch::NoGradGuard no_grad;
+    auto into = model->rigging->named_parameters();
+    for (const auto& item : initial.model->rigging->named_parameters()) {
+      const torch::Tensor* target = into.find(item.key());
+      if (target == nullptr || target->sizes() != item.value().sizes()) {
+        throw InvalidInputError(fmt::format("{}: --init-rigging model's rigging net differs ({})", options.init_rigging.string(), item.key()));
+      }
+      target->copy_(item.value());
+    }
+  }
   model->to(device);
   const int joints = options.network.joint_count();
 

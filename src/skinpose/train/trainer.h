@@ -38,6 +38,7 @@ struct TrainOptions {
   bool resume = false;                 ///< continue from OUT.ckpt exactly
   long long stop_after = -1;           ///< end this run after so many steps (checkpointed); -1: run to the end
   std::filesystem::path init;          ///< start from this model file's weights (optional; ignored when resuming)
+  std::filesystem::path init_rigging;  ///< start the rigging net only from this model file (same rigging shapes)
   std::string device = "cpu";
   std::uint64_t seed = 1;              ///< training pairs; validation uses a seed derived from it
   int validation_pairs = 16;
