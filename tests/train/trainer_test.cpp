@@ -13,6 +13,7 @@
 #include "skinpose/train/cosine_schedule.h"
 #include "skinpose/train/losses.h"
 #include "skinpose/train/training_batch.h"
+#include "skinpose/util/error.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
 #include "support/tiny_network.h"
@@ -109,6 +110,32 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   EXPECT_TRUE(std::filesystem::exists(dir.path("resumed.pt")));
   EXPECT_TRUE(std::filesystem::exists(dir.path("resumed.pt.best")));
   EXPECT_NO_THROW(load_model(dir.path("resumed.pt")));
+}
+
+TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransferPrior) {
+  at::set_num_threads(1);
+  torch::manual_seed(8);
+  SkinposeModel rigged(test::tiny_network());
+  save_model(dir.path("rig.pt"), rigged);
+  TrainOptions options;
+  options.stages = {2};  // the rig is frozen in stage 2: it must come out as it went in
+  options.steps = {2};
+  options.batch = 1;
+  options.validation_pairs = 1;
+  options.show_progress = false;
+  options.network = test::tiny_network();
+  options.network.transfer_prior = "skeleton_lbs";
+  options.init_rigging = dir.path("rig.pt");
+  options.out = dir.path("prior.pt");
+  train(options, generator);
+  const LoadedModel trained = load_model(dir.path("prior.pt"));
+  EXPECT_EQ(trained.model->config().transfer_prior, "skeleton_lbs");
+  auto expected = rigged->rigging->named_parameters();
+  for (const auto& item : trained.model->rigging->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), *expected.find(item.key()))) << item.key();
+
+  options.network.rig_head_width = 7;  // another rigging shape is refused, naming the file
+  options.out = dir.path("bad.pt");
+  EXPECT_THROW(train(options, generator), InvalidInputError);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "skinpose/util/random.h"
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/util/parallel_for.h"
@@ -66,6 +69,23 @@ TEST(ProgressBar, LogsToAFileWithRateAndCount) {
   EXPECT_NE(text.find("pairs 100% 10/10"), std::string::npos) << text;
   EXPECT_NE(text.find("/s in "), std::string::npos) << text;
   EXPECT_NE(text.find("done"), std::string::npos) << text;
+}
+
+TEST(ProgressBar, AResumedRunCountsOnlyItsOwnItemsInTheRate) {
+  std::FILE* file = std::tmpfile();
+  {
+    ProgressBar bar("steps", 1000, file, 990);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    bar.finish();  // 10 items in ≥ 50 ms: at most 200/s (counting the 990 would say ≥ 19800/s)
+  }
+  std::rewind(file);
+  char buffer[4096] = {};
+  const std::string text(buffer, std::fread(buffer, 1, sizeof(buffer) - 1, file));
+  std::fclose(file);
+  const std::size_t rate_end = text.find("/s in ");
+  ASSERT_NE(rate_end, std::string::npos) << text;
+  const std::size_t rate_start = text.rfind(' ', rate_end) + 1;
+  EXPECT_LE(std::stod(text.substr(rate_start, rate_end - rate_start)), 200.0) << text;
 }
 
 }  // namespace

@@ -304,7 +304,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
     const CosineSchedule schedule(stage.learning_rate, steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
     BatchPrefetcher batches(*generator, stage_seed, options.batch, joints, options.network.knn, step, steps);
-    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr);
+    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr, step);
     for (; step < steps; ++step) {
       schedule.apply(optimizer, step);
       const TrainingBatch batch = batches.next().to(device);

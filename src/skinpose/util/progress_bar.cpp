@@ -8,9 +8,10 @@
 
 namespace skinpose {
 
-ProgressBar::ProgressBar(std::string label, long long total, std::FILE* stream)
+ProgressBar::ProgressBar(std::string label, long long total, std::FILE* stream, long long already_done)
     : label_(std::move(label)),
       total_(std::max(total, 1LL)),
+      already_done_(std::clamp(already_done, 0LL, total_)),
       stream_(stream),
       interactive_(stream != nullptr && isatty(fileno(stream)) != 0),
       start_(std::chrono::steady_clock::now()),
@@ -51,7 +52,7 @@ void ProgressBar::finish(const std::string& status) {
 void ProgressBar::draw(long long done, const std::string& status, bool final) {
   if (stream_ == nullptr) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double rate = elapsed > 0.0 ? static_cast<double>(std::max(done - already_done_, 0LL)) / elapsed : 0.0;
   const double fraction = std::clamp(static_cast<double>(done) / static_cast<double>(total_), 0.0, 1.0);
   const std::string timing = final ? fmt::format("in {}", format_duration(elapsed))
                                    : fmt::format("ETA {}", rate > 0.0 ? format_duration(static_cast<double>(total_ - done) / rate) : "?");

@@ -12,7 +12,9 @@ namespace skinpose {
 class ProgressBar {
  public:
   /// `total` items, described by `label` ("pairs", "steps"); a null stream draws nothing.
-  ProgressBar(std::string label, long long total, std::FILE* stream = stderr);
+  /// `already_done` items were finished before (a resumed run): the rate and ETA count
+  /// only what this bar sees done.
+  ProgressBar(std::string label, long long total, std::FILE* stream = stderr, long long already_done = 0);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -30,6 +32,7 @@ class ProgressBar {
 
   std::string label_;
   long long total_;
+  long long already_done_;
   std::FILE* stream_;
   bool interactive_;
   bool finished_ = false;
