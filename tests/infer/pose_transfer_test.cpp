@@ -114,19 +114,64 @@ TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
   EXPECT_LT((to_canonical(file, skinned) - (skinned_meters.rowwise() - bounding_box(source.vertices).center().transpose())).cwiseAbs().maxCoeff(), 1e-3f);
 }
 
-TEST(PoseTransfer, TooSmallOrPointCloudInputIsAnError) {
+TEST(PoseTransfer, SeamSplitCopiesOfAVertexMoveTogether) {
+  SkinposeModel model = tiny_model(300);
+  Mesh source = stretched_sphere(4, 2.0f);
+  // Split the mesh along a seam, as glTF exporters do at UV borders: the triangles in front
+  // (z > 0) get their own copies of the vertices they use.
+  const int original = source.vertex_count();
+  std::vector<std::int32_t> copy_of(static_cast<std::size_t>(original), -1);
+  std::vector<Eigen::RowVector3f> added;
+  for (Eigen::Index f = 0; f < source.triangle_count(); ++f) {
+    float z = 0;
+    for (int c = 0; c < 3; ++c) z += source.vertices(source.triangles(f, c), 2);
+    if (z <= 0) continue;
+    for (int c = 0; c < 3; ++c) {
+      std::int32_t& copy = copy_of[static_cast<std::size_t>(source.triangles(f, c))];
+      if (copy < 0) copy = original + static_cast<std::int32_t>(added.size()), added.push_back(source.vertices.row(source.triangles(f, c)));
+      source.triangles(f, c) = copy;
+    }
+  }
+  source.vertices.conservativeResize(original + static_cast<Eigen::Index>(added.size()), 3);
+  for (std::size_t i = 0; i < added.size(); ++i) source.vertices.row(original + static_cast<Eigen::Index>(i)) = added[i];
+  ASSERT_GT(added.size(), 500u);
+
+  const PoseTransferResult result = transfer_pose(model, source, stretched_sphere(3, 1.0f));
+  ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
+  EXPECT_EQ(result.posed.triangles, source.triangles);
+  expect_valid_rig(result.source_rig, source.vertex_count());
+  for (int v = 0; v < original; ++v) {
+    const std::int32_t copy = copy_of[static_cast<std::size_t>(v)];
+    if (copy < 0) continue;
+    EXPECT_EQ(result.posed.vertices.row(copy), result.posed.vertices.row(v)) << v;
+    EXPECT_EQ(result.source_rig.vertex_joints.row(copy), result.source_rig.vertex_joints.row(v)) << v;
+  }
+}
+
+TEST(PoseTransfer, APointCloudIsRiggedAndPosedThroughItsXyzNeighbours) {
+  SkinposeModel model = tiny_model(300);
+  Mesh cloud = stretched_sphere(4, 2.0f);
+  cloud.triangles.resize(0, 3);
+  const Rig rig = predict_rig(model, cloud, "cloud.ply");
+  expect_valid_rig(rig, cloud.vertex_count());
+  const PoseTransferResult result = transfer_pose(model, cloud, stretched_sphere(3, 1.0f));
+  ASSERT_EQ(result.posed.vertex_count(), cloud.vertex_count());
+  EXPECT_EQ(result.posed.triangle_count(), 0);
+  EXPECT_TRUE(result.posed.vertices.allFinite());
+  // The network sees about its resolution of the cloud's points.
+  EXPECT_EQ(prepare_network_mesh(cloud, model->config(), "cloud").vertex_count(), 300);
+}
+
+TEST(PoseTransfer, TooSmallInputIsAnError) {
   SkinposeModel model = tiny_model(300);
   Mesh tiny;  // one triangle: fewer points than the network's k neighbours
   tiny.vertices = (Vertices(3, 3) << 0, 0, 0, 1, 0, 0, 0, 1, 0).finished();
   tiny.triangles = (Triangles(1, 3) << 0, 1, 2).finished();
-  EXPECT_THROW(predict_rig(model, tiny, "cube.obj"), InvalidInputError);
-  Mesh cloud = test::icosphere(2);
-  cloud.triangles.resize(0, 3);
   try {
-    predict_rig(model, cloud, "cloud.ply");
+    predict_rig(model, tiny, "tiny.obj");
     FAIL() << "expected an error";
   } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find("cloud.ply"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("tiny.obj"), std::string::npos);
   }
 }
 

@@ -18,6 +18,13 @@ TEST(CanonicalUnits, TellsMetersCentimetersMillimetersFromAPersonsArea) {
   EXPECT_NEAR(meters_per_unit_from_area(1e10), std::sqrt(1.7 / 1e10), 1e-9);  // nothing fits: an adult's area
 }
 
+TEST(CanonicalUnits, TellsUnitsFromAPointCloudsHeight) {
+  EXPECT_EQ(meters_per_unit_from_height(1.75), 1.0f);
+  EXPECT_EQ(meters_per_unit_from_height(175.0), 0.01f);
+  EXPECT_EQ(meters_per_unit_from_height(1750.0), 0.001f);
+  EXPECT_EQ(meters_per_unit_from_height(17.5), 0.1f);
+}
+
 TEST(CanonicalUnits, RotationToCanonicalTakesUpAndFrontWhereTheyBelong) {
   const Eigen::Matrix3f r = rotation_to_canonical(Axis::positive_z, Axis::positive_x);
   EXPECT_TRUE((r * Eigen::Vector3f::UnitZ()).isApprox(Eigen::Vector3f::UnitY()));
@@ -39,9 +46,12 @@ TEST(CanonicalUnits, AFrameRoundTripsAndMakesMeters) {
   const Vertices canonical = to_canonical(frame, mesh.vertices);
   EXPECT_NEAR(bounding_box(canonical).center().norm(), 0.0f, 1e-5f);
   EXPECT_TRUE(from_canonical(frame, canonical).isApprox(mesh.vertices, 1e-6f));
-  Mesh empty = mesh;
-  empty.triangles.resize(0, 3);
-  EXPECT_THROW(canonical_frame(empty, FrameOptions{}, "cloud.ply"), InvalidInputError);
+  Mesh cloud = mesh;  // no area: the extent tells the units
+  cloud.triangles.resize(0, 3);
+  cloud.vertices.col(1) *= 1.7f / bounding_box(cloud.vertices).extent().y() * 100.0f;  // 1.7 m tall, in cm
+  EXPECT_EQ(canonical_frame(cloud, FrameOptions{}, "cloud.ply").scale, 0.01f);
+  cloud.vertices.setZero();
+  EXPECT_THROW(canonical_frame(cloud, FrameOptions{}, "cloud.ply"), InvalidInputError);
 }
 
 }  // namespace

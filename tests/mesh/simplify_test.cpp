@@ -1,5 +1,7 @@
 #include "skinpose/mesh/simplify.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/mesh/geometry.h"
@@ -29,6 +31,21 @@ TEST(Simplify, SmallMeshComesBackWhole) {
   const SimplifiedMesh simplified = simplify_to_vertex_count(cube, 100);
   EXPECT_EQ(simplified.mesh.vertex_count(), 8);
   EXPECT_EQ(simplified.mesh.triangles, cube.triangles);
+}
+
+TEST(Simplify, FarthestPointSamplingCoversACloudEvenly) {
+  Mesh cloud = test::grid(40, 40);  // 1681 points, spacing 0.025
+  cloud.triangles.resize(0, 3);
+  const SimplifiedMesh sampled = sample_point_cloud(cloud, 100);
+  ASSERT_EQ(sampled.kept_vertices.size(), 100u);
+  EXPECT_TRUE(std::is_sorted(sampled.kept_vertices.begin(), sampled.kept_vertices.end()));
+  EXPECT_EQ(sampled.mesh.triangle_count(), 0);
+  // Every point of the square lies near a sample: 100 even samples are 0.1 apart, so no
+  // point is farther than about 0.1 from one (a random subset leaves holes twice as wide).
+  for (int v = 0; v < cloud.vertex_count(); ++v) {
+    EXPECT_LT((sampled.mesh.vertices.rowwise() - cloud.vertices.row(v)).rowwise().norm().minCoeff(), 0.1f) << v;
+  }
+  EXPECT_EQ(sample_point_cloud(cloud, 5000).kept_vertices.size(), 1681u);
 }
 
 }  // namespace

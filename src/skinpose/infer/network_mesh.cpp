@@ -14,9 +14,10 @@ NetworkMesh prepare_network_mesh(const Mesh& mesh, const NetworkConfig& config, 
   if (mesh.vertex_count() <= config.knn) {
     throw InvalidInputError(fmt::format("{}: {} vertices; the network needs more than {}", name, mesh.vertex_count(), config.knn));
   }
-  if (mesh.triangle_count() == 0) throw InvalidInputError(fmt::format("{}: a point cloud (no triangles); skinpose needs a triangle mesh", name));
   NetworkMesh out;
-  out.simplified = simplify_to_vertex_count(mesh, config.network_vertices);
+  // A point cloud's static ring is its xyz kNN (ring_neighbors' fallback, DESIGN §5).
+  out.simplified = mesh.triangle_count() == 0 ? sample_point_cloud(mesh, config.network_vertices)
+                                              : simplify_to_vertex_count(mesh, config.network_vertices);
   const Mesh& small = out.simplified.mesh;
   if (small.vertex_count() <= config.knn) {
     throw InvalidInputError(fmt::format("{}: only {} vertices are used by triangles", name, small.vertex_count()));

@@ -8,6 +8,7 @@
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/weld.h"
 
 namespace skinpose {
 
@@ -26,8 +27,11 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source_file, 
   const NetworkConfig& config = model->config();
   const CanonicalFrame source_frame = canonical_frame(source_file, options.source_frame, options.source_name);
   const CanonicalFrame reference_frame = canonical_frame(reference_file, options.reference_frame, options.reference_name);
-  const Mesh source = to_canonical(source_frame, source_file);
-  const Mesh reference = to_canonical(reference_frame, reference_file);
+  // Seam-split copies of a vertex (glTF, FBX) are one point of the surface for the networks.
+  const WeldedMesh source_welded = weld_vertices(to_canonical(source_frame, source_file));
+  const WeldedMesh reference_welded = weld_vertices(to_canonical(reference_frame, reference_file));
+  const Mesh& source = source_welded.mesh;
+  const Mesh& reference = reference_welded.mesh;
   const NetworkMesh s = prepare_network_mesh(source, config, options.source_name);
   const NetworkMesh r = prepare_network_mesh(reference, config, options.reference_name);
   const NetworkRig source_rig = run_rigging_net(model, s);
@@ -64,10 +68,12 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source_file, 
   const Vertices skinned = skin_vertices(source.vertices, result.source_rig.vertex_joints, result.source_rig.vertex_weights, result.transforms);
   VertexValues residual(kept_posed.rows(), 3);
   for (Eigen::Index k = 0; k < kept_posed.rows(); ++k) residual.row(k) = kept_posed.row(k) - skinned.row(s.simplified.kept_vertices[static_cast<std::size_t>(k)]);
-  result.posed = source;
-  result.posed.vertices = from_canonical(source_frame, Vertices(skinned + source_interpolator.interpolate(residual)));
-  result.source_rig = from_canonical(source_frame, std::move(result.source_rig));
-  result.reference_rig = from_canonical(reference_frame, std::move(result.reference_rig));
+  result.posed = source_file;
+  result.posed.skin.reset();
+  const Vertices posed = skinned + source_interpolator.interpolate(residual);
+  result.posed.vertices = from_canonical(source_frame, unweld(posed, source_welded.original_to_welded));
+  result.source_rig = from_canonical(source_frame, unweld(result.source_rig, source_welded.original_to_welded));
+  result.reference_rig = from_canonical(reference_frame, unweld(result.reference_rig, reference_welded.original_to_welded));
   result.transforms = from_canonical(source_frame, result.transforms);
   return result;
 }

@@ -8,6 +8,7 @@
 #include <torch/utils.h>
 
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/weld.h"
 
 namespace skinpose {
 
@@ -75,10 +76,11 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
 
 Rig predict_rig(SkinposeModel& model, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options) {
   const CanonicalFrame frame = canonical_frame(file_mesh, frame_options, name);
-  const Mesh mesh = to_canonical(frame, file_mesh);
-  const NetworkMesh prepared = prepare_network_mesh(mesh, model->config(), name);
-  const SubsetInterpolator interpolator(mesh, prepared.simplified.kept_vertices);
-  return from_canonical(frame, full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator));
+  const WeldedMesh welded = weld_vertices(to_canonical(frame, file_mesh));  // seams are one surface point
+  const NetworkMesh prepared = prepare_network_mesh(welded.mesh, model->config(), name);
+  const SubsetInterpolator interpolator(welded.mesh, prepared.simplified.kept_vertices);
+  const Rig rig = full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator);
+  return from_canonical(frame, unweld(rig, welded.original_to_welded));
 }
 
 }  // namespace skinpose

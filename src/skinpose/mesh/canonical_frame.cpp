@@ -80,15 +80,28 @@ float meters_per_unit_from_area(double surface_area) {
   return static_cast<float>(std::sqrt(1.7 / surface_area));
 }
 
+float meters_per_unit_from_height(double extent) {
+  if (!(extent > 0) || !std::isfinite(extent)) return 1.0f;
+  for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
+    const double meters = extent * unit;
+    if (meters >= 0.5 && meters <= 2.5) return static_cast<float>(unit);
+  }
+  return static_cast<float>(1.7 / extent);
+}
+
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
   CanonicalFrame frame = canonical_frame(mesh.vertices, options.up);
   if (options.front) frame.rotation = rotation_to_canonical(options.up, *options.front);
   if (options.meters_per_unit > 0) {
     frame.scale = options.meters_per_unit;
-  } else {
+  } else if (mesh.triangle_count() > 0) {
     const double area = surface_area(mesh);
     if (!(area > 0)) throw InvalidInputError(fmt::format("{}: no surface area to tell its units from (give --meters-per-unit)", name));
     frame.scale = meters_per_unit_from_area(area);
+  } else {
+    const double extent = mesh.vertex_count() > 0 ? bounding_box(mesh.vertices).extent().maxCoeff() : 0.0;
+    if (!(extent > 0)) throw InvalidInputError(fmt::format("{}: all points in one place; no size to tell its units from", name));
+    frame.scale = meters_per_unit_from_height(extent);
   }
   return frame;
 }

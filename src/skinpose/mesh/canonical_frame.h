@@ -51,8 +51,15 @@ struct FrameOptions {
   float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
 };
 
-/// The frame of a mesh: axes from the options, bounding-box centre, and scale. Throws
-/// InvalidInputError (starting with `name`) for a mesh without area when the scale is detected.
+/// Meters per file unit for a human this tall (the largest bounding-box extent, in file
+/// units), for point clouds, which have no area: the first of m, cm, mm, dm and inches that
+/// puts it between 0.5 and 2.5 m; failing all, the scale that makes it 1.7 m. Less reliable
+/// than the area (a pose changes the extent), so meshes use the area.
+float meters_per_unit_from_height(double extent);
+
+/// The frame of a mesh: axes from the options, bounding-box centre, and scale (from the area,
+/// or for a point cloud from its extent). Throws InvalidInputError (starting with `name`)
+/// when neither gives a scale (all points in one place).
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 
 /// vertices [V,3] in original axes and units → canonical frame

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <meshoptimizer.h>
 
@@ -65,6 +66,36 @@ SimplifiedMesh simplify_to_vertex_count(const Mesh& mesh, int target_vertices) {
     else low = target_indices + 3;
   }
   return subset(mesh, best, best_error);
+}
+
+SimplifiedMesh sample_point_cloud(const Mesh& cloud, int target_points) {
+  SimplifiedMesh result;
+  const int n = cloud.vertex_count();
+  std::vector<char> chosen(static_cast<std::size_t>(n), n <= target_points ? 1 : 0);
+  if (n > target_points && n > 0) {
+    std::vector<float> distance(static_cast<std::size_t>(n), std::numeric_limits<float>::infinity());
+    int next = 0;
+    for (int taken = 0; taken < target_points; ++taken) {
+      chosen[static_cast<std::size_t>(next)] = 1;
+      const Eigen::RowVector3f p = cloud.vertices.row(next);
+      int farthest = 0;
+      for (int v = 0; v < n; ++v) {
+        float& d = distance[static_cast<std::size_t>(v)];
+        d = std::min(d, (cloud.vertices.row(v) - p).squaredNorm());
+        if (d > distance[static_cast<std::size_t>(farthest)]) farthest = v;
+      }
+      next = farthest;
+    }
+  }
+  for (int v = 0; v < n; ++v) {
+    if (chosen[static_cast<std::size_t>(v)]) result.kept_vertices.push_back(v);
+  }
+  result.mesh.vertices.resize(static_cast<Eigen::Index>(result.kept_vertices.size()), 3);
+  for (std::size_t i = 0; i < result.kept_vertices.size(); ++i) {
+    result.mesh.vertices.row(static_cast<Eigen::Index>(i)) = cloud.vertices.row(result.kept_vertices[i]);
+  }
+  result.mesh.triangles.resize(0, 3);
+  return result;
 }
 
 }  // namespace skinpose

@@ -25,4 +25,9 @@ struct SimplifiedMesh {
 /// returned whole (isolated vertices dropped).
 SimplifiedMesh simplify_to_vertex_count(const Mesh& mesh, int target_vertices);
 
+/// For a point cloud (no triangles): about `target_points` of its points by farthest-point
+/// sampling from point 0 (even coverage, deterministic), kept in ascending index order. A
+/// cloud already at or below the target is returned whole.
+SimplifiedMesh sample_point_cloud(const Mesh& cloud, int target_points);
+
 }  // namespace skinpose

@@ -91,4 +91,16 @@ Vertices unweld(const Vertices& welded, const std::vector<std::int32_t>& origina
   return original;
 }
 
+Rig unweld(const Rig& welded, const std::vector<std::int32_t>& original_to_welded) {
+  Rig original = welded;
+  const auto rows = static_cast<Eigen::Index>(original_to_welded.size());
+  original.vertex_joints.resize(rows, welded.vertex_joints.cols());
+  original.vertex_weights.resize(rows, welded.vertex_weights.cols());
+  for (Eigen::Index v = 0; v < rows; ++v) {
+    original.vertex_joints.row(v) = welded.vertex_joints.row(original_to_welded[static_cast<std::size_t>(v)]);
+    original.vertex_weights.row(v) = welded.vertex_weights.row(original_to_welded[static_cast<std::size_t>(v)]);
+  }
+  return original;
+}
+
 }  // namespace skinpose

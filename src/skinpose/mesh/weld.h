@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/rig.h"
 
 namespace skinpose {
 
@@ -26,5 +27,8 @@ WeldedMesh weld_vertices(const Mesh& mesh, float tolerance = 0.0f);
 
 /// Values per welded vertex [V_welded,3] → values per original vertex [V_original,3].
 Vertices unweld(const Vertices& welded, const std::vector<std::int32_t>& original_to_welded);
+
+/// A rig of the welded mesh → the same rig with one weight row per original vertex.
+Rig unweld(const Rig& welded, const std::vector<std::int32_t>& original_to_welded);
 
 }  // namespace skinpose
