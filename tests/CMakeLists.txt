@@ -59,7 +59,7 @@ skinpose_add_tests(nn_tests
   nn/skinpose_model_test.cpp)
 target_link_libraries(nn_tests PRIVATE skinpose_nn)
 
-skinpose_add_tests(infer_tests infer/pose_transfer_test.cpp)
+skinpose_add_tests(infer_tests infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer)
 
 skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp)

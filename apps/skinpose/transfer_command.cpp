@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -7,6 +9,7 @@
 #include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
@@ -28,22 +31,68 @@ std::vector<Eigen::Matrix4f> posed_joint_frames(const Rig& rig, const Transforms
   return frames;
 }
 
+template <typename Options>
+void run_sequence(const Options& options) {
+  if (!options.render.empty()) throw InvalidInputError("--render: draws single transfers; render frames with `skinpose render`");
+  const std::filesystem::path folder = options.reference_sequence;
+  if (!std::filesystem::is_directory(folder)) throw IoError(fmt::format("{}: not a folder", folder.string()));
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.is_regular_file() && is_readable_mesh_extension(lowercase_extension(entry.path()))) paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  if (paths.empty()) throw InvalidInputError(fmt::format("{}: no mesh files in the folder", folder.string()));
+  std::vector<Mesh> references;
+  std::vector<std::string> names;
+  for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string());
+  const Mesh source = read_mesh(options.source);
+  SkinposeModel model = load_inference_model(options.model);
+  SequenceOptions sequence;
+  sequence.source_frame = sequence.reference_frame = options.frame.options();
+  sequence.source_name = options.source;
+  sequence.batch = options.batch;
+  sequence.smoothing_frames = options.smoothing;
+  const SequenceResult result = transfer_sequence(model, source, references, names, sequence);
+  std::filesystem::create_directories(options.out);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    write_mesh(std::filesystem::path(options.out) / (paths[i].stem().string() + options.format), result.frames[i]);
+  }
+  fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", paths.size(), result.seconds,
+             static_cast<double>(paths.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
+}
+
 }  // namespace
 
 void add_transfer_command(CLI::App& app) {
   struct Options {
-    std::string source, reference, out, model, render;
+    std::string source, reference, reference_sequence, out, model, render, format = ".obj";
     FrameFlags frame;
+    double smoothing = 1.0;
+    int batch = 8;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
-  command->add_option("--reference", options->reference, "the pose: mesh to copy it from")->required();
+  auto* reference = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
+  auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
+                                       "a folder of reference frames (mesh files, in name order): -o is then a folder");
+  reference->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
+  command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
+  command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
+  command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
+      ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
   add_model_option(command, options->model);
   add_frame_options(command, options->frame);
   command->callback([options] {
+    if (options->reference.empty() == options->reference_sequence.empty()) {
+      throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR");
+    }
+    if (!options->reference_sequence.empty()) {
+      run_sequence(*options);
+      return;
+    }
     if (!options->render.empty() && lowercase_extension(options->render) != ".png") {
       throw InvalidInputError(fmt::format("{}: --render writes a .png", options->render));
     }

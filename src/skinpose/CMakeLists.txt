@@ -102,6 +102,7 @@ add_library(skinpose_infer
   infer/network_mesh.cpp
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp
+  infer/sequence_transfer.cpp
   infer/user_frame.cpp)
 target_link_libraries(skinpose_infer PUBLIC skinpose_nn skinpose_body)
 skinpose_enable_warnings(skinpose_infer)

@@ -90,6 +90,28 @@ TEST_P(CliTransfer, KeepsTheSourceVerticesAndFaces) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, CliTransfer, ::testing::Values(".obj", ".ply", ".glb"));
 
+TEST(CliModel, TransferOfASequenceWritesOneFramePerReference) {
+  const Fixture f;
+  const std::string source = f.body("s.obj", 4, 2.0f);
+  std::filesystem::create_directories(f.dir.path("walk"));
+  for (int t = 0; t < 4; ++t) f.body(fmt::format("walk/{:04d}.ply", t), 3, 1.2f + 0.1f * static_cast<float>(t));
+  f.dir.write("walk/notes.txt", "not a mesh");
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference-sequence '{}' -o '{}' --model '{}' --batch 3", source,
+                                                f.dir.path("walk").string(), f.dir.path("out").string(), f.model));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("4 frames"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("frames/s"), std::string::npos) << run.out;
+  for (int t = 0; t < 4; ++t) {
+    const Mesh frame = read_mesh(f.dir.path(fmt::format("out/{:04d}.obj", t)));
+    EXPECT_EQ(frame.vertex_count(), 2562);
+  }
+  expect_one_line_error(run_cli(f.dir, fmt::format("transfer --source '{}' --reference-sequence '{}' -o '{}' --model '{}'", source,
+                                                   f.dir.path("nowhere").string(), f.dir.path("o2").string(), f.model)),
+                        "nowhere");
+  expect_one_line_error(run_cli(f.dir, fmt::format("transfer --source '{}' -o '{}' --model '{}'", source, f.dir.path("o3").string(), f.model)),
+                        "--reference");
+}
+
 TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   const Fixture f;
   const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));

@@ -8,9 +8,22 @@
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
+
+struct PreparedSource::State {
+  NetworkConfig config;
+  CanonicalFrame frame;
+  Mesh file_mesh;        ///< as given (topology and attributes of the output)
+  WeldedMesh welded;     ///< canonical frame
+  NetworkMesh network;
+  NetworkRig network_rig;
+  Rig kept_rig;          ///< at the kept vertices
+  Rig rig;               ///< at every welded vertex, canonical frame
+  std::unique_ptr<SubsetInterpolator> interpolator;
+};
 
 namespace {
 
@@ -21,60 +34,119 @@ Vertices to_vertices(const torch::Tensor& tensor) {
   return vertices;
 }
 
+/// A reference made ready for the networks (canonical frame, welded, network mesh, rig).
+struct PreparedReference {
+  CanonicalFrame frame;
+  WeldedMesh welded;
+  NetworkMesh network;
+  NetworkRig rig;
+};
+
+torch::Tensor repeat(const torch::Tensor& t, long long times) { return t.expand({times, -1, -1}).contiguous(); }
+
 }  // namespace
 
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source_file, const Mesh& reference_file, const PoseTransferOptions& options) {
-  const NetworkConfig& config = model->config();
-  const CanonicalFrame source_frame = canonical_frame(source_file, options.source_frame, options.source_name);
-  const CanonicalFrame reference_frame = canonical_frame(reference_file, options.reference_frame, options.reference_name);
+PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.config = model->config();
+  s.frame = canonical_frame(source_file, frame, name);
+  s.file_mesh = source_file;
+  s.file_mesh.skin.reset();
   // Seam-split copies of a vertex (glTF, FBX) are one point of the surface for the networks.
-  const WeldedMesh source_welded = weld_vertices(to_canonical(source_frame, source_file));
-  const WeldedMesh reference_welded = weld_vertices(to_canonical(reference_frame, reference_file));
-  const Mesh& source = source_welded.mesh;
-  const Mesh& reference = reference_welded.mesh;
-  const NetworkMesh s = prepare_network_mesh(source, config, options.source_name);
-  const NetworkMesh r = prepare_network_mesh(reference, config, options.reference_name);
-  const NetworkRig source_rig = run_rigging_net(model, s);
-  const NetworkRig reference_rig = run_rigging_net(model, r);
+  s.welded = weld_vertices(to_canonical(s.frame, source_file));
+  s.network = prepare_network_mesh(s.welded.mesh, s.config, name);
+  s.network_rig = run_rigging_net(model, s.network);
+  s.kept_rig = network_resolution_rig(s.config, s.network, s.network_rig);
+  s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
+  s.rig = full_resolution_rig(s.config, s.network, s.network_rig, *s.interpolator);
+}
 
-  torch::Tensor predicted;
-  {
-    const torch::NoGradGuard no_grad;
-    const torch::Device device = model->parameters().front().device();
-    TransferInput input;
-    input.source_vertices = s.vertices.to(device);
-    input.source_rings = s.rings.to(device);
-    input.source_knn = s.knn.to(device);
-    input.source_weights = source_rig.weights.to(device);
-    input.source_joints = source_rig.joints.to(device);
-    input.reference_vertices = r.vertices.to(device);
-    input.reference_rings = r.rings.to(device);
-    input.reference_knn = r.knn.to(device);
-    input.reference_weights = reference_rig.weights.to(device);
-    input.reference_joints = reference_rig.joints.to(device);
-    predicted = model->transfer->forward(input)[0];  // [V',3], network frame
+PreparedSource::~PreparedSource() = default;
+PreparedSource::PreparedSource(PreparedSource&&) noexcept = default;
+
+Rig PreparedSource::file_rig() const { return from_canonical(state_->frame, unweld(state_->rig, state_->welded.original_to_welded)); }
+
+JointPositions PreparedSource::canonical_joints() const { return state_->rig.joints; }
+
+Transforms PreparedSource::file_transforms(const Transforms& canonical) const { return from_canonical(state_->frame, canonical); }
+
+Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual) const {
+  const State& s = *state_;
+  const Vertices skinned = skin_vertices(s.welded.mesh.vertices, s.rig.vertex_joints, s.rig.vertex_weights, canonical_transforms);
+  const Vertices posed = skinned + s.interpolator->interpolate(kept_residual);
+  Mesh out = s.file_mesh;
+  out.vertices = from_canonical(s.frame, unweld(posed, s.welded.original_to_welded));
+  return out;
+}
+
+std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
+                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch) {
+  const PreparedSource::State& s = source.state();
+  std::vector<FramePose> frames(references.size());
+  const torch::Device device = model->parameters().front().device();
+  std::size_t first = 0;
+  while (first < references.size()) {
+    std::vector<PreparedReference> group;
+    for (std::size_t i = first; i < references.size() && group.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
+      PreparedReference r;
+      r.frame = canonical_frame(*references[i], reference_frame, names[i]);
+      r.welded = weld_vertices(to_canonical(r.frame, *references[i]));
+      r.network = prepare_network_mesh(r.welded.mesh, s.config, names[i]);
+      if (!group.empty() && r.network.vertex_count() != group.front().network.vertex_count()) break;  // a batch needs one size
+      group.push_back(std::move(r));
+    }
+    const auto b = static_cast<long long>(group.size());
+    std::vector<torch::Tensor> vertices, rings, knn;
+    for (const PreparedReference& r : group) {
+      vertices.push_back(r.network.vertices), rings.push_back(r.network.rings[0]), knn.push_back(r.network.knn);
+    }
+    torch::Tensor predicted;
+    std::vector<NetworkRig> reference_rigs;
+    {
+      const torch::NoGradGuard no_grad;
+      const torch::Tensor reference_rings = stack_rings(rings);  // 1-rings of different widths, padded
+      const RigPrediction rig = model->rigging->forward(torch::cat(vertices).to(device), reference_rings.to(device), torch::cat(knn).to(device));
+      TransferInput input;
+      input.source_vertices = repeat(s.network.vertices, b).to(device);
+      input.source_rings = repeat(s.network.rings, b).to(device);
+      input.source_knn = repeat(s.network.knn, b).to(device);
+      input.source_weights = repeat(s.network_rig.weights, b).to(device);
+      input.source_joints = repeat(s.network_rig.joints, b).to(device);
+      input.reference_vertices = torch::cat(vertices).to(device);
+      input.reference_rings = reference_rings.to(device);
+      input.reference_knn = torch::cat(knn).to(device);
+      input.reference_weights = rig.weights;
+      input.reference_joints = rig.joints;
+      predicted = model->transfer->forward(input).cpu();  // [b,V',3], network frame
+      for (long long i = 0; i < b; ++i) reference_rigs.push_back({rig.weights.narrow(0, i, 1).cpu(), rig.joints.narrow(0, i, 1).cpu()});
+    }
+    for (long long i = 0; i < b; ++i) {
+      const PreparedReference& r = group[static_cast<std::size_t>(i)];
+      FramePose& frame = frames[first + static_cast<std::size_t>(i)];
+      // In the source's canonical frame; the network frame differs by the kept vertices' centre.
+      const Vertices kept_posed = (to_vertices(predicted[i]).rowwise() + s.network.centre.transpose()).eval();
+      frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
+                                              s.config.joint_parents);
+      const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
+      frame.kept_residual = kept_posed - skinned;
+      const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
+      const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
+      frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
+    }
+    first += group.size();
   }
+  return frames;
+}
 
+PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
+  const PreparedSource prepared(model, source, options.source_frame, options.source_name);
+  FramePose frame = std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}).front());
   PoseTransferResult result;
-  const SubsetInterpolator source_interpolator(source, s.simplified.kept_vertices);
-  result.source_rig = full_resolution_rig(config, s, source_rig, source_interpolator);
-  result.reference_rig = full_resolution_rig(config, r, reference_rig, SubsetInterpolator(reference, r.simplified.kept_vertices));
-
-  // Everything below is in the source's canonical frame; the network frame differs by s.centre only.
-  const Vertices kept_posed = (to_vertices(predicted).rowwise() + s.centre.transpose()).eval();
-  const Rig kept_rig = network_resolution_rig(config, s, source_rig);
-  result.transforms = fit_joint_transforms(s.simplified.mesh.vertices, kept_posed, kept_rig.vertex_joints, kept_rig.vertex_weights,
-                                           config.joint_parents);
-  const Vertices skinned = skin_vertices(source.vertices, result.source_rig.vertex_joints, result.source_rig.vertex_weights, result.transforms);
-  VertexValues residual(kept_posed.rows(), 3);
-  for (Eigen::Index k = 0; k < kept_posed.rows(); ++k) residual.row(k) = kept_posed.row(k) - skinned.row(s.simplified.kept_vertices[static_cast<std::size_t>(k)]);
-  result.posed = source_file;
-  result.posed.skin.reset();
-  const Vertices posed = skinned + source_interpolator.interpolate(residual);
-  result.posed.vertices = from_canonical(source_frame, unweld(posed, source_welded.original_to_welded));
-  result.source_rig = from_canonical(source_frame, unweld(result.source_rig, source_welded.original_to_welded));
-  result.reference_rig = from_canonical(reference_frame, unweld(result.reference_rig, reference_welded.original_to_welded));
-  result.transforms = from_canonical(source_frame, result.transforms);
+  result.posed = prepared.assemble(frame.transforms, frame.kept_residual);
+  result.source_rig = prepared.file_rig();
+  result.reference_rig = std::move(frame.reference_rig);
+  result.transforms = prepared.file_transforms(frame.transforms);
   return result;
 }
 

@@ -6,9 +6,15 @@
 /// fitted to the network's output (weighted Kabsch, skinning_fit.h) plus the network's
 /// residual over that LBS, carried by SubsetInterpolator. Where every vertex was kept (a mesh
 /// at the network resolution) the result is the network's output exactly. Each mesh is put
-/// in the networks' frame first (user_frame.h: axes, units from its area, centre) and the
-/// result goes back to the source's; its bounding-box centre is the source's, as the
-/// networks work on centred meshes.
+/// in the networks' frame first (user_frame.h: axes, units from its area, centre; seams
+/// welded) and the result goes back to the source's; its bounding-box centre is the
+/// source's, as the networks work on centred meshes.
+///
+/// For many references (a sequence) the source is prepared and rigged once
+/// (`PreparedSource`) and the references go through the networks in batches (`pose_frames`).
+
+#include <memory>
+#include <vector>
 
 #include "skinpose/body/lbs.h"
 #include "skinpose/mesh/canonical_frame.h"
@@ -17,6 +23,11 @@
 
 namespace skinpose {
 
+struct PoseTransferOptions {
+  FrameOptions source_frame, reference_frame;
+  std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
+};
+
 struct PoseTransferResult {
   Mesh posed;              ///< the source's topology in the reference's pose
   Rig source_rig;          ///< predicted, at every source vertex, in the source's file frame
@@ -24,11 +35,42 @@ struct PoseTransferResult {
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
 };
 
-struct PoseTransferOptions {
-  FrameOptions source_frame, reference_frame;
-  std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
+PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
+
+/// The source made ready once: frame, welded mesh, network mesh, rigs, interpolator.
+class PreparedSource {
+ public:
+  PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name);
+  ~PreparedSource();
+  PreparedSource(PreparedSource&&) noexcept;
+
+  /// The predicted rig at every vertex of the file, in the file's frame.
+  Rig file_rig() const;
+  /// The predicted joints in the canonical frame (meters), where FramePose transforms act.
+  JointPositions canonical_joints() const;
+  /// Canonical-frame transforms → the file's frame.
+  Transforms file_transforms(const Transforms& canonical) const;
+  /// The posed file mesh from canonical transforms and the residual at the kept vertices.
+  Mesh assemble(const Transforms& canonical_transforms, const Vertices& kept_residual) const;
+
+  struct State;
+  const State& state() const { return *state_; }
+
+ private:
+  std::unique_ptr<State> state_;
 };
 
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
+/// One reference's pose of the source, before it is assembled (all in the source's
+/// canonical frame): what sequences smooth over time.
+struct FramePose {
+  Transforms transforms;  ///< [J] fitted to the network's output
+  Vertices kept_residual; ///< [V',3] network output − LBS at the kept vertices
+  Rig reference_rig;      ///< in the reference's file frame
+};
+
+/// The references through the networks; those with equal network vertex counts are run
+/// `batch` at a time.
+std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
+                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1);
 
 }  // namespace skinpose

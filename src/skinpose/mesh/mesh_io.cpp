@@ -13,6 +13,11 @@
 
 namespace skinpose {
 
+bool is_readable_mesh_extension(const std::string& extension) {
+  return extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".gltf" || extension == ".glb" ||
+         is_assimp_extension(extension);
+}
+
 Mesh read_mesh(const std::filesystem::path& path) {
   const std::string extension = lowercase_extension(path);
   if (extension == ".obj") return read_obj(path);

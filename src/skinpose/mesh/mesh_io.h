@@ -5,6 +5,7 @@
 ///   write: .obj .ply (binary little-endian) .off .gltf .glb
 
 #include <filesystem>
+#include <string>
 
 #include "skinpose/mesh/mesh.h"
 
@@ -14,6 +15,9 @@ namespace skinpose {
 /// ParseError (malformed or truncated content) or InvalidInputError (empty mesh, NaN,
 /// index out of range, too many vertices); every message starts with the file name.
 Mesh read_mesh(const std::filesystem::path& path);
+
+/// Whether read_mesh reads files with this lower-case extension (".obj", ".fbx", …).
+bool is_readable_mesh_extension(const std::string& extension);
 
 /// Writes atomically (temp file, then rename). Throws IoError for an unknown extension or
 /// a failed write. Only glTF keeps a skin; only OBJ keeps texcoords.

@@ -1,0 +1,41 @@
+#pragma once
+/// \file sequence_transfer.h
+/// Pose transfer for a whole motion: the source is rigged once, the reference frames go
+/// through the networks in batches, and the per-frame results are smoothed over time before
+/// they are assembled. Smoothing acts on what varies smoothly in a motion: each joint's
+/// rotation (sign-aligned quaternions, weighted mean, renormalised), its posed position (the
+/// translation follows from it), and the residual over LBS — a Gaussian window over frames,
+/// truncated at 3σ and renormalised at the sequence ends. Jitter is the mean norm of the
+/// posed joints' second difference, |p(t+1) − 2p(t) + p(t−1)|, in millimetres per frame².
+
+#include <string>
+#include <vector>
+
+#include "skinpose/infer/pose_transfer.h"
+
+namespace skinpose {
+
+struct SequenceOptions {
+  FrameOptions source_frame, reference_frame;
+  std::string source_name = "source";
+  int batch = 8;                 ///< reference frames per network pass
+  double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
+  bool show_progress = true;
+};
+
+struct SequenceResult {
+  std::vector<Mesh> frames;  ///< the source in each reference frame's pose
+  Rig source_rig;            ///< file frame
+  double seconds = 0;        ///< networks and assembly, not file reading
+  double raw_jitter_mm = 0;  ///< before smoothing
+  double jitter_mm = 0;      ///< after
+};
+
+/// `references` and `names` (for errors) in frame order; at least one frame.
+SequenceResult transfer_sequence(SkinposeModel& model, const Mesh& source, const std::vector<Mesh>& references,
+                                 const std::vector<std::string>& names, const SequenceOptions& options);
+
+/// Joint jitter (mm per frame²) of posed joint positions [T][J,3] in meters.
+double joint_jitter_mm(const std::vector<JointPositions>& joints);
+
+}  // namespace skinpose

@@ -1,0 +1,85 @@
+#include "skinpose/infer/sequence_transfer.h"
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "skinpose/mesh/geometry.h"
+#include "skinpose/util/error.h"
+#include "support/test_meshes.h"
+#include "support/tiny_network.h"
+
+namespace skinpose {
+namespace {
+
+Mesh body(int subdivisions, float height, float lean) {
+  Mesh mesh = test::icosphere(subdivisions);
+  mesh.vertices.col(1) *= height;
+  mesh.vertices *= static_cast<float>(std::sqrt(1.5 / surface_area(mesh)));
+  mesh.vertices = mesh.vertices * Eigen::AngleAxisf(lean, Eigen::Vector3f::UnitZ()).toRotationMatrix().transpose();
+  return mesh;
+}
+
+struct Sequence {
+  SkinposeModel model{nullptr};
+  Mesh source = body(4, 2.0f, 0.0f);
+  std::vector<Mesh> frames;
+  std::vector<std::string> names;
+
+  Sequence() {
+    torch::manual_seed(4);
+    NetworkConfig config = test::tiny_network();
+    config.network_vertices = 300;
+    model = SkinposeModel(config);
+    model->eval();
+    for (int t = 0; t < 7; ++t) {
+      frames.push_back(body(3, 1.6f, 0.05f * static_cast<float>(t)));  // a slow lean
+      names.push_back(fmt::format("frame{}", t));
+    }
+  }
+};
+
+TEST(SequenceTransfer, WithoutSmoothingEachFrameIsItsOwnTransferWhateverTheBatch) {
+  Sequence s;
+  SequenceOptions options;
+  options.smoothing_frames = 0;
+  options.batch = 3;  // batches of 3, 3 and 1
+  options.show_progress = false;
+  const SequenceResult result = transfer_sequence(s.model, s.source, s.frames, s.names, options);
+  ASSERT_EQ(result.frames.size(), 7u);
+  EXPECT_EQ(result.raw_jitter_mm, result.jitter_mm);
+  for (int t : {0, 4, 6}) {
+    const PoseTransferResult single = transfer_pose(s.model, s.source, s.frames[static_cast<std::size_t>(t)]);
+    EXPECT_EQ(result.frames[static_cast<std::size_t>(t)].triangles, s.source.triangles);
+    EXPECT_LT((result.frames[static_cast<std::size_t>(t)].vertices - single.posed.vertices).cwiseAbs().maxCoeff(), 1e-4f) << t;
+  }
+}
+
+TEST(SequenceTransfer, SmoothingLowersJitter) {
+  Sequence s;
+  SequenceOptions options;
+  options.smoothing_frames = 1.5;
+  options.show_progress = false;
+  const SequenceResult result = transfer_sequence(s.model, s.source, s.frames, s.names, options);
+  ASSERT_EQ(result.frames.size(), 7u);
+  EXPECT_GT(result.raw_jitter_mm, 0.0);
+  EXPECT_LT(result.jitter_mm, result.raw_jitter_mm);
+  for (const Mesh& frame : result.frames) EXPECT_TRUE(frame.vertices.allFinite());
+}
+
+TEST(SequenceTransfer, JitterOfAConstantVelocityIsZero) {
+  std::vector<JointPositions> joints;
+  for (int t = 0; t < 5; ++t) joints.push_back(JointPositions::Constant(3, 3, 0.01f * static_cast<float>(t)));
+  EXPECT_NEAR(joint_jitter_mm(joints), 0.0, 1e-6);
+  joints[2](0, 0) += 0.001f;  // one joint kicked by 1 mm at t = 2: second differences 1, 2, 1 mm over 9 terms
+  EXPECT_NEAR(joint_jitter_mm(joints), 4.0 / 9.0, 1e-3);
+}
+
+TEST(SequenceTransfer, AnEmptySequenceIsAnError) {
+  Sequence s;
+  EXPECT_THROW(transfer_sequence(s.model, s.source, {}, {}, SequenceOptions{}), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace skinpose
