@@ -20,6 +20,7 @@ void add_generate_command(CLI::App& app) {
     float noise = 0.0f;
     float yaw = 0.0f;
     double library = 0.15;
+    int subdivisions = 0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("generate", "Write a test set of (source, reference, target) pairs with ground-truth rigs");
@@ -31,6 +32,8 @@ void add_generate_command(CLI::App& app) {
   command->add_flag("--full-resolution", options->full_resolution, "the body model's own resolution")->excludes(vertices);
   command->add_option("--noise", options->noise, "std. dev. of Gaussian noise on source and reference vertices (meters)")->check(CLI::Range(0.0f, 0.1f));
   command->add_option("--yaw", options->yaw, "random turn of each body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
+  command->add_option("--subdivide", options->subdivisions, "midpoint-subdivide every mesh N times after generating (very fine test meshes)")
+      ->check(CLI::Range(0, 3));
   command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
       ->check(CLI::Range(0.0, 1.0));
   command->callback([options] {
@@ -44,6 +47,7 @@ void add_generate_command(CLI::App& app) {
     dataset.pairs = options->pairs;
     dataset.seed = options->seed;
     dataset.threads = thread_count();
+    dataset.subdivisions = options->subdivisions;
     write_pair_dataset(options->out, generator, dataset);
   });
 }

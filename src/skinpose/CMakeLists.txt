@@ -27,6 +27,7 @@ add_library(skinpose_mesh
   mesh/ply_io.cpp
   mesh/rig.cpp
   mesh/simplify.cpp
+  mesh/subdivide.cpp
   mesh/subset_interpolation.cpp
   mesh/text_lines.cpp
   mesh/topology.cpp

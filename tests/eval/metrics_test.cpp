@@ -39,6 +39,22 @@ TEST(Metrics, ChamferIgnoresVertexOrder) {
   EXPECT_NEAR(chamfer_distance(two, one), 0.25 + 0.25, 1e-7);
 }
 
+TEST(Metrics, ChamferEqualsBruteForceOnScatteredPoints) {
+  // Two clouds of different sizes and spreads; the grid search must match brute force.
+  Vertices a(700, 3), b(400, 3);
+  std::uint64_t state = 12345;
+  auto next = [&] { state = state * 6364136223846793005ull + 1442695040888963407ull; return static_cast<float>(state >> 40) / static_cast<float>(1 << 24); };
+  for (Eigen::Index i = 0; i < a.rows(); ++i) a.row(i) << next(), 2 * next(), 0.1f * next();
+  for (Eigen::Index i = 0; i < b.rows(); ++i) b.row(i) << 3 * next() - 1, next(), next();
+  auto brute = [](const Vertices& from, const Vertices& to) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < from.rows(); ++i) sum += (to.rowwise() - from.row(i)).rowwise().squaredNorm().minCoeff();
+    return sum / static_cast<double>(from.rows());
+  };
+  const Vertices ca = bbox_centred(a), cb = bbox_centred(b);
+  EXPECT_NEAR(chamfer_distance(a, b), brute(ca, cb) + brute(cb, ca), 1e-9);
+}
+
 TEST(Metrics, RigErrors) {
   JointPositions a(2, 3), b(2, 3);
   a << 0, 0, 0, 1, 0, 0;

@@ -18,6 +18,9 @@ struct PairDatasetOptions {
   std::uint64_t seed = 1;
   int threads = 1;
   bool show_progress = true;
+  /// Midpoint subdivisions applied to every mesh and rig after generation (0: none): very
+  /// fine versions of the same pairs, for the resolution sweep.
+  int subdivisions = 0;
 };
 
 /// Generates and writes the pairs, then the manifest (last, so a folder with a manifest is

@@ -28,6 +28,8 @@ struct Accumulator {
   MethodScores sum;
   int rigged = 0;
 
+  Accumulator() { sum.joint_error_mm = sum.weight_l1 = 0; }  // sums, not the "no rig" marker
+
   void add(const Vertices& predicted, const Pair& pair, double seconds, const Rig* rig) {
     sum.pmd += point_mean_squared_distance(predicted, pair.target.vertices);
     sum.edge_length += edge_length_error(predicted, pair.target.vertices, pair.source.triangles);

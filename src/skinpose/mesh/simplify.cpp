@@ -43,13 +43,16 @@ SimplifiedMesh simplify_to_vertex_count(const Mesh& mesh, int target_vertices) {
   if (count_vertices(all) <= target_vertices) return subset(mesh, all, 0.0f);
 
   // The simplifier targets an index count; search for the one that lands on the vertex count.
+  // A closed mesh has about 6 indices per vertex: start there, then correct in proportion
+  // to the miss (usually 2–3 runs), staying inside the bracket found so far.
   std::size_t low = 3;
   std::size_t high = all.size();
+  std::size_t target_indices = std::clamp<std::size_t>(static_cast<std::size_t>(target_vertices) * 6, low, high);
   std::vector<unsigned> best;
   float best_error = 0.0f;
   int best_distance = -1;
   for (int iteration = 0; iteration < 24 && low <= high; ++iteration) {
-    const std::size_t target_indices = (low + high) / 2 / 3 * 3;
+    target_indices = target_indices / 3 * 3;
     std::vector<unsigned> indices(all.size());
     float error = 0.0f;
     indices.resize(meshopt_simplify(indices.data(), all.data(), all.size(), mesh.vertices.data(), static_cast<std::size_t>(mesh.vertex_count()),
@@ -64,6 +67,10 @@ SimplifiedMesh simplify_to_vertex_count(const Mesh& mesh, int target_vertices) {
     if (distance <= target_vertices / 50) break;
     if (vertices > target_vertices) high = target_indices - 3;
     else low = target_indices + 3;
+    if (low > high) break;
+    const double scaled = static_cast<double>(target_indices) * target_vertices / std::max(vertices, 1);
+    target_indices = static_cast<std::size_t>(scaled);
+    if (target_indices <= low || target_indices >= high) target_indices = (low + high) / 2;  // proportion left the bracket: bisect
   }
   return subset(mesh, best, best_error);
 }

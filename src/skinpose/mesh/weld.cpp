@@ -1,6 +1,7 @@
 #include "skinpose/mesh/weld.h"
 
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
 #include "skinpose/mesh/geometry.h"
@@ -19,6 +20,16 @@ struct CellEqual {
   bool operator()(const Eigen::Vector3i& a, const Eigen::Vector3i& b) const { return a == b; }
 };
 
+/// The position's exact bits, with −0 read as +0 (they compare equal).
+Eigen::Vector3i exact_key(const Eigen::RowVector3f& p) {
+  Eigen::Vector3i key;
+  for (int a = 0; a < 3; ++a) {
+    const float value = p[a] == 0.0f ? 0.0f : p[a];
+    std::memcpy(&key[a], &value, sizeof(float));
+  }
+  return key;
+}
+
 }  // namespace
 
 WeldedMesh weld_vertices(const Mesh& mesh, float tolerance) {
@@ -27,6 +38,16 @@ WeldedMesh weld_vertices(const Mesh& mesh, float tolerance) {
   result.original_to_welded.assign(static_cast<std::size_t>(vertex_count), -1);
   std::vector<std::int32_t> kept;  // original index of each welded vertex
 
+  if (tolerance <= 0.0f) {
+    // Identical positions only: one hash lookup per vertex.
+    std::unordered_map<Eigen::Vector3i, std::int32_t, CellHash, CellEqual> first;
+    first.reserve(static_cast<std::size_t>(vertex_count));
+    for (int v = 0; v < vertex_count; ++v) {
+      const auto [found, inserted] = first.try_emplace(exact_key(mesh.vertices.row(v)), static_cast<std::int32_t>(kept.size()));
+      if (inserted) kept.push_back(v);
+      result.original_to_welded[static_cast<std::size_t>(v)] = found->second;
+    }
+  }
   // Hash grid with cells of size `tolerance`: a match lies in one of the 27 cells around.
   const float cell_size = tolerance > 0.0f ? tolerance : 1.0f;
   const Eigen::Vector3f origin = vertex_count > 0 ? bounding_box(mesh.vertices).lower : Eigen::Vector3f::Zero();
@@ -36,7 +57,7 @@ WeldedMesh weld_vertices(const Mesh& mesh, float tolerance) {
     return Eigen::Vector3i(static_cast<int>(std::floor(scaled.x())), static_cast<int>(std::floor(scaled.y())),
                            static_cast<int>(std::floor(scaled.z())));
   };
-  for (int v = 0; v < vertex_count; ++v) {
+  for (int v = 0; v < vertex_count && tolerance > 0.0f; ++v) {
     const Eigen::Vector3i cell = cell_of(v);
     int match = -1;
     for (int dx = -1; dx <= 1 && match < 0; ++dx) {
