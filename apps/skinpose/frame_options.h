@@ -1,8 +1,8 @@
 #pragma once
 /// \file frame_options.h
-/// `--up`, `--front`, `--meters-per-unit` for the commands that take a user's meshes.
+/// `--up`, `--front`, `--meters-per-unit` for the commands that take a user's meshes, and
+/// the `--reference-…` versions of `transfer` for a reference in another frame.
 
-#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -12,12 +12,16 @@
 namespace skinpose::cli {
 
 struct FrameFlags {
-  std::string up = "y";
-  std::string front;            ///< empty: the default for `up`
-  float meters_per_unit = 0;    ///< 0: from the surface area
-  FrameOptions options() const;  ///< throws InvalidInputError for a bad axis
+  std::string up;              ///< empty: y (or, for a reference, the source's)
+  std::string front;           ///< empty: the default for `up` (or the source's)
+  float meters_per_unit = 0;   ///< 0: from the surface area (or the source's setting)
+  /// The frame options (throws InvalidInputError for a bad axis).
+  FrameOptions options() const;
+  /// The same, with empty flags taken from `fallback`'s.
+  FrameOptions options(const FrameFlags& fallback) const;
 };
 
-void add_frame_options(CLI::App* command, FrameFlags& flags);
+/// Registers `--{prefix}up`, `--{prefix}front`, `--{prefix}meters-per-unit`.
+void add_frame_options(CLI::App* command, FrameFlags& flags, const std::string& prefix = "", const std::string& whose = "the meshes'");
 
 }  // namespace skinpose::cli

@@ -10,6 +10,7 @@
 #include "model_option.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
@@ -48,7 +49,8 @@ void run_sequence(const Options& options) {
   const Mesh source = read_mesh(options.source);
   SkinposeModel model = load_inference_model(options.model);
   SequenceOptions sequence;
-  sequence.source_frame = sequence.reference_frame = options.frame.options();
+  sequence.source_frame = options.frame.options();
+  sequence.reference_frame = options.reference_frame.options(options.frame);
   sequence.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
@@ -66,7 +68,7 @@ void run_sequence(const Options& options) {
 void add_transfer_command(CLI::App& app) {
   struct Options {
     std::string source, reference, reference_sequence, out, model, render, format = ".obj";
-    FrameFlags frame;
+    FrameFlags frame, reference_frame;
     double smoothing = 1.0;
     int batch = 8;
   };
@@ -84,7 +86,8 @@ void add_transfer_command(CLI::App& app) {
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
   add_model_option(command, options->model);
-  add_frame_options(command, options->frame);
+  add_frame_options(command, options->frame, "", "the source's");
+  add_frame_options(command, options->reference_frame, "reference-", "the reference's (default: as the source's)");
   command->callback([options] {
     if (options->reference.empty() == options->reference_sequence.empty()) {
       throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR");
@@ -100,7 +103,8 @@ void add_transfer_command(CLI::App& app) {
     const Mesh reference = read_mesh(options->reference);
     SkinposeModel model = load_inference_model(options->model);
     PoseTransferOptions transfer;
-    transfer.source_frame = transfer.reference_frame = options->frame.options();
+    transfer.source_frame = options->frame.options();
+    transfer.reference_frame = options->reference_frame.options(options->frame);
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
     const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
@@ -109,7 +113,11 @@ void add_transfer_command(CLI::App& app) {
     if (extension == ".glb" || extension == ".gltf") out.skin = rig_skin(result.source_rig, posed_joint_frames(result.source_rig, result.transforms));
     write_mesh(options->out, out);
     if (!options->render.empty()) {
-      write_png(options->render, render_panels({{&source, {}}, {&reference, {}}, {&result.posed, {}}}));
+      // Drawn as the networks saw them: upright, in meters, so that sizes compare.
+      const Mesh upright_source = to_canonical(result.source_frame, source);
+      const Mesh upright_reference = to_canonical(result.reference_frame, reference);
+      const Mesh upright_result = to_canonical(result.source_frame, result.posed);
+      write_png(options->render, render_panels({{&upright_source, {}}, {&upright_reference, {}}, {&upright_result, {}}}));
     }
   });
 }

@@ -67,6 +67,8 @@ PreparedSource::PreparedSource(PreparedSource&&) noexcept = default;
 
 Rig PreparedSource::file_rig() const { return from_canonical(state_->frame, unweld(state_->rig, state_->welded.original_to_welded)); }
 
+const CanonicalFrame& PreparedSource::frame() const { return state_->frame; }
+
 JointPositions PreparedSource::canonical_joints() const { return state_->rig.joints; }
 
 Transforms PreparedSource::file_transforms(const Transforms& canonical) const { return from_canonical(state_->frame, canonical); }
@@ -133,6 +135,7 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
+      frame.reference_frame = r.frame;
     }
     first += group.size();
   }
@@ -147,6 +150,8 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const
   result.source_rig = prepared.file_rig();
   result.reference_rig = std::move(frame.reference_rig);
   result.transforms = prepared.file_transforms(frame.transforms);
+  result.source_frame = prepared.frame();
+  result.reference_frame = frame.reference_frame;
   return result;
 }
 

@@ -33,6 +33,7 @@ struct PoseTransferResult {
   Rig source_rig;          ///< predicted, at every source vertex, in the source's file frame
   Rig reference_rig;       ///< predicted, at every reference vertex, in the reference's
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
+  CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
 };
 
 PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
@@ -46,6 +47,7 @@ class PreparedSource {
 
   /// The predicted rig at every vertex of the file, in the file's frame.
   Rig file_rig() const;
+  const CanonicalFrame& frame() const;
   /// The predicted joints in the canonical frame (meters), where FramePose transforms act.
   JointPositions canonical_joints() const;
   /// Canonical-frame transforms → the file's frame.
@@ -66,6 +68,7 @@ struct FramePose {
   Transforms transforms;  ///< [J] fitted to the network's output
   Vertices kept_residual; ///< [V',3] network output − LBS at the kept vertices
   Rig reference_rig;      ///< in the reference's file frame
+  CanonicalFrame reference_frame;
 };
 
 /// The references through the networks; those with equal network vertex counts are run
