@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets skinpose up on a fresh Debian 12 machine: installs every dependency from Debian's
-# packages by name, builds Release into build/, and runs the main job on built-in defaults.
+# packages by name, builds Release into build/, and runs the main job on the shipped defaults.
 # Re-running is cheap: apt skips what is installed, the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libtinygltf-dev libstb-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev libzip-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  assimp-testmodels                      # characters made elsewhere, read by tests in place
 )
 
 missing=()

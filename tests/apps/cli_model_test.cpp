@@ -112,6 +112,30 @@ TEST(CliModel, TransferOfASequenceWritesOneFramePerReference) {
                         "--reference");
 }
 
+// Characters nobody here made, from Debian's assimp-testmodels (scripts/setup.sh installs
+// it): HUMAN.blend ("redistribution and reuse allowed for any purpose", Tobias Rittig) and
+// BCN_Epileptic.X (BSD, assimp). Read where Debian puts them, never copied into the project.
+TEST(CliModel, RealCharactersInOtherFormatsAndFramesKeepTheirVertices) {
+  const std::filesystem::path models = "/usr/share/assimp/models";
+  if (!std::filesystem::exists(models / "BLEND/HUMAN.blend") || !std::filesystem::exists(models / "X/BCN_Epileptic.X")) {
+    GTEST_SKIP() << "assimp-testmodels not installed (apt-get install assimp-testmodels)";
+  }
+  const Fixture f;
+  const std::string reference = f.body("r.obj", 3, 2.0f);
+  for (const char* character : {"BLEND/HUMAN.blend", "X/BCN_Epileptic.X"}) {
+    const std::string source = (models / character).string();
+    const Mesh in = read_mesh(source);
+    const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --up z --reference '{}' --reference-up y -o '{}' --model '{}'", source,
+                                                  reference, f.dir.path("out.glb").string(), f.model));
+    ASSERT_EQ(run.exit_code, 0) << character << ": " << run.err;
+    const Mesh out = read_mesh(f.dir.path("out.glb"));
+    EXPECT_EQ(out.vertex_count(), in.vertex_count()) << character;  // seam-split vertices stay split
+    EXPECT_EQ(out.triangles, in.triangles) << character;
+    ASSERT_TRUE(out.skin.has_value());
+    EXPECT_EQ(out.skin->joint_count(), 24);
+  }
+}
+
 TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   const Fixture f;
   const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));
