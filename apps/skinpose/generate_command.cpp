@@ -21,6 +21,7 @@ void add_generate_command(CLI::App& app) {
     float yaw = 0.0f;
     double library = 0.15;
     int subdivisions = 0;
+    int motion_frames = 0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("generate", "Write a test set of (source, reference, target) pairs with ground-truth rigs");
@@ -32,6 +33,9 @@ void add_generate_command(CLI::App& app) {
   command->add_flag("--full-resolution", options->full_resolution, "the body model's own resolution")->excludes(vertices);
   command->add_option("--noise", options->noise, "std. dev. of Gaussian noise on source and reference vertices (meters)")->check(CLI::Range(0.0f, 0.1f));
   command->add_option("--yaw", options->yaw, "random turn of each body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
+  command->add_option("--motion", options->motion_frames,
+                      "instead of pairs: one motion of N frames (OUT/source.obj, OUT/frames/, OUT/targets/) for sequence transfer")
+      ->check(CLI::Range(1, 100000));
   command->add_option("--subdivide", options->subdivisions, "midpoint-subdivide every mesh N times after generating (very fine test meshes)")
       ->check(CLI::Range(0, 3));
   command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
@@ -43,6 +47,10 @@ void add_generate_command(CLI::App& app) {
     generator_options.poses.max_yaw_degrees = options->yaw;
     generator_options.library_probability = options->library;
     const PairGenerator generator(body, generator_options);
+    if (options->motion_frames > 0) {
+      write_motion(options->out, generator.generate_motion(options->seed, options->motion_frames));
+      return;
+    }
     PairDatasetOptions dataset;
     dataset.pairs = options->pairs;
     dataset.seed = options->seed;

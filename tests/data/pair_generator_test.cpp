@@ -89,5 +89,24 @@ TEST_F(PairGeneratorTest, PermutationCanBeTurnedOff) {
   EXPECT_EQ(pair.source.triangles, body->triangles());
 }
 
+TEST_F(PairGeneratorTest, AMotionMovesSmoothlyAndItsTargetsFollowTheSource) {
+  const PairGenerator generator(body);
+  const Motion motion = generator.generate_motion(3, 30);
+  ASSERT_EQ(motion.frames.size(), 30u);
+  ASSERT_EQ(motion.targets.size(), 30u);
+  double largest_step = 0, total = 0;
+  for (std::size_t t = 1; t < motion.frames.size(); ++t) {
+    EXPECT_EQ(motion.frames[t].triangles, motion.frames[0].triangles);  // one vertex order throughout
+    EXPECT_EQ(motion.targets[t].triangles, motion.source.triangles);
+    const double step = (motion.frames[t].vertices - motion.frames[t - 1].vertices).rowwise().norm().maxCoeff();
+    largest_step = std::max(largest_step, step);
+    total += step;
+  }
+  // Smooth: no frame-to-frame jump is more than a few times the average step.
+  EXPECT_GT(total, 0.0);
+  EXPECT_LT(largest_step, 4.0 * total / 29.0);
+  EXPECT_EQ(generator.generate_motion(3, 30).frames[7].vertices, motion.frames[7].vertices);  // deterministic
+}
+
 }  // namespace
 }  // namespace skinpose

@@ -101,6 +101,18 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
   write_file_atomically(directory / "manifest.json", [&](std::ostream& stream) { stream << text << '\n'; });
 }
 
+void write_motion(const std::filesystem::path& directory, const Motion& motion) {
+  std::error_code error;
+  for (const char* folder : {"frames", "targets"}) std::filesystem::create_directories(directory / folder, error);
+  if (error) throw IoError(fmt::format("{}: cannot create the folder ({})", directory.string(), error.message()));
+  write_obj(directory / "source.obj", motion.source);
+  for (std::size_t t = 0; t < motion.frames.size(); ++t) {
+    const std::string name = fmt::format("{:05d}.obj", t);
+    write_obj(directory / "frames" / name, motion.frames[t]);
+    write_obj(directory / "targets" / name, motion.targets[t]);
+  }
+}
+
 std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "manifest.json";
   nlohmann::json manifest;

@@ -28,6 +28,10 @@ struct PairDatasetOptions {
 /// pair's shape and pose parameters. Creates the folder; files are written atomically.
 void write_pair_dataset(const std::filesystem::path& directory, const PairGenerator& generator, const PairDatasetOptions& options);
 
+/// A motion as files: DIR/source.obj, DIR/frames/NNNNN.obj (the reference sequence) and
+/// DIR/targets/NNNNN.obj (the ground truth per frame). Files are written atomically.
+void write_motion(const std::filesystem::path& directory, const Motion& motion);
+
 /// One pair of a data set as files.
 struct PairFiles {
   std::filesystem::path source, reference, target, source_rig, reference_rig;

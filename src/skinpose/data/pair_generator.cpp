@@ -2,6 +2,9 @@
 
 #include <numeric>
 
+#include <Eigen/Geometry>
+
+#include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"
 #include "skinpose/util/random.h"
 
@@ -90,6 +93,36 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   pair.source_rig = reordered(body_->rig(source.joints), pair.source_order);
   pair.reference_rig = reordered(body_->rig(reference.joints), pair.reference_order);
   return pair;
+}
+
+Motion PairGenerator::generate_motion(std::uint64_t seed, int frames, int keys) const {
+  if (frames < 1 || keys < 2) throw InvalidInputError("motion: at least 1 frame and 2 key poses");
+  Random random(item_seed(seed, 0));
+  const std::vector<float> source_shape = body_->sample_shape(random);
+  const Pose source_pose = sample_pose(random);
+  const std::vector<float> reference_shape = body_->sample_shape(random);
+  std::vector<Pose> key_poses;
+  for (int k = 0; k < keys; ++k) key_poses.push_back(poses_.sample(random));
+  const ShapedBody source_body = body_->shaped(source_shape);
+  const ShapedBody reference_body = body_->shaped(reference_shape);
+  const std::vector<std::int32_t> source_order = random_order(body_->vertex_count(), random, options_.permute_vertices);
+  const std::vector<std::int32_t> reference_order = random_order(body_->vertex_count(), random, options_.permute_vertices);
+  Motion motion;
+  motion.source = reordered(posed_on_ground(source_body, source_pose).vertices, body_->triangles(), source_order);
+  for (int t = 0; t < frames; ++t) {
+    const double along = frames == 1 ? 0.0 : static_cast<double>(t) * (keys - 1) / (frames - 1);
+    const int key = std::min(static_cast<int>(along), keys - 2);
+    const double u = along - key, eased = u * u * (3 - 2 * u);  // smoothstep: no jolt at the keys
+    Pose pose;
+    for (int j = 0; j < kJointCount; ++j) {
+      const Eigen::Quaternionf a(key_poses[static_cast<std::size_t>(key)].rotations[static_cast<std::size_t>(j)]);
+      const Eigen::Quaternionf b(key_poses[static_cast<std::size_t>(key) + 1].rotations[static_cast<std::size_t>(j)]);
+      pose.rotations[static_cast<std::size_t>(j)] = a.slerp(static_cast<float>(eased), b).toRotationMatrix();
+    }
+    motion.frames.push_back(reordered(posed_on_ground(reference_body, pose).vertices, body_->triangles(), reference_order));
+    motion.targets.push_back(reordered(posed_on_ground(source_body, pose).vertices, body_->triangles(), source_order));
+  }
+  return motion;
 }
 
 std::vector<TrainingPair> PairGenerator::generate_batch(std::uint64_t seed, std::uint64_t first, int count, int threads) const {

@@ -47,6 +47,14 @@ struct TrainingPair {
   std::vector<std::int32_t> reference_order;
 };
 
+/// A reference motion for sequence transfer: one reference body moving smoothly through key
+/// poses, the source body to pose, and the ground truth (the source in every frame's pose).
+struct Motion {
+  Mesh source;                 ///< shape a in a sampled pose
+  std::vector<Mesh> frames;    ///< shape b, one mesh per frame, one vertex order throughout
+  std::vector<Mesh> targets;   ///< shape a in each frame's pose, source vertex order
+};
+
 class PairGenerator {
  public:
   PairGenerator(std::shared_ptr<const BodyModel> body, PairGeneratorOptions options = {});
@@ -58,6 +66,9 @@ class PairGenerator {
   TrainingPair generate(std::uint64_t seed, std::uint64_t index) const;
   /// Pairs first .. first+count-1 of the stream, made on `threads` threads.
   std::vector<TrainingPair> generate_batch(std::uint64_t seed, std::uint64_t first, int count, int threads) const;
+  /// A motion of `frames` frames through `keys` sampled poses (each joint's rotation
+  /// slerped between consecutive keys with smoothstep easing), from the stream `seed`.
+  Motion generate_motion(std::uint64_t seed, int frames, int keys = 4) const;
 
  private:
   /// The body posed and re-grounded: its lowest point stays at the rest pose's height.
