@@ -1,4 +1,4 @@
-add_executable(skinpose_cli main.cpp eval_command.cpp frame_options.cpp generate_command.cpp info_command.cpp model_option.cpp render_command.cpp rig_command.cpp
+add_executable(skinpose_cli main.cpp bench_command.cpp eval_command.cpp frame_options.cpp generate_command.cpp info_command.cpp model_option.cpp render_command.cpp rig_command.cpp
                             train_command.cpp transfer_command.cpp)
 set_target_properties(skinpose_cli PROPERTIES OUTPUT_NAME skinpose)
 target_link_libraries(skinpose_cli PRIVATE skinpose CLI11::CLI11)

@@ -13,5 +13,6 @@ void add_train_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
 void add_transfer_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace skinpose::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   skinpose::cli::add_rig_command(app);
   skinpose::cli::add_transfer_command(app);
   skinpose::cli::add_eval_command(app);
+  skinpose::cli::add_bench_command(app);
   skinpose::cli::add_train_command(app);
 
   try {

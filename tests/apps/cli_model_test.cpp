@@ -150,6 +150,17 @@ TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   EXPECT_EQ(report["rows"].size(), 4u);
 }
 
+TEST(CliModel, BenchTimesEveryStepAsJson) {
+  const Fixture f;
+  const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 bench --json --repeat 1 --model '{}' --body 'smpl:{}'", f.model, smpl.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse(run.out);
+  ASSERT_EQ(report["rows"].size(), 8u);
+  for (const auto& row : report["rows"]) EXPECT_GT(row["median_ms"].get<double>(), 0.0) << row["what"];
+  EXPECT_GT(report["rows"][7]["frames_per_second"].get<double>(), 0.0);
+}
+
 TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {
   const Fixture f;
   const std::string mesh = f.body("body.obj", 3, 2.0f);

@@ -1,0 +1,111 @@
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "model_option.h"
+#include "skinpose/body/body_model.h"
+#include "skinpose/data/pair_generator.h"
+#include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/rig_prediction.h"
+#include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/runtime/threads.h"
+#include "skinpose/util/error.h"
+
+namespace skinpose::cli {
+
+namespace {
+
+struct Timing {
+  std::string what;
+  double median_ms = 0;
+  double per_second = 0;  ///< items per second, where an item is not one call
+  std::string item;
+};
+
+/// Median wall time of `repeat` calls (after one warm-up call).
+double median_ms(int repeat, const std::function<void()>& work) {
+  work();
+  std::vector<double> ms;
+  for (int i = 0; i < repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  struct Options {
+    std::string model, body = "makehuman", json;
+    int repeat = 5;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("bench", "Time what a user runs: generation, file reading, rig, transfer, sequences (median wall times)");
+  add_model_option(command, options->model);
+  command->add_option("--body", options->body, "body model the test meshes come from");
+  command->add_option("--repeat", options->repeat, "timed runs per measurement (after one warm-up)")->check(CLI::Range(1, 1000));
+  command->add_flag("--json", [options](std::int64_t) { options->json = "-"; }, "print JSON instead of a table");
+  command->callback([options] {
+    SkinposeModel model = load_inference_model(options->model);
+    const int network_vertices = model->config().network_vertices;
+    auto full_body = std::shared_ptr<const BodyModel>(open_body_model(options->body, 0));
+    auto network_body = std::shared_ptr<const BodyModel>(open_body_model(options->body, network_vertices));
+    const PairGenerator full(full_body), network(network_body);
+    const TrainingPair big = full.generate(7, 0), small = network.generate(7, 0);
+    const std::filesystem::path scratch = std::filesystem::temp_directory_path() / fmt::format("skinpose-bench-{}", ::getpid());
+    std::filesystem::create_directories(scratch);
+    write_mesh(scratch / "body.obj", big.source);
+    write_mesh(scratch / "body.ply", big.source);
+    const Motion motion = network.generate_motion(7, 16);
+    std::vector<std::string> names(motion.frames.size(), "frame");
+    SequenceOptions sequence;
+    sequence.show_progress = false;
+
+    std::vector<Timing> timings;
+    const int r = options->repeat;
+    timings.push_back({"generate one pair, full resolution", median_ms(r, [&] { (void)full.generate(7, 1); }), 0, ""});
+    timings.push_back({fmt::format("read OBJ, {} vertices", big.source.vertex_count()), median_ms(r, [&] { (void)read_mesh(scratch / "body.obj"); }), 0, ""});
+    timings.push_back({"read binary PLY, same mesh", median_ms(r, [&] { (void)read_mesh(scratch / "body.ply"); }), 0, ""});
+    timings.push_back({fmt::format("rig, {} vertices", small.source.vertex_count()), median_ms(r, [&] { (void)predict_rig(model, small.source, "s"); }), 0, ""});
+    timings.push_back({fmt::format("rig, {} vertices", big.source.vertex_count()), median_ms(r, [&] { (void)predict_rig(model, big.source, "s"); }), 0, ""});
+    timings.push_back({fmt::format("transfer, {} vertices each", small.source.vertex_count()),
+                       median_ms(r, [&] { (void)transfer_pose(model, small.source, small.reference); }), 0, ""});
+    timings.push_back({fmt::format("transfer, {} vertices each", big.source.vertex_count()),
+                       median_ms(r, [&] { (void)transfer_pose(model, big.source, big.reference); }), 0, ""});
+    const double sequence_ms = median_ms(r, [&] { (void)transfer_sequence(model, motion.source, motion.frames, names, sequence); });
+    timings.push_back({fmt::format("sequence of {} frames, batch {}", motion.frames.size(), sequence.batch), sequence_ms,
+                       1000.0 * static_cast<double>(motion.frames.size()) / sequence_ms, "frames"});
+    std::filesystem::remove_all(scratch);
+
+    if (!options->json.empty()) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const Timing& t : timings) {
+        nlohmann::json row = {{"what", t.what}, {"median_ms", t.median_ms}};
+        if (t.per_second > 0) row[t.item + "_per_second"] = t.per_second;
+        rows.push_back(row);
+      }
+      fmt::print("{}\n", nlohmann::json({{"threads", thread_count()}, {"repeat", r}, {"rows", rows}}).dump(1));
+      return;
+    }
+    fmt::print("{} threads, median of {} runs\n", thread_count(), r);
+    for (const Timing& t : timings) {
+      const std::string rate = t.per_second > 0 ? fmt::format("  ({:.1f} {}/s)", t.per_second, t.item) : "";
+      fmt::print("{:<44} {:>10.1f} ms{}\n", t.what, t.median_ms, rate);
+    }
+  });
+}
+
+}  // namespace skinpose::cli
