@@ -12,7 +12,7 @@ seed=20261215  # never used for training or tuning
 declare -A flags=([1k]="--vertices 1000" [3k]="--vertices 3000" [full]="--full-resolution" [53k]="--full-resolution --subdivide 1")
 for name in 1k 3k full 53k; do
   # shellcheck disable=SC2086  # the flags are words
-  "$skinpose" generate --out "$out/$name" --pairs "$pairs" --seed "$seed" ${flags[$name]} > /dev/null
+  "$skinpose" generate --out "$out/$name" --pairs "$pairs" --seed "$seed" ${flags[$name]} > /dev/null 2>&1
   echo "== $name: $("$skinpose" info "$out/$name/00000_source.obj" | awk '/vertices/ {print $2}') vertices"
   "$skinpose" eval --pairs "$out/$name" --model "$model" --json "$out/$name.json" 2> /dev/null
 done

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "model_option.h"
 #include "skinpose/eval/evaluation.h"
+#include "skinpose/infer/pose_transfer.h"
 #include "skinpose/util/atomic_file.h"
 
 namespace skinpose::cli {
@@ -16,6 +17,7 @@ void add_eval_command(CLI::App& app) {
     std::string pairs, json;
     std::vector<std::string> models;
     int max_pairs = -1;
+    int residual_smoothing = kDefaultResidualSmoothing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2)");
@@ -23,10 +25,12 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
   command->add_option("--json", options->json, "also write the report as JSON");
+  command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
   command->callback([options] {
     EvaluationOptions evaluation;
     evaluation.pairs = options->pairs;
     evaluation.max_pairs = options->max_pairs;
+    evaluation.residual_smoothing = options->residual_smoothing;
     if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     const EvaluationReport report = evaluate(evaluation);

@@ -54,6 +54,7 @@ void run_sequence(const Options& options) {
   sequence.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
+  sequence.residual_smoothing = options.residual_smoothing;
   const SequenceResult result = transfer_sequence(model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -71,6 +72,7 @@ void add_transfer_command(CLI::App& app) {
     FrameFlags frame, reference_frame;
     double smoothing = 1.0;
     int batch = 8;
+    int residual_smoothing = kDefaultResidualSmoothing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -81,6 +83,9 @@ void add_transfer_command(CLI::App& app) {
   reference->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
+  command->add_option("--residual-smoothing", options->residual_smoothing,
+                      "smoothing sweeps of the network's correction over skeleton LBS (0: the network's output as is)")
+      ->check(CLI::Range(0, 10000));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
@@ -107,6 +112,7 @@ void add_transfer_command(CLI::App& app) {
     transfer.reference_frame = options->reference_frame.options(options->frame);
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
+    transfer.residual_smoothing = options->residual_smoothing;
     const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

@@ -40,9 +40,16 @@ TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   SkinposeModel model = tiny_model(1000);
   const Mesh source = stretched_sphere(3, 2.0f);  // 642 vertices: nothing to simplify
   const Mesh reference = stretched_sphere(2, 1.5f);
-  const PoseTransferResult result = transfer_pose(model, source, reference);
+  PoseTransferOptions exact;
+  exact.residual_smoothing = 0;  // the network's correction as it is
+  const PoseTransferResult result = transfer_pose(model, source, reference, exact);
   ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
   EXPECT_EQ(result.posed.triangles, source.triangles);
+  // With the correction smoothed (the default), the result moves off the raw output, by
+  // less than the output moved the source.
+  const PoseTransferResult smooth = transfer_pose(model, source, reference);
+  EXPECT_GT((smooth.posed.vertices - result.posed.vertices).norm(), 0.0f);
+  EXPECT_LT((smooth.posed.vertices - result.posed.vertices).norm(), (result.posed.vertices - source.vertices).norm());
 
   const NetworkMesh s = prepare_network_mesh(source, model->config(), "s");
   const NetworkMesh r = prepare_network_mesh(reference, model->config(), "r");
@@ -91,7 +98,9 @@ TEST(PoseTransfer, PredictRigMatchesTheTransfersSourceRig) {
 TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
   SkinposeModel model = tiny_model(300);
   const Mesh source = stretched_sphere(4, 2.0f), reference = stretched_sphere(3, 1.2f);
-  const PoseTransferResult meters = transfer_pose(model, source, reference);
+  PoseTransferOptions options;
+  options.residual_smoothing = 0;  // an untrained network's raw residual: the strictest comparison of the frames alone
+  const PoseTransferResult meters = transfer_pose(model, source, reference, options);
   // The same source as a Z-up file in centimeters, placed elsewhere.
   CanonicalFrame file;
   file.rotation = rotation_to_y_up(Axis::positive_z);
@@ -99,7 +108,6 @@ TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
   file.center = Eigen::Vector3f(0.3f, -0.2f, 1.0f);
   Mesh source_file = source;
   source_file.vertices = from_canonical(file, (source.vertices.rowwise() - bounding_box(source.vertices).center().transpose()).eval());
-  PoseTransferOptions options;
   options.source_frame.up = Axis::positive_z;  // units told from the area
   const PoseTransferResult centimeters = transfer_pose(model, source_file, reference, options);
   const Vertices back = to_canonical(file, centimeters.posed.vertices);

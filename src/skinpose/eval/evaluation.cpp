@@ -69,8 +69,9 @@ std::string method_name(const std::filesystem::path& path, const NetworkConfig& 
 }
 
 /// Generated pairs are in the networks' frame already: meters, +Y up, +Z front.
-PoseTransferOptions transfer_options(const PairFiles& files) {
+PoseTransferOptions transfer_options(const PairFiles& files, int residual_smoothing) {
   PoseTransferOptions options;
+  options.residual_smoothing = residual_smoothing;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
   options.source_name = files.source.string();
   options.reference_name = files.reference.string();
@@ -105,7 +106,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     }
     for (std::size_t m = 0; m < models.size(); ++m) {
       const auto start = Clock::now();
-      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i]));
+      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i], options.residual_smoothing));
       model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
       if (m == 0) {
         const auto skeleton_start = Clock::now();

@@ -29,6 +29,7 @@ struct EvaluationOptions {
   std::filesystem::path pairs;               ///< a folder written by `skinpose generate`
   std::vector<std::filesystem::path> models; ///< at least one
   int max_pairs = -1;                        ///< -1: all
+  int residual_smoothing = 10;               ///< PoseTransferOptions::residual_smoothing (its default)
   bool show_progress = true;
 };
 

@@ -23,6 +23,7 @@ struct PreparedSource::State {
   Rig kept_rig;          ///< at the kept vertices
   Rig rig;               ///< at every welded vertex, canonical frame
   std::unique_ptr<SubsetInterpolator> interpolator;
+  VertexRings kept_rings;  ///< of the network mesh, for smoothing residuals
 };
 
 namespace {
@@ -44,6 +45,25 @@ struct PreparedReference {
 
 torch::Tensor repeat(const torch::Tensor& t, long long times) { return t.expand({times, -1, -1}).contiguous(); }
 
+/// `sweeps` Jacobi steps of r ← ½ r + ½ mean(1-ring of r).
+Vertices smoothed(const Vertices& values, const VertexRings& rings, int sweeps) {
+  Vertices current = values, next(values.rows(), 3);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (Eigen::Index v = 0; v < current.rows(); ++v) {
+      const auto begin = rings.offsets[static_cast<std::size_t>(v)], end = rings.offsets[static_cast<std::size_t>(v) + 1];
+      if (begin == end) {
+        next.row(v) = current.row(v);
+        continue;
+      }
+      Eigen::RowVector3f sum = Eigen::RowVector3f::Zero();
+      for (auto i = begin; i < end; ++i) sum += current.row(rings.neighbors[static_cast<std::size_t>(i)]);
+      next.row(v) = 0.5f * current.row(v) + 0.5f * sum / static_cast<float>(end - begin);
+    }
+    std::swap(current, next);
+  }
+  return current;
+}
+
 }  // namespace
 
 PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name)
@@ -60,6 +80,7 @@ PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, co
   s.kept_rig = network_resolution_rig(s.config, s.network, s.network_rig);
   s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
   s.rig = full_resolution_rig(s.config, s.network, s.network_rig, *s.interpolator);
+  s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
 }
 
 PreparedSource::~PreparedSource() = default;
@@ -83,7 +104,8 @@ Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vert
 }
 
 std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
-                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch) {
+                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
+                                   int residual_smoothing) {
   const PreparedSource::State& s = source.state();
   std::vector<FramePose> frames(references.size());
   const torch::Device device = model->parameters().front().device();
@@ -131,7 +153,7 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
       frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
                                               s.config.joint_parents);
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
-      frame.kept_residual = kept_posed - skinned;
+      frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
@@ -144,7 +166,8 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
 
 PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
   const PreparedSource prepared(model, source, options.source_frame, options.source_name);
-  FramePose frame = std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}).front());
+  FramePose frame =
+      std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing).front());
   PoseTransferResult result;
   result.posed = prepared.assemble(frame.transforms, frame.kept_residual);
   result.source_rig = prepared.file_rig();

@@ -5,7 +5,8 @@
 /// resolution; the result reaches every source vertex as LBS with per-joint rigid transforms
 /// fitted to the network's output (weighted Kabsch, skinning_fit.h) plus the network's
 /// residual over that LBS, carried by SubsetInterpolator. Where every vertex was kept (a mesh
-/// at the network resolution) the result is the network's output exactly. Each mesh is put
+/// at the network resolution) and an unsmoothed residual, the result is the network's output
+/// exactly. Each mesh is put
 /// in the networks' frame first (user_frame.h: axes, units from its area, centre; seams
 /// welded) and the result goes back to the source's; its bounding-box centre is the
 /// source's, as the networks work on centred meshes.
@@ -23,9 +24,16 @@
 
 namespace skinpose {
 
+/// Sweeps of Laplacian smoothing (λ = ½ over the network mesh's 1-rings) applied to the
+/// network's residual over LBS before it is carried to every vertex: the residual holds
+/// smooth corrections (pose-dependent bulges), and what varies from vertex to vertex in it
+/// is the network's noise. 0 keeps the network's output exactly at the kept vertices.
+inline constexpr int kDefaultResidualSmoothing = 10;
+
 struct PoseTransferOptions {
   FrameOptions source_frame, reference_frame;
   std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
+  int residual_smoothing = kDefaultResidualSmoothing;
 };
 
 struct PoseTransferResult {
@@ -74,6 +82,7 @@ struct FramePose {
 /// The references through the networks; those with equal network vertex counts are run
 /// `batch` at a time.
 std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
-                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1);
+                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1,
+                                   int residual_smoothing = kDefaultResidualSmoothing);
 
 }  // namespace skinpose

@@ -99,7 +99,7 @@ SequenceResult transfer_sequence(SkinposeModel& model, const Mesh& source, const
     std::vector<const Mesh*> group;
     std::vector<std::string> group_names;
     for (std::size_t i = first; i < std::min(references.size(), first + chunk); ++i) group.push_back(&references[i]), group_names.push_back(names[i]);
-    for (FramePose& f : pose_frames(model, prepared, group, options.reference_frame, group_names, options.batch)) frames.push_back(std::move(f));
+    for (FramePose& f : pose_frames(model, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing)) frames.push_back(std::move(f));
     progress.update(static_cast<long long>(frames.size()));
   }
   const std::vector<FramePose> smooth = smoothed(frames, rest, options.smoothing_frames);

@@ -20,6 +20,7 @@ struct SequenceOptions {
   std::string source_name = "source";
   int batch = 8;                 ///< reference frames per network pass
   double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
+  int residual_smoothing = kDefaultResidualSmoothing;  ///< as PoseTransferOptions
   bool show_progress = true;
 };
 
