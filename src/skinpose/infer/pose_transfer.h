@@ -5,11 +5,10 @@
 /// resolution; the result reaches every source vertex as LBS with per-joint rigid transforms
 /// fitted to the network's output (weighted Kabsch, skinning_fit.h) plus the network's
 /// residual over that LBS, carried by SubsetInterpolator. Where every vertex was kept (a mesh
-/// at the network resolution) and an unsmoothed residual, the result is the network's output
-/// exactly. Each mesh is put
-/// in the networks' frame first (user_frame.h: axes, units from its area, centre; seams
-/// welded) and the result goes back to the source's; its bounding-box centre is the
-/// source's, as the networks work on centred meshes.
+/// at the network resolution) and the residual is not smoothed, the result is the network's
+/// output exactly. Each mesh is put in the networks' frame first (user_frame.h: axes, units
+/// from its area, centre; seams welded) and the result goes back to the source's; its
+/// bounding-box centre is the source's, as the networks work on centred meshes.
 ///
 /// For many references (a sequence) the source is prepared and rigged once
 /// (`PreparedSource`) and the references go through the networks in batches (`pose_frames`).
