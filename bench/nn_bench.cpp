@@ -102,7 +102,7 @@ void full_model(benchmark::State& state, bool transfer, bool backward) {
   for (auto _ : state) {
     torch::Tensor loss;
     if (transfer) {
-      const TransferInput in{inputs().vertices, inputs().rings, weights, joints, inputs().vertices, inputs().rings, weights, joints};
+      const TransferInput in{inputs().vertices, inputs().rings, weights, joints, inputs().vertices, inputs().rings, weights, joints, torch::Tensor(), torch::Tensor()};  // kNN built inside
       loss = model->transfer->forward(in).pow(2).mean();
     } else {
       const RigPrediction rig = model->rigging->forward(inputs().vertices, inputs().rings);

@@ -170,6 +170,28 @@ TEST(PoseTransfer, APointCloudIsRiggedAndPosedThroughItsXyzNeighbours) {
   EXPECT_EQ(prepare_network_mesh(cloud, model->config(), "cloud").vertex_count(), 300);
 }
 
+TEST(PoseTransfer, SeveralComponentsAndNonManifoldEdgesArePosedTogether) {
+  // A body with a separate "eye" (another closed component) and a fin of three triangles on
+  // one edge (a non-manifold edge), as characters with eyes, hair cards and clothes have.
+  SkinposeModel model = tiny_model(300);
+  Mesh body = stretched_sphere(4, 2.0f);
+  Mesh eye = test::icosphere(1);
+  eye.vertices *= 0.02f;
+  eye.vertices.col(1).array() += body.vertices.col(1).maxCoeff() * 0.8f;
+  const int base = body.vertex_count();
+  Mesh both = body;
+  both.vertices.conservativeResize(base + eye.vertex_count() + 1, 3);
+  both.vertices.middleRows(base, eye.vertex_count()) = eye.vertices;
+  both.vertices.row(base + eye.vertex_count()) = body.vertices.row(body.triangles(0, 0)) * 1.05f;  // the fin's tip
+  both.triangles.conservativeResize(body.triangle_count() + eye.triangle_count() + 1, 3);
+  both.triangles.middleRows(body.triangle_count(), eye.triangle_count()) = (eye.triangles.array() + base).matrix();
+  both.triangles.row(body.triangle_count() + eye.triangle_count()) << body.triangles(0, 0), body.triangles(0, 1), base + eye.vertex_count();
+  const PoseTransferResult result = transfer_pose(model, both, stretched_sphere(3, 1.0f));
+  ASSERT_EQ(result.posed.vertex_count(), both.vertex_count());
+  EXPECT_TRUE(result.posed.vertices.allFinite());
+  expect_valid_rig(result.source_rig, both.vertex_count());
+}
+
 TEST(PoseTransfer, TooSmallInputIsAnError) {
   SkinposeModel model = tiny_model(300);
   Mesh tiny;  // one triangle: fewer points than the network's k neighbours
