@@ -77,10 +77,10 @@ void add_transfer_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
-  auto* reference = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
+  auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
                                        "a folder of reference frames (mesh files, in name order): -o is then a folder");
-  reference->excludes(sequence);
+  reference_option->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
   command->add_option("--residual-smoothing", options->residual_smoothing,

@@ -138,5 +138,32 @@ TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransfer
   EXPECT_THROW(train(options, generator), InvalidInputError);
 }
 
+TEST_F(SyntheticTraining, InitGoesOnAtAnotherNetworkResolutionButNotAnotherShape) {
+  at::set_num_threads(1);
+  torch::manual_seed(9);
+  NetworkConfig coarse = test::tiny_network();
+  coarse.network_vertices = 100;
+  SkinposeModel initial(coarse);
+  save_model(dir.path("coarse.pt"), initial);
+  TrainOptions options;
+  options.stages = {2};  // the rig is frozen: it comes out as it went in
+  options.steps = {1};
+  options.batch = 1;
+  options.validation_pairs = 1;
+  options.show_progress = false;
+  options.network = test::tiny_network();
+  options.network.network_vertices = 144;
+  options.init = dir.path("coarse.pt");
+  options.out = dir.path("fine.pt");
+  train(options, generator);
+  const LoadedModel trained = load_model(dir.path("fine.pt"));
+  EXPECT_EQ(trained.model->config().network_vertices, 144);
+  auto expected = initial->rigging->named_parameters();
+  for (const auto& item : trained.model->rigging->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), *expected.find(item.key()))) << item.key();
+  options.network.decoder_width = 32;
+  options.out = dir.path("other.pt");
+  EXPECT_THROW(train(options, generator), InvalidInputError);
+}
+
 }  // namespace
 }  // namespace skinpose

@@ -238,6 +238,19 @@ Checkpoint load_checkpoint(const std::filesystem::path& path, SkinposeModel& mod
   return checkpoint;
 }
 
+/// Copies every parameter of `from` into `to`, which must have each by name and shape.
+void copy_parameters(const torch::nn::Module& from, torch::nn::Module& to, const std::filesystem::path& file, const char* flag) {
+  const torch::NoGradGuard no_grad;
+  auto into = to.named_parameters();
+  for (const auto& item : from.named_parameters()) {
+    torch::Tensor* target = into.find(item.key());
+    if (target == nullptr || target->sizes() != item.value().sizes()) {
+      throw InvalidInputError(fmt::format("{}: {} model's network differs ({})", file.string(), flag, item.key()));
+    }
+    target->copy_(item.value());
+  }
+}
+
 }  // namespace
 
 ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGenerator> generator) {
@@ -250,23 +263,17 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
   const auto started = std::chrono::steady_clock::now();
   SkinposeModel model(options.network);
   if (!options.init.empty() && !options.resume) {  // a checkpoint already holds every weight
-    LoadedModel initial = load_model(options.init);
-    if (config_to_json(initial.model->config()) != config_to_json(options.network)) {
-      throw InvalidInputError(fmt::format("{}: --init model has another network config", options.init.string()));
-    }
-    model = initial.model;
+    const LoadedModel initial = load_model(options.init);
+    // The resolution meshes are resampled to is no weight: a model may go on at another one.
+    nlohmann::json before = config_to_json(initial.model->config()), now = config_to_json(options.network);
+    before.erase("network_vertices");
+    now.erase("network_vertices");
+    if (before != now) throw InvalidInputError(fmt::format("{}: --init model has another network config", options.init.string()));
+    copy_parameters(*initial.model, *model, options.init, "--init");
   }
   if (!options.init_rigging.empty() && !options.resume) {
-    LoadedModel initial = load_model(options.init_rigging);
-    const torch::NoGradGuard no_grad;
-    auto into = model->rigging->named_parameters();
-    for (const auto& item : initial.model->rigging->named_parameters()) {
-      const torch::Tensor* target = into.find(item.key());
-      if (target == nullptr || target->sizes() != item.value().sizes()) {
-        throw InvalidInputError(fmt::format("{}: --init-rigging model's rigging net differs ({})", options.init_rigging.string(), item.key()));
-      }
-      target->copy_(item.value());
-    }
+    const LoadedModel initial = load_model(options.init_rigging);
+    copy_parameters(*initial.model->rigging, *model->rigging, options.init_rigging, "--init-rigging");
   }
   model->to(device);
   const int joints = options.network.joint_count();
