@@ -28,13 +28,6 @@ struct PreparedSource::State {
 
 namespace {
 
-Vertices to_vertices(const torch::Tensor& tensor) {
-  const torch::Tensor t = tensor.to(torch::kCPU, torch::kFloat32).contiguous();
-  Vertices vertices(t.size(0), 3);
-  std::copy_n(t.data_ptr<float>(), t.numel(), vertices.data());
-  return vertices;
-}
-
 /// A reference made ready for the networks (canonical frame, welded, network mesh, rig).
 struct PreparedReference {
   CanonicalFrame frame;
@@ -149,7 +142,7 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
       const PreparedReference& r = group[static_cast<std::size_t>(i)];
       FramePose& frame = frames[first + static_cast<std::size_t>(i)];
       // In the source's canonical frame; the network frame differs by the kept vertices' centre.
-      const Vertices kept_posed = (to_vertices(predicted[i]).rowwise() + s.network.centre.transpose()).eval();
+      const Vertices kept_posed = (Vertices(tensor_values(predicted[i])).rowwise() + s.network.centre.transpose()).eval();
       frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
                                               s.config.joint_parents);
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);

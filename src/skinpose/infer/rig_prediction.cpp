@@ -8,24 +8,18 @@
 #include <torch/utils.h>
 
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
 
 namespace {
 
-VertexValues to_values(const torch::Tensor& tensor) {
-  const torch::Tensor t = tensor.to(torch::kCPU, torch::kFloat32).contiguous();
-  VertexValues values(t.size(0), t.size(1));
-  std::copy_n(t.data_ptr<float>(), t.numel(), values.data());
-  return values;
-}
-
 Rig empty_rig(const NetworkConfig& config, const NetworkRig& rig, const Eigen::Vector3f& centre) {
   Rig out;
   out.joint_names = config.joint_names;
   out.joint_parents = config.joint_parents;
-  const VertexValues joints = to_values(rig.joints[0]);
+  const VertexValues joints = tensor_values(rig.joints[0]);
   out.joints = (joints.rowwise() + centre.transpose()).eval();
   return out;
 }
@@ -63,14 +57,14 @@ void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
 
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig) {
   Rig out = empty_rig(config, rig, mesh.centre);
-  set_sparse_weights(out, to_values(rig.weights[0]), config.sparse_top_k);
+  set_sparse_weights(out, tensor_values(rig.weights[0]), config.sparse_top_k);
   return out;
 }
 
 Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
                         const SubsetInterpolator& interpolator) {
   Rig out = empty_rig(config, rig, prepared.centre);
-  set_sparse_weights(out, interpolator.interpolate(to_values(rig.weights[0])), config.sparse_top_k);
+  set_sparse_weights(out, interpolator.interpolate(tensor_values(rig.weights[0])), config.sparse_top_k);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "skinpose/nn/mesh_topology.h"
 
+#include <algorithm>
+
 #include <ATen/ATen.h>
 
 #include "skinpose/mesh/topology.h"
@@ -9,6 +11,13 @@ namespace skinpose {
 
 at::Tensor vertex_tensor(const Vertices& vertices) {
   return at::from_blob(const_cast<float*>(vertices.data()), {vertices.rows(), 3}, at::kFloat).clone();
+}
+
+VertexValues tensor_values(const at::Tensor& tensor) {
+  const at::Tensor t = tensor.to(at::kCPU, at::kFloat).contiguous();
+  VertexValues values(t.size(0), t.size(1));
+  std::copy_n(t.data_ptr<float>(), t.numel(), values.data());
+  return values;
 }
 
 at::Tensor ring_neighbors(const Vertices& vertices, const Triangles& triangles, int fallback_k) {

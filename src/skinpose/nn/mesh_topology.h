@@ -5,6 +5,7 @@
 #include <ATen/Tensor.h>
 
 #include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/subset_interpolation.h"
 
 namespace skinpose {
 
@@ -19,6 +20,9 @@ at::Tensor edge_tensor(const Triangles& triangles);
 
 /// vertices [V,3] → float32 tensor [V,3] (a copy).
 at::Tensor vertex_tensor(const Vertices& vertices);
+
+/// The other way: a 2-D tensor [N,C] (any device or float type) → a row-major float matrix.
+VertexValues tensor_values(const at::Tensor& tensor);
 
 /// Rings of several meshes stacked to [B,V,R_max], each padded to the widest.
 at::Tensor stack_rings(const std::vector<at::Tensor>& rings);
