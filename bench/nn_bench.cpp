@@ -6,9 +6,11 @@
 #include <torch/torch.h>
 
 #include "skinpose/nn/gk_edge_conv.h"
+#include "skinpose/nn/knn.h"
 #include "skinpose/nn/mesh_topology.h"
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/runtime/allocator.h"
+#include "skinpose/runtime/threads.h"
 #include "skinpose/mesh/simplify.h"
 #include "support/test_meshes.h"
 
@@ -38,7 +40,7 @@ void set_threads(benchmark::State& state) {
   static std::map<int, Inputs> made;
   static const bool configured = (keep_freed_memory_for_reuse(), true);  // as the command line does
   (void)configured;
-  at::set_num_threads(static_cast<int>(state.range(0)));
+  set_thread_count(static_cast<int>(state.range(0)));  // as the command line does
   const int count = state.range(1) > 0 ? static_cast<int>(state.range(1)) : 2000;
   current = &made.try_emplace(count, count).first->second;
   state.counters["vertices"] = static_cast<double>(current->vertices.size(1));
@@ -63,6 +65,18 @@ BENCHMARK(BM_GKEdgeConv64_Forward)->Args({2, 2000})->Unit(benchmark::kMillisecon
 BENCHMARK(BM_GKEdgeConv64_Forward_Reference)->Args({2, 2000})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GKEdgeConv64_Backward)->Args({2, 2000})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GKEdgeConv64_Backward_Reference)->Args({2, 2000})->Unit(benchmark::kMillisecond);
+
+/// The dynamic kNN of one layer (64 channels), our selection against a whole-matrix at::topk.
+void knn(benchmark::State& state, bool reference) {
+  set_threads(state);
+  const torch::Tensor x = torch::randn({kBatch, inputs().vertices.size(1), 64});
+  for (auto _ : state) benchmark::DoNotOptimize((reference ? knn_indices_reference(x, 16) : knn_indices(x, 16)).data_ptr());
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+void BM_Knn64(benchmark::State& s) { knn(s, false); }
+void BM_Knn64_Reference(benchmark::State& s) { knn(s, true); }
+BENCHMARK(BM_Knn64)->Args({2, 1000})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Knn64_Reference)->Args({2, 1000})->Args({2, 2000})->Unit(benchmark::kMillisecond);
 
 /// Multiply-add FLOPs (×2) of one GKEdgeConv layer's dense parts on V points: the kNN
 /// distance matmul, two EdgeConv projections each, and the mixing layer.

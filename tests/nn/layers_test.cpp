@@ -73,6 +73,34 @@ TEST(Knn, FindsTheNearestPointsIncludingItself) {
   EXPECT_EQ(nearest[0][3][1].item<int64_t>(), 1);
 }
 
+/// Squared distances from each point to its chosen neighbours, sorted: equal for two
+/// correct kNN even where near-ties are broken differently.
+torch::Tensor neighbour_distances(const torch::Tensor& points, const torch::Tensor& indices) {
+  const int64_t b = points.size(0), v = points.size(1), k = indices.size(2), c = points.size(2);
+  const torch::Tensor gathered = points.gather(1, indices.reshape({b, v * k, 1}).expand({b, v * k, c})).reshape({b, v, k, c});
+  return std::get<0>((gathered - points.unsqueeze(2)).pow(2).sum(-1).sort(-1));
+}
+
+TEST(Knn, FastSelectionAgreesWithTopK) {
+  torch::manual_seed(3);
+  for (const auto& shape : std::vector<std::vector<int64_t>>{{2, 700, 64}, {1, 300, 3}, {1, 10, 4}}) {
+    const torch::Tensor points = torch::randn(shape);
+    const torch::Tensor fast = knn_indices(points, 16);
+    const torch::Tensor reference = knn_indices_reference(points, 16);
+    ASSERT_EQ(fast.sizes(), reference.sizes());
+    EXPECT_TRUE(torch::allclose(neighbour_distances(points, fast), neighbour_distances(points, reference), 1e-4, 1e-4));
+    EXPECT_TRUE(fast.select(2, 0).equal(torch::arange(shape[1]).unsqueeze(0).expand({shape[0], shape[1]})));  // nearest first: itself
+  }
+}
+
+TEST(Knn, DuplicatePointsGiveValidIndices) {
+  const torch::Tensor points = torch::zeros({1, 5, 3});
+  const torch::Tensor nearest = knn_indices(points, 3);
+  EXPECT_TRUE(std::get<0>(nearest.min(-1)).ge(0).all().item<bool>());
+  EXPECT_TRUE(std::get<0>(nearest.max(-1)).lt(5).all().item<bool>());
+  EXPECT_TRUE(nearest[0][2].equal(torch::tensor({0, 1, 2}, torch::kLong)));  // earliest among equals
+}
+
 TEST(EdgeConv, DecomposedFormEqualsThePerEdgeMlp) {
   torch::manual_seed(1);
   EdgeConv conv(5, 7);

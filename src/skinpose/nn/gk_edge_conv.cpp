@@ -16,7 +16,7 @@ torch::Tensor GKEdgeConvImpl::forward(const torch::Tensor& features, const torch
 }
 
 torch::Tensor GKEdgeConvImpl::forward_reference(const torch::Tensor& features, const torch::Tensor& rings) {
-  const torch::Tensor knn = knn_indices(features, k_);
+  const torch::Tensor knn = knn_indices_reference(features, k_);
   return leaky(mix_->forward(torch::cat({dynamic_->forward_reference(features, knn), ring_->forward_reference(features, rings)}, -1)));
 }
 

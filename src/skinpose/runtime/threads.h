@@ -9,7 +9,8 @@ namespace skinpose {
 /// The number of hardware threads, at least 1.
 int hardware_thread_count();
 
-/// Sets LibTorch's intra-op thread count (and OpenMP's, which LibTorch uses) to `count`.
+/// Sets LibTorch's intra-op thread count (and OpenMP's, which LibTorch uses) to `count`,
+/// and OpenBLAS's own pool, where it is the BLAS, to one thread.
 /// Throws InvalidInputError when `count` < 1.
 void set_thread_count(int count);
 
