@@ -11,6 +11,7 @@
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/runtime/allocator.h"
 #include "skinpose/runtime/threads.h"
+#include "skinpose/train/training_step.h"
 #include "skinpose/mesh/simplify.h"
 #include "support/test_meshes.h"
 
@@ -24,12 +25,13 @@ constexpr int kBatch = 4;
 /// A sphere simplified to `vertices` (the network resolution is the second benchmark
 /// argument), its rings, batched.
 struct Inputs {
-  torch::Tensor vertices, rings;
+  torch::Tensor vertices, rings, edges;
   explicit Inputs(int count) {
     torch::manual_seed(0);
     const Mesh mesh = simplify_to_vertex_count(test::icosphere(5), count).mesh;
     vertices = vertex_tensor(mesh.vertices).unsqueeze(0).repeat({kBatch, 1, 1}) * 0.8;
     rings = ring_neighbors(mesh.vertices, mesh.triangles).unsqueeze(0).repeat({kBatch, 1, 1});
+    edges = edge_tensor(mesh.triangles).unsqueeze(0).repeat({kBatch, 1, 1});
   }
 };
 
@@ -138,6 +140,27 @@ BENCHMARK(BM_RiggingNet_Forward)->Args({2, 1000})->Args({2, 2000})->Unit(benchma
 BENCHMARK(BM_RiggingNet_ForwardBackward)->Args({2, 1000})->Args({2, 1500})->Args({2, 2000})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TransferNet_Forward)->Args({2, 1000})->Args({2, 2000})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TransferNet_ForwardBackward)->Args({2, 1000})->Args({2, 1500})->Args({2, 2000})->Unit(benchmark::kMillisecond);
+
+/// One whole training step of stage 1, 2 or 3 (the first argument) on a prepared batch, as
+/// the trainer runs it: rig source and reference, transfer, eq. (15), backward, clip, Adam.
+/// (The trainer prepares batches, kNN of the positions included, on a background thread.)
+void BM_TrainingStep(benchmark::State& state) {
+  set_threads(state);
+  SkinposeModel model(NetworkConfig::standard());
+  const StageSettings stage = stage_settings(static_cast<int>(state.range(2)));
+  TrainingBatch batch;
+  batch.source_weights = batch.reference_weights = torch::softmax(4.0 * torch::randn({kBatch, inputs().vertices.size(1), 24}), -1);
+  batch.source_joints = batch.reference_joints = torch::randn({kBatch, 24, 3}) * 0.3;
+  const torch::Tensor knn = knn_indices(inputs().vertices, model->config().knn);
+  batch.input = {inputs().vertices, inputs().rings, batch.source_weights, batch.source_joints, inputs().vertices, inputs().rings,
+                 batch.reference_weights, batch.reference_joints, knn, knn};
+  batch.target = inputs().vertices * 1.1;
+  batch.source_edges = inputs().edges;
+  torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
+  for (auto _ : state) benchmark::DoNotOptimize(training_step(model, optimizer, batch, stage, 1.0).total.data_ptr());
+  state.SetItemsProcessed(state.iterations() * kBatch);
+}
+BENCHMARK(BM_TrainingStep)->Args({2, 1000, 1})->Args({2, 1000, 2})->Args({2, 1000, 3})->Unit(benchmark::kMillisecond);
 
 /// The machine's dense matmul rate, the yardstick for the networks' FLOPs.
 void BM_Matmul512(benchmark::State& state) {

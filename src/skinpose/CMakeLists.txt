@@ -88,7 +88,8 @@ add_library(skinpose_train
   train/cosine_schedule.cpp
   train/losses.cpp
   train/trainer.cpp
-  train/training_batch.cpp)
+  train/training_batch.cpp
+  train/training_step.cpp)
 target_link_libraries(skinpose_train PUBLIC skinpose_nn skinpose_data)
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SKINPOSE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,10 +1,8 @@
 #pragma once
 /// \file trainer.h
-/// The seed's three-stage training (§4), on pairs generated on the fly in a background
-/// thread, with validation, a JSONL log, atomic checkpoints and exact resumption.
-///   stage 1: rigging only, L = L_s + L_c                       (α = β = 1)
-///   stage 2: rigging frozen, L = L_v + 5e-4 · L_e              (γ = 1, δ = 5e-4)
-///   stage 3: everything, L = 0.1 L_s + 0.1 L_c + L_v + 5e-4 L_e
+/// The seed's three-stage training (§4; one stage's step is training_step.h), on pairs
+/// generated on the fly in a background thread, with validation, a JSONL log, atomic
+/// checkpoints and exact resumption.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,19 +14,9 @@
 
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/nn/network_config.h"
+#include "skinpose/train/training_step.h"
 
 namespace skinpose {
-
-struct StageSettings {
-  int stage = 1;
-  double alpha = 1, beta = 1, gamma = 0, delta = 0;  ///< eq. (15)
-  double learning_rate = 1e-4;
-  bool train_rigging = true;
-  bool train_transfer = false;
-  bool weight_support = true;  ///< add weight_support_loss to eq. (17) (ours; see losses.h)
-};
-/// The paper's weights and learning rates for stage 1, 2 or 3.
-StageSettings stage_settings(int stage);
 
 struct TrainOptions {
   std::filesystem::path out;           ///< the model file; OUT.ckpt, OUT.best and OUT.log.jsonl beside it
