@@ -12,6 +12,7 @@ packages=(
   libtinygltf-dev libstb-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev libzip-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels                      # characters made elsewhere, read by tests in place
+  assimp-utils                           # the assimp CLI: converts one of them to an animated GLB in a test
 )
 
 missing=()

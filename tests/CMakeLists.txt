@@ -19,6 +19,7 @@ skinpose_add_tests(mesh_tests
   mesh/canonical_frame_test.cpp
   mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
+  mesh/gltf_animation_test.cpp
   mesh/gltf_io_test.cpp
   mesh/makehuman_mesh_test.cpp
   mesh/mesh_info_test.cpp

@@ -11,6 +11,7 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/gltf_animation.h"
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
@@ -35,17 +36,28 @@ std::vector<Eigen::Matrix4f> posed_joint_frames(const Rig& rig, const Transforms
 template <typename Options>
 void run_sequence(const Options& options) {
   if (!options.render.empty()) throw InvalidInputError("--render: draws single transfers; render frames with `skinpose render`");
-  const std::filesystem::path folder = options.reference_sequence;
-  if (!std::filesystem::is_directory(folder)) throw IoError(fmt::format("{}: not a folder", folder.string()));
-  std::vector<std::filesystem::path> paths;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.is_regular_file() && is_readable_mesh_extension(lowercase_extension(entry.path()))) paths.push_back(entry.path());
-  }
-  std::sort(paths.begin(), paths.end());
-  if (paths.empty()) throw InvalidInputError(fmt::format("{}: no mesh files in the folder", folder.string()));
+  const std::filesystem::path sequence_path = options.reference_sequence;
   std::vector<Mesh> references;
-  std::vector<std::string> names;
-  for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string());
+  std::vector<std::string> names;  // for errors
+  std::vector<std::string> stems;  // of the output files
+  const std::string extension = lowercase_extension(sequence_path);
+  if (std::filesystem::is_regular_file(sequence_path) && (extension == ".glb" || extension == ".gltf")) {
+    AnimationFrames animation = sample_gltf_animation(sequence_path, options.fps);
+    for (std::size_t i = 0; i < animation.frames.size(); ++i) {
+      names.push_back(fmt::format("{} ('{}' at {:.3f} s)", sequence_path.string(), animation.name, animation.times[i]));
+      stems.push_back(fmt::format("{:04d}", i));
+    }
+    references = std::move(animation.frames);
+  } else {
+    if (!std::filesystem::is_directory(sequence_path)) throw IoError(fmt::format("{}: not a folder or an animated .glb/.gltf", sequence_path.string()));
+    std::vector<std::filesystem::path> paths;
+    for (const auto& entry : std::filesystem::directory_iterator(sequence_path)) {
+      if (entry.is_regular_file() && is_readable_mesh_extension(lowercase_extension(entry.path()))) paths.push_back(entry.path());
+    }
+    std::sort(paths.begin(), paths.end());
+    if (paths.empty()) throw InvalidInputError(fmt::format("{}: no mesh files in the folder", sequence_path.string()));
+    for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string()), stems.push_back(path.stem().string());
+  }
   const Mesh source = read_mesh(options.source);
   SkinposeModel model = load_inference_model(options.model);
   SequenceOptions sequence;
@@ -57,11 +69,9 @@ void run_sequence(const Options& options) {
   sequence.residual_smoothing = options.residual_smoothing;
   const SequenceResult result = transfer_sequence(model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    write_mesh(std::filesystem::path(options.out) / (paths[i].stem().string() + options.format), result.frames[i]);
-  }
-  fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", paths.size(), result.seconds,
-             static_cast<double>(paths.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
+  for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
+  fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", stems.size(), result.seconds,
+             static_cast<double>(stems.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
 }
 
 }  // namespace
@@ -71,6 +81,7 @@ void add_transfer_command(CLI::App& app) {
     std::string source, reference, reference_sequence, out, model, render, format = ".obj";
     FrameFlags frame, reference_frame;
     double smoothing = 1.0;
+    double fps = 30.0;
     int batch = 8;
     int residual_smoothing = kDefaultResidualSmoothing;
   };
@@ -79,13 +90,14 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
   auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
-                                       "a folder of reference frames (mesh files, in name order): -o is then a folder");
+                                       "a folder of reference frames (mesh files, in name order) or an animated .glb/.gltf: -o is then a folder");
   reference_option->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
   command->add_option("--residual-smoothing", options->residual_smoothing,
                       "smoothing sweeps of the network's correction over skeleton LBS (0: the network's output as is)")
       ->check(CLI::Range(0, 10000));
+  command->add_option("--fps", options->fps, "animated .glb/.gltf references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
@@ -95,7 +107,7 @@ void add_transfer_command(CLI::App& app) {
   add_frame_options(command, options->reference_frame, "reference-", "the reference's (default: as the source's)");
   command->callback([options] {
     if (options->reference.empty() == options->reference_sequence.empty()) {
-      throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR");
+      throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR|ANIMATED.glb");
     }
     if (!options->reference_sequence.empty()) {
       run_sequence(*options);

@@ -19,6 +19,8 @@ add_library(skinpose_mesh
   mesh/assimp_io.cpp
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
+  mesh/gltf_animation.cpp
+  mesh/gltf_document.cpp
   mesh/gltf_io.cpp
   mesh/mesh_info.cpp
   mesh/mesh_io.cpp

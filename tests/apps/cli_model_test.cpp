@@ -1,5 +1,7 @@
 // The commands that run a model: rig, transfer, eval, on a tiny untrained network (what is
 // checked is the plumbing: files, formats, vertex order, errors; quality is `eval`'s job).
+#include <cstdlib>
+
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <fmt/format.h>
@@ -134,6 +136,38 @@ TEST(CliModel, RealCharactersInOtherFormatsAndFramesKeepTheirVertices) {
     ASSERT_TRUE(out.skin.has_value());
     EXPECT_EQ(out.skin->joint_count(), 24);
   }
+}
+
+// A glTF character from outside: assimp's own exporter (assimp-utils) turns BCN_Epileptic.X
+// into a skinned, animated GLB ("Epileptisch", 3.3 s), which is then a source, and a
+// reference sequence played back from its animation.
+TEST(CliModel, AnAnimatedGlbFromAssimpIsASourceAndAReferenceSequence) {
+  const std::filesystem::path character = "/usr/share/assimp/models/X/BCN_Epileptic.X";
+  if (!std::filesystem::exists(character) || !std::filesystem::exists("/usr/bin/assimp")) {
+    GTEST_SKIP() << "assimp-testmodels or assimp-utils not installed (apt-get install assimp-testmodels assimp-utils)";
+  }
+  const Fixture f;
+  const std::string glb = f.dir.path("bcn.glb").string();
+  ASSERT_EQ(std::system(fmt::format("/usr/bin/assimp export '{}' '{}' -fglb2 > /dev/null", character.string(), glb).c_str()), 0);
+  const Mesh character_mesh = read_mesh(glb);
+  const std::string body = f.body("body.obj", 3, 2.0f);
+
+  const CliRun posed = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference '{}' -o '{}' --model '{}'", glb, body,
+                                                  f.dir.path("posed.glb").string(), f.model));
+  ASSERT_EQ(posed.exit_code, 0) << posed.err;
+  const Mesh out = read_mesh(f.dir.path("posed.glb"));
+  EXPECT_EQ(out.vertex_count(), character_mesh.vertex_count());
+  EXPECT_EQ(out.triangles, character_mesh.triangles);
+
+  const CliRun sequence = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference-sequence '{}' --fps 2 -o '{}' --model '{}'",
+                                                     body, glb, f.dir.path("frames").string(), f.model));
+  ASSERT_EQ(sequence.exit_code, 0) << sequence.err;
+  EXPECT_NE(sequence.out.find("7 frames"), std::string::npos) << sequence.out;  // 0, 0.5, …, 3 s of 3.3
+  const int body_vertices = read_mesh(body).vertex_count();
+  for (int t = 0; t < 7; ++t) EXPECT_EQ(read_mesh(f.dir.path(fmt::format("frames/{:04d}.obj", t))).vertex_count(), body_vertices);
+  expect_one_line_error(run_cli(f.dir, fmt::format("transfer --source '{}' --reference-sequence '{}' -o '{}' --model '{}'", body,
+                                                   f.dir.path("posed.glb").string(), f.dir.path("none").string(), f.model)),
+                        "has no animation");
 }
 
 TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {

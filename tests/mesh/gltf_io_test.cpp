@@ -11,79 +11,16 @@
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 #include "support/expect_error.h"
+#include "support/hand_written_gltf.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
 namespace {
 
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const unsigned n = (bytes[i] << 16) | ((i + 1 < bytes.size() ? bytes[i + 1] : 0) << 8) | (i + 2 < bytes.size() ? bytes[i + 2] : 0);
-    out += alphabet[(n >> 18) & 63];
-    out += alphabet[(n >> 12) & 63];
-    out += i + 1 < bytes.size() ? alphabet[(n >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? alphabet[n & 63] : '=';
-  }
-  return out;
-}
-
-template <typename T>
-std::size_t append(std::vector<unsigned char>& buffer, const std::vector<T>& values) {
-  const std::size_t offset = buffer.size();
-  const auto* raw = reinterpret_cast<const unsigned char*>(values.data());
-  buffer.insert(buffer.end(), raw, raw + values.size() * sizeof(T));
-  return offset;
-}
-
-/// A three-joint arm (root → elbow → hand) skinning a strip of four vertices, written as
-/// glTF JSON by hand so the reader is checked against an independent writer.
-struct HandWrittenSkin {
-  std::vector<float> positions = {0, 0, 0, 1, 0, 0, 2, 0, 0, 1, 1, 0};
-  std::vector<std::uint16_t> indices = {0, 1, 3, 1, 2, 3};
-  std::vector<std::uint8_t> joints = {0, 0, 0, 0, 0, 1, 0, 0, 1, 2, 0, 0, 1, 2, 0, 0};
-  std::vector<float> weights = {1.0f, 0, 0, 0, 0.25f, 0.75f, 0, 0, 0.5f, 0.5f, 0, 0, 0.125f, 0.875f, 0, 0};
-  // Joints at x = 0, 1, 2: inverse bind = translate(-x). Column-major.
-  std::vector<float> inverse_bind = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
-                                     1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1,
-                                     1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -2, 0, 0, 1};
-
-  std::string json() const {
-    std::vector<unsigned char> buffer;
-    const std::size_t p = append(buffer, positions), i = append(buffer, indices);
-    buffer.resize(buffer.size() + 4 - buffer.size() % 4, 0);
-    const std::size_t j = append(buffer, joints), w = append(buffer, weights), m = append(buffer, inverse_bind);
-    return fmt::format(R"({{
-  "asset": {{"version": "2.0"}},
-  "scene": 0, "scenes": [{{"nodes": [0, 1]}}],
-  "nodes": [
-    {{"name": "arm", "mesh": 0, "skin": 0, "translation": [100, 0, 0]}},
-    {{"name": "root", "children": [2]}},
-    {{"name": "elbow", "translation": [1, 0, 0], "children": [3]}},
-    {{"name": "hand", "translation": [1, 0, 0]}}],
-  "skins": [{{"joints": [1, 2, 3], "inverseBindMatrices": 4}}],
-  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "JOINTS_0": 2, "WEIGHTS_0": 3}}, "indices": 1}}]}}],
-  "buffers": [{{"byteLength": {}, "uri": "data:application/octet-stream;base64,{}"}}],
-  "bufferViews": [
-    {{"buffer": 0, "byteOffset": {}, "byteLength": 48}}, {{"buffer": 0, "byteOffset": {}, "byteLength": 12}},
-    {{"buffer": 0, "byteOffset": {}, "byteLength": 16}}, {{"buffer": 0, "byteOffset": {}, "byteLength": 64}},
-    {{"buffer": 0, "byteOffset": {}, "byteLength": 192}}],
-  "accessors": [
-    {{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [2, 1, 0]}},
-    {{"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}},
-    {{"bufferView": 2, "componentType": 5121, "count": 4, "type": "VEC4"}},
-    {{"bufferView": 3, "componentType": 5126, "count": 4, "type": "VEC4"}},
-    {{"bufferView": 4, "componentType": 5126, "count": 3, "type": "MAT4"}}]
-}})",
-                       buffer.size(), base64(buffer), p, i, j, w, m);
-  }
-};
-
 TEST(GltfIo, ReadsAHandWrittenSkinExactly) {
   test::ScratchDir dir;
-  const HandWrittenSkin expected;
+  const test::HandWrittenSkin expected;
   const Mesh mesh = read_gltf(dir.write("arm.gltf", expected.json()));
   ASSERT_EQ(mesh.vertex_count(), 4);
   ASSERT_EQ(mesh.triangle_count(), 2);
@@ -108,7 +45,7 @@ TEST(GltfIo, ReadsAHandWrittenSkinExactly) {
 
 TEST(GltfIo, UnskinnedNodeTransformsAreApplied) {
   test::ScratchDir dir;
-  std::string json = HandWrittenSkin().json();
+  std::string json = test::HandWrittenSkin().json();
   json.replace(json.find(R"("mesh": 0, "skin": 0,)"), std::strlen(R"("mesh": 0, "skin": 0,)"), R"("mesh": 0,)");
   const Mesh mesh = read_gltf(dir.write("moved.gltf", json));
   EXPECT_FALSE(mesh.skin.has_value());

@@ -1,0 +1,214 @@
+#include "skinpose/mesh/gltf_animation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include "skinpose/mesh/gltf_document.h"
+#include "skinpose/mesh/validate.h"
+
+namespace skinpose {
+namespace {
+
+/// A node's local transform as T, R, S, the form animations drive.
+struct NodePose {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  bool has_matrix = false;  ///< a node with a matrix is never animated (glTF spec)
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+
+  Eigen::Matrix4d local() const {
+    if (has_matrix) return matrix;
+    Eigen::Affine3d transform = Eigen::Affine3d::Identity();
+    transform.translate(translation).rotate(rotation.normalized()).scale(scale);
+    return transform.matrix();
+  }
+};
+
+NodePose rest_pose(const tinygltf::Node& node) {
+  NodePose pose;
+  if (node.matrix.size() == 16) {
+    pose.has_matrix = true;
+    pose.matrix = gltf_local_matrix(node);
+    return pose;
+  }
+  if (node.translation.size() == 3) pose.translation = Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]);
+  if (node.rotation.size() == 4) pose.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+  if (node.scale.size() == 3) pose.scale = Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]);
+  return pose;
+}
+
+enum class Path { translation, rotation, scale };
+
+/// One channel with its keys read: times [n] and values [n · (1 or 3 for cubic) · width].
+struct Channel {
+  int node = -1;
+  Path path = Path::translation;
+  std::string interpolation;
+  std::vector<double> times, values;
+  int width() const { return path == Path::rotation ? 4 : 3; }
+
+  Eigen::VectorXd value(std::size_t key, int slot = 0) const {
+    const int w = width(), per_key = interpolation == "CUBICSPLINE" ? 3 : 1;
+    return Eigen::Map<const Eigen::VectorXd>(values.data() + (key * per_key + slot) * w, w);
+  }
+
+  /// The channel's value at time t, clamped to its first and last key.
+  Eigen::VectorXd sample(double t) const {
+    const bool cubic = interpolation == "CUBICSPLINE";
+    const int slot = cubic ? 1 : 0;  // cubic keys are (in-tangent, value, out-tangent)
+    if (times.size() == 1 || t <= times.front()) return value(0, slot);
+    if (t >= times.back()) return value(times.size() - 1, slot);
+    const std::size_t k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    const double dt = times[k + 1] - times[k], s = dt > 0 ? (t - times[k]) / dt : 0.0;
+    if (interpolation == "STEP") return value(k, 0);
+    if (cubic) {
+      const double s2 = s * s, s3 = s2 * s;
+      return (2 * s3 - 3 * s2 + 1) * value(k, 1) + (s3 - 2 * s2 + s) * dt * value(k, 2) + (-2 * s3 + 3 * s2) * value(k + 1, 1) +
+             (s3 - s2) * dt * value(k + 1, 0);
+    }
+    if (path == Path::rotation) {
+      const Eigen::VectorXd a = value(k), b = value(k + 1);
+      const Eigen::Quaterniond q = Eigen::Quaterniond(a[3], a[0], a[1], a[2]).normalized().slerp(s, Eigen::Quaterniond(b[3], b[0], b[1], b[2]).normalized());
+      return Eigen::Vector4d(q.x(), q.y(), q.z(), q.w());
+    }
+    return (1 - s) * value(k) + s * value(k + 1);
+  }
+};
+
+std::vector<Channel> read_channels(const GltfDocument& document, const tinygltf::Animation& animation) {
+  std::vector<Channel> channels;
+  for (const tinygltf::AnimationChannel& gltf_channel : animation.channels) {
+    Channel channel;
+    if (gltf_channel.target_path == "translation") channel.path = Path::translation;
+    else if (gltf_channel.target_path == "rotation") channel.path = Path::rotation;
+    else if (gltf_channel.target_path == "scale") channel.path = Path::scale;
+    else continue;  // morph weights do not move a skin
+    channel.node = gltf_channel.target_node;
+    if (channel.node < 0 || channel.node >= static_cast<int>(document.model.nodes.size())) {
+      document.fail(fmt::format("animation channel targets missing node {}", channel.node));
+    }
+    if (gltf_channel.sampler < 0 || gltf_channel.sampler >= static_cast<int>(animation.samplers.size())) {
+      document.fail(fmt::format("animation channel uses missing sampler {}", gltf_channel.sampler));
+    }
+    const tinygltf::AnimationSampler& sampler = animation.samplers[static_cast<std::size_t>(gltf_channel.sampler)];
+    channel.interpolation = sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation;
+    if (channel.interpolation != "LINEAR" && channel.interpolation != "STEP" && channel.interpolation != "CUBICSPLINE") {
+      document.fail(fmt::format("unknown animation interpolation '{}'", channel.interpolation));
+    }
+    channel.times = document.read_accessor(sampler.input, 1);
+    channel.values = document.read_accessor(sampler.output, channel.width());
+    const std::size_t per_key = channel.interpolation == "CUBICSPLINE" ? 3 : 1;
+    if (channel.times.empty() || channel.values.size() != channel.times.size() * per_key * static_cast<std::size_t>(channel.width())) {
+      document.fail("an animation sampler's key and value counts differ");
+    }
+    if (!std::is_sorted(channel.times.begin(), channel.times.end())) document.fail("an animation sampler's key times are not increasing");
+    channels.push_back(std::move(channel));
+  }
+  return channels;
+}
+
+/// World transforms [nodes] of the default scene's tree for local transforms [nodes].
+std::vector<Eigen::Matrix4d> world_transforms(const GltfDocument& document, const std::vector<Eigen::Matrix4d>& local) {
+  std::vector<Eigen::Matrix4d> world(local.size(), Eigen::Matrix4d::Identity());
+  std::vector<std::pair<int, int>> stack;  // (node, depth)
+  for (const int root : document.roots) {
+    world[static_cast<std::size_t>(root)] = local[static_cast<std::size_t>(root)];
+    stack.emplace_back(root, 0);
+  }
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    if (depth > 1000) document.fail("node hierarchy is cyclic or deeper than 1000");
+    for (const int child : document.model.nodes[static_cast<std::size_t>(node)].children) {
+      world[static_cast<std::size_t>(child)] = world[static_cast<std::size_t>(node)] * local[static_cast<std::size_t>(child)];
+      stack.emplace_back(child, depth + 1);
+    }
+  }
+  return world;
+}
+
+}  // namespace
+
+AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double frames_per_second, int animation, int max_frames) {
+  const GltfDocument document = load_gltf_document(path);
+  if (animation < 0 || animation >= static_cast<int>(document.model.animations.size())) {
+    document.fail(document.model.animations.empty() ? std::string("has no animation") : fmt::format("has no animation {}", animation));
+  }
+  if (!(frames_per_second > 0)) document.fail(fmt::format("frames per second must be positive, got {}", frames_per_second));
+  const tinygltf::Animation& gltf_animation = document.model.animations[static_cast<std::size_t>(animation)];
+  const std::vector<Channel> channels = read_channels(document, gltf_animation);
+  if (channels.empty()) document.fail("its animation moves no node");
+  GltfMeshes meshes = read_gltf_meshes(document);
+  validate_mesh(meshes.mesh, document.source);
+
+  std::vector<NodePose> rest;
+  for (const tinygltf::Node& node : document.model.nodes) rest.push_back(rest_pose(node));
+  std::vector<Eigen::Matrix4d> rest_local;
+  for (const NodePose& pose : rest) rest_local.push_back(pose.local());
+  const std::vector<Eigen::Matrix4d> rest_world = world_transforms(document, rest_local);
+  std::vector<int> joint_nodes;
+  if (meshes.skin >= 0) joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
+
+  double start = channels.front().times.front(), end = channels.front().times.back();
+  for (const Channel& channel : channels) start = std::min(start, channel.times.front()), end = std::max(end, channel.times.back());
+  const long long count = std::min<long long>(max_frames, static_cast<long long>(std::floor((end - start) * frames_per_second + 1e-6)) + 1);
+
+  AnimationFrames out;
+  out.name = gltf_animation.name.empty() ? fmt::format("animation {}", animation) : gltf_animation.name;
+  const Mesh& bind = meshes.mesh;
+  for (long long f = 0; f < count; ++f) {
+    const double t = start + static_cast<double>(f) / frames_per_second;
+    std::vector<NodePose> pose = rest;
+    for (const Channel& channel : channels) {
+      const Eigen::VectorXd v = channel.sample(t);
+      NodePose& target = pose[static_cast<std::size_t>(channel.node)];
+      if (channel.path == Path::translation) target.translation = v;
+      if (channel.path == Path::scale) target.scale = v;
+      if (channel.path == Path::rotation) target.rotation = Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized();
+    }
+    std::vector<Eigen::Matrix4d> local;
+    for (const NodePose& p : pose) local.push_back(p.local());
+    const std::vector<Eigen::Matrix4d> world = world_transforms(document, local);
+    std::vector<Eigen::Matrix4d> joint_matrices;
+    for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
+      joint_matrices.push_back(world[static_cast<std::size_t>(joint_nodes[j])] * bind.skin->inverse_bind_matrices[j].cast<double>());
+    }
+
+    Mesh frame = bind;
+    frame.skin.reset();  // its bind matrices describe the rest pose, not this frame
+    for (Eigen::Index v = 0; v < bind.vertex_count(); ++v) {
+      const Eigen::Vector4d at_rest(bind.vertices(v, 0), bind.vertices(v, 1), bind.vertices(v, 2), 1.0);
+      Eigen::Matrix4d blend = Eigen::Matrix4d::Zero();
+      double total = 0;
+      if (bind.skin) {
+        for (Eigen::Index k = 0; k < bind.skin->vertex_weights.cols(); ++k) {
+          const double w = bind.skin->vertex_weights(v, k);
+          const int joint = bind.skin->vertex_joints(v, k);
+          if (w <= 0 || joint < 0 || joint >= static_cast<int>(joint_matrices.size())) continue;
+          blend += w * joint_matrices[static_cast<std::size_t>(joint)];
+          total += w;
+        }
+      }
+      Eigen::Vector4d posed;
+      if (total > 0) {
+        posed = (blend / total) * at_rest;  // weights renormalised, as viewers do
+      } else if (const std::size_t node = static_cast<std::size_t>(meshes.vertex_nodes[static_cast<std::size_t>(v)]);
+                 document.model.nodes[node].skin < 0) {
+        // Unskinned: read_gltf placed it with the node's rest transform; move it with the node.
+        posed = world[node] * rest_world[node].inverse() * at_rest;
+      } else {
+        posed = at_rest;  // a skinned mesh's vertex with no weight stays in bind space
+      }
+      frame.vertices.row(v) = posed.head<3>().cast<float>().transpose();
+    }
+    out.times.push_back(t);
+    out.frames.push_back(std::move(frame));
+  }
+  return out;
+}
+
+}  // namespace skinpose

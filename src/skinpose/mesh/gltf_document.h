@@ -1,0 +1,49 @@
+#pragma once
+/// \file gltf_document.h
+/// What reading a glTF file's meshes and sampling its animations share: the parsed file,
+/// typed accessor reads, the node tree and node transforms. Every error names the file.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <tiny_gltf.h>
+
+#include "skinpose/mesh/mesh.h"
+
+namespace skinpose {
+
+struct GltfDocument {
+  tinygltf::Model model;
+  std::string source;          ///< the path, for errors
+  std::vector<int> parent_of;  ///< [nodes] parent node, -1 for a root
+  std::vector<int> roots;      ///< the default scene's nodes (all parentless nodes without scenes)
+
+  /// Throws InvalidInputError naming the file.
+  [[noreturn]] void fail(const std::string& message) const;
+
+  /// Accessor `index` as doubles, [count · components], normalized integers mapped to
+  /// [0,1] or [−1,1] as the spec says. Throws for a wrong component count, a sparse
+  /// accessor or one that reads past its buffer (ParseError: a truncated file).
+  std::vector<double> read_accessor(int index, int components) const;
+};
+
+/// Parses .gltf (embedded or external buffers) or .glb, images skipped undecoded; throws
+/// ParseError naming the file when tinygltf cannot read it, InvalidInputError for a broken
+/// node tree.
+GltfDocument load_gltf_document(const std::filesystem::path& path);
+
+/// The meshes of the default scene as read_gltf reads them (gltf_io.h), before validation,
+/// with the node each vertex came from and the skin index (−1 without one).
+struct GltfMeshes {
+  Mesh mesh;
+  std::vector<int> vertex_nodes;  ///< [V] the mesh node of each vertex
+  int skin = -1;
+};
+GltfMeshes read_gltf_meshes(const GltfDocument& document);
+
+/// A node's local transform: its matrix, or T · R · S.
+Eigen::Matrix4d gltf_local_matrix(const tinygltf::Node& node);
+
+}  // namespace skinpose
