@@ -31,6 +31,7 @@ void add_train_command(CLI::App& app) {
     int validation_pairs = 16;
     AblationSwitches ablation;
     double learning_rate_scale = 1.0;
+    long long warmup = 0;
     std::string init_rigging;
     std::string transfer_prior = "source";
     long long stop_after = -1;
@@ -56,6 +57,8 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::IsMember({"source", "skeleton_lbs"}));
   command->add_option("--stop-after", options->stop_after, "end this run after N steps (checkpointed; --resume continues)")->check(CLI::Range(1LL, 100'000'000LL));
   command->add_option("--lr-scale", options->learning_rate_scale, "multiplies the paper's learning rate of every stage")->check(CLI::Range(1e-3, 1e3));
+  command->add_option("--warmup", options->warmup, "steps of linear learning-rate warm-up at each stage's start (for fine-tuning; default 0)")
+      ->check(CLI::Range(0LL, 100'000'000LL));
   command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
   command->add_flag("--cross-entropy", options->ablation.cross_entropy, "ablation N(K): cross-entropy weight loss instead of KL");
@@ -85,6 +88,7 @@ void add_train_command(CLI::App& app) {
     train_options.validate_every = options->validate_every;
     train_options.validation_pairs = options->validation_pairs;
     train_options.learning_rate_scale = options->learning_rate_scale;
+    train_options.warmup_steps = options->warmup;
     train_options.paper_weight_loss = options->paper_weight_loss;
     train_options.network = NetworkConfig::standard();
     train_options.network.network_vertices = body->vertex_count();

@@ -44,6 +44,15 @@ TEST(CosineSchedule, AnnealsFromStartToMinimum) {
   EXPECT_DOUBLE_EQ(schedule.rate(500), 1e-5);
 }
 
+TEST(CosineSchedule, WarmsUpLinearlyThenAnneals) {
+  const CosineSchedule schedule(1e-3, 100, 0.0, /*warmup_steps=*/10);
+  EXPECT_DOUBLE_EQ(schedule.rate(0), 1e-4);
+  EXPECT_DOUBLE_EQ(schedule.rate(4), 5e-4);
+  EXPECT_DOUBLE_EQ(schedule.rate(9), 1e-3);
+  EXPECT_NEAR(schedule.rate(50), 0.5e-3, 1e-12);  // the cosine keeps its own clock
+  EXPECT_LT(schedule.rate(10), 1e-3);
+}
+
 class SyntheticTraining : public ::testing::Test {
  protected:
   test::ScratchDir dir;

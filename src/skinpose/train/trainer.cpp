@@ -243,7 +243,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
       step = again.step;
       best = again.best;
     }
-    const CosineSchedule schedule(stage.learning_rate, steps);
+    const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
     BatchPrefetcher batches(*generator, stage_seed, options.batch, joints, options.network.knn, step, steps);
     ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr, step);
@@ -291,6 +291,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
               {"steps", options.steps},
               {"batch", options.batch},
               {"learning_rate_scale", options.learning_rate_scale},
+              {"warmup_steps", options.warmup_steps},
               {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
               {"seed", options.seed},
               {"device", options.device},

@@ -34,6 +34,7 @@ struct TrainOptions {
   long long log_every = 10;
   double gradient_clip = 1.0;
   double learning_rate_scale = 1.0;    ///< multiplies every stage's paper learning rate
+  long long warmup_steps = 0;          ///< linear learning-rate warm-up at the start of every stage (CosineSchedule)
   bool paper_weight_loss = false;      ///< eq. (17) alone, without the dense support term
   bool show_progress = true;
   NetworkConfig network = NetworkConfig::standard();
