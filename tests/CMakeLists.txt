@@ -64,8 +64,10 @@ target_link_libraries(nn_tests PRIVATE skinpose_nn)
 skinpose_add_tests(infer_tests infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer)
 
-skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp)
+skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp eval/resolution_sweep_test.cpp)
 target_link_libraries(eval_tests PRIVATE skinpose_eval)
+target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
+                                              SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
 skinpose_add_tests(train_tests train/trainer_test.cpp)
 target_link_libraries(train_tests PRIVATE skinpose_train)

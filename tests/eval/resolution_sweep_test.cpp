@@ -1,0 +1,59 @@
+// The resolution sweep's stated bound (docs/shipped_model.md): the shipped model scores the
+// same pairs alike whatever their resolution. Needs MakeHuman data and models/skinpose.pt;
+// skips without them.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "skinpose/body/body_model.h"
+#include "skinpose/data/pair_dataset.h"
+#include "skinpose/eval/evaluation.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+std::filesystem::path makehuman_directory() {
+  const char* from_environment = std::getenv("SKINPOSE_MAKEHUMAN");
+  return from_environment ? from_environment : SKINPOSE_DEFAULT_MAKEHUMAN;
+}
+
+/// PMD of the model over identity's on 4 pairs of one seed at one resolution.
+double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int vertices, int subdivisions) {
+  const PairGenerator generator(std::shared_ptr<const BodyModel>(open_body_model("makehuman:" + makehuman_directory().string(), vertices)));
+  PairDatasetOptions data;
+  data.pairs = 4;
+  data.seed = 20261215;  // the sweep's seed, never used for training
+  data.subdivisions = subdivisions;
+  data.show_progress = false;
+  write_pair_dataset(dir.path(name), generator, data);
+  EvaluationOptions options;
+  options.pairs = dir.path(name);
+  options.models = {SKINPOSE_DEFAULT_MODEL};
+  options.residual_smoothing = 0;
+  options.show_progress = false;
+  const EvaluationReport report = evaluate(options);
+  return report.rows.front().pmd / report.rows.back().pmd;  // the model over identity
+}
+
+// Bound: at the MakeHuman mesh's full 13380 vertices and subdivided to ~53k the ratio is
+// within 0.05 of the 1k one (the full mesh weighs hands and face more, docs/shipped_model.md),
+// and subdividing changes it by under 5 %: carrying the result back adds no error.
+TEST(ResolutionSweep, TheShippedModelsErrorIsFlatFromOneThousandToFiftyThousandVertices) {
+  if (!std::filesystem::exists(makehuman_directory() / "mesh" / "base.obj")) GTEST_SKIP() << "MakeHuman data not found (set SKINPOSE_MAKEHUMAN)";
+  if (!std::filesystem::exists(SKINPOSE_DEFAULT_MODEL)) GTEST_SKIP() << "no shipped model at " << SKINPOSE_DEFAULT_MODEL;
+  const test::ScratchDir dir;
+  const double coarse = pmd_ratio(dir, "1k", 1000, 0);
+  const double full = pmd_ratio(dir, "full", 0, 0);
+  const double fine = pmd_ratio(dir, "53k", 0, 1);
+  std::printf("PMD / identity: %.4f at ~1k, %.4f at 13380, %.4f at ~53k vertices\n", coarse, full, fine);
+  EXPECT_LT(coarse, 0.5);  // the model poses at all
+  EXPECT_NEAR(full, coarse, 0.05);
+  EXPECT_NEAR(fine, coarse, 0.05);
+  EXPECT_NEAR(fine, full, 0.05 * full);
+}
+
+}  // namespace
+}  // namespace skinpose
