@@ -58,16 +58,15 @@ at::Tensor knn_indices(const at::Tensor& features, int k) {
     const at::Tensor transposed = points.t().contiguous();
     const at::Tensor minus_squared = -points.pow(2).sum(-1).unsqueeze(0);  // [1,V]
     int64_t* out = result[b].data_ptr<int64_t>();
-    // Each task makes its own block and selects in it: alternating a BLAS call with a
-    // separate parallel selection makes OpenBLAS's spinning threads and ATen's fight (4× slower on 2 cores).
+    // Each task makes its own blocks (single-threaded BLAS, runtime/threads.cpp) and selects in them.
     const int64_t blocks = (count + kBlock - 1) / kBlock;
-    [&](int64_t first, int64_t last) {
+    at::parallel_for(0, blocks, 1, [&](int64_t first, int64_t last) {
       for (int64_t block = first; block < last; ++block) {
         const int64_t start = block * kBlock, rows = std::min(kBlock, count - start);
         const at::Tensor closeness = closeness_block(points, transposed, minus_squared, start, rows).contiguous();
         largest_per_row(closeness.data_ptr<float>(), rows, count, neighbours, out + start * neighbours);
       }
-    }(0, blocks);
+    });
   }
   return result;
 }
