@@ -1,6 +1,6 @@
 // The resolution sweep's stated bound (docs/shipped_model.md): the shipped model scores the
-// same pairs alike whatever their resolution. Needs MakeHuman data and models/skinpose.pt;
-// skips without them.
+// same pairs alike whatever their resolution. Needs MakeHuman data (skips without it) and
+// the shipped models/skinpose.pt.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,7 +43,7 @@ double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int verti
 // and subdividing changes it by under 5 %: carrying the result back adds no error.
 TEST(ResolutionSweep, TheShippedModelsErrorIsFlatFromOneThousandToFiftyThousandVertices) {
   if (!std::filesystem::exists(makehuman_directory() / "mesh" / "base.obj")) GTEST_SKIP() << "MakeHuman data not found (set SKINPOSE_MAKEHUMAN)";
-  if (!std::filesystem::exists(SKINPOSE_DEFAULT_MODEL)) GTEST_SKIP() << "no shipped model at " << SKINPOSE_DEFAULT_MODEL;
+  ASSERT_TRUE(std::filesystem::exists(SKINPOSE_DEFAULT_MODEL)) << "the shipped model is missing: " << SKINPOSE_DEFAULT_MODEL;
   const test::ScratchDir dir;
   const double coarse = pmd_ratio(dir, "1k", 1000, 0);
   const double full = pmd_ratio(dir, "full", 0, 0);
