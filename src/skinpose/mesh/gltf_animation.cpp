@@ -12,35 +12,6 @@
 namespace skinpose {
 namespace {
 
-/// A node's local transform as T, R, S, the form animations drive.
-struct NodePose {
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-  bool has_matrix = false;  ///< a node with a matrix is never animated (glTF spec)
-  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
-
-  Eigen::Matrix4d local() const {
-    if (has_matrix) return matrix;
-    Eigen::Affine3d transform = Eigen::Affine3d::Identity();
-    transform.translate(translation).rotate(rotation.normalized()).scale(scale);
-    return transform.matrix();
-  }
-};
-
-NodePose rest_pose(const tinygltf::Node& node) {
-  NodePose pose;
-  if (node.matrix.size() == 16) {
-    pose.has_matrix = true;
-    pose.matrix = gltf_local_matrix(node);
-    return pose;
-  }
-  if (node.translation.size() == 3) pose.translation = Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]);
-  if (node.rotation.size() == 4) pose.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
-  if (node.scale.size() == 3) pose.scale = Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]);
-  return pose;
-}
-
 enum class Path { translation, rotation, scale };
 
 /// One channel with its keys read: times [n] and values [n · (1 or 3 for cubic) · width].
@@ -145,10 +116,10 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
   GltfMeshes meshes = read_gltf_meshes(document);
   validate_mesh(meshes.mesh, document.source);
 
-  std::vector<NodePose> rest;
-  for (const tinygltf::Node& node : document.model.nodes) rest.push_back(rest_pose(node));
+  std::vector<GltfNodeTransform> rest;
+  for (const tinygltf::Node& node : document.model.nodes) rest.push_back(gltf_node_transform(node));
   std::vector<Eigen::Matrix4d> rest_local;
-  for (const NodePose& pose : rest) rest_local.push_back(pose.local());
+  for (const GltfNodeTransform& transform : rest) rest_local.push_back(transform.local());
   const std::vector<Eigen::Matrix4d> rest_world = world_transforms(document, rest_local);
   std::vector<int> joint_nodes;
   if (meshes.skin >= 0) joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
@@ -162,16 +133,16 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
   const Mesh& bind = meshes.mesh;
   for (long long f = 0; f < count; ++f) {
     const double t = start + static_cast<double>(f) / frames_per_second;
-    std::vector<NodePose> pose = rest;
+    std::vector<GltfNodeTransform> pose = rest;
     for (const Channel& channel : channels) {
       const Eigen::VectorXd v = channel.sample(t);
-      NodePose& target = pose[static_cast<std::size_t>(channel.node)];
+      GltfNodeTransform& target = pose[static_cast<std::size_t>(channel.node)];
       if (channel.path == Path::translation) target.translation = v;
       if (channel.path == Path::scale) target.scale = v;
       if (channel.path == Path::rotation) target.rotation = Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized();
     }
     std::vector<Eigen::Matrix4d> local;
-    for (const NodePose& p : pose) local.push_back(p.local());
+    for (const GltfNodeTransform& transform : pose) local.push_back(transform.local());
     const std::vector<Eigen::Matrix4d> world = world_transforms(document, local);
     std::vector<Eigen::Matrix4d> joint_matrices;
     for (std::size_t j = 0; j < joint_nodes.size(); ++j) {

@@ -95,7 +95,7 @@ class GltfReader {
     if (node_index < 0 || node_index >= static_cast<int>(model_.nodes.size())) fail(fmt::format("scene references missing node {}", node_index));
     if (depth > 1000) fail("node hierarchy is cyclic or deeper than 1000");
     const tinygltf::Node& node = model_.nodes[node_index];
-    const Eigen::Matrix4d world = parent_world * gltf_local_matrix(node);
+    const Eigen::Matrix4d world = parent_world * gltf_node_transform(node).local();
     if (node.mesh >= 0) {
       if (node.mesh >= static_cast<int>(model_.meshes.size())) fail(fmt::format("node {} references missing mesh {}", node_index, node.mesh));
       if (node.skin >= 0) {
@@ -278,17 +278,25 @@ GltfDocument load_gltf_document(const std::filesystem::path& path) {
   return document;
 }
 
-Eigen::Matrix4d gltf_local_matrix(const tinygltf::Node& node) {
-  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
-  if (node.matrix.size() == 16) {
-    for (int i = 0; i < 16; ++i) matrix(i % 4, i / 4) = node.matrix[static_cast<std::size_t>(i)];  // column-major
-    return matrix;
-  }
+Eigen::Matrix4d GltfNodeTransform::local() const {
+  if (matrix) return *matrix;
   Eigen::Affine3d transform = Eigen::Affine3d::Identity();
-  if (node.translation.size() == 3) transform.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
-  if (node.rotation.size() == 4) transform.rotate(Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized());
-  if (node.scale.size() == 3) transform.scale(Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]));
+  transform.translate(translation).rotate(rotation.normalized()).scale(scale);
   return transform.matrix();
+}
+
+GltfNodeTransform gltf_node_transform(const tinygltf::Node& node) {
+  GltfNodeTransform transform;
+  if (node.matrix.size() == 16) {
+    Eigen::Matrix4d matrix;
+    for (int i = 0; i < 16; ++i) matrix(i % 4, i / 4) = node.matrix[static_cast<std::size_t>(i)];  // column-major
+    transform.matrix = matrix;
+    return transform;
+  }
+  if (node.translation.size() == 3) transform.translation = Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]);
+  if (node.rotation.size() == 4) transform.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+  if (node.scale.size() == 3) transform.scale = Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]);
+  return transform;
 }
 
 }  // namespace skinpose

@@ -4,10 +4,12 @@
 /// typed accessor reads, the node tree and node transforms. Every error names the file.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <tiny_gltf.h>
 
 #include "skinpose/mesh/mesh.h"
@@ -43,7 +45,16 @@ struct GltfMeshes {
 };
 GltfMeshes read_gltf_meshes(const GltfDocument& document);
 
-/// A node's local transform: its matrix, or T · R · S.
-Eigen::Matrix4d gltf_local_matrix(const tinygltf::Node& node);
+/// A node's local transform as glTF states it: a matrix, or translation, rotation and scale
+/// (the form animation channels drive; a node with a matrix is never animated).
+struct GltfNodeTransform {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  std::optional<Eigen::Matrix4d> matrix;
+  /// The matrix, or T · R · S.
+  Eigen::Matrix4d local() const;
+};
+GltfNodeTransform gltf_node_transform(const tinygltf::Node& node);
 
 }  // namespace skinpose
