@@ -1,8 +1,5 @@
 #include "skinpose/mesh/gltf_io.h"
 
-#include <cstring>
-#include <map>
-#include <set>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -14,7 +11,6 @@
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
-#include "skinpose/util/read_file.h"
 
 namespace skinpose {
 
