@@ -1,6 +1,7 @@
 #include "skinpose/mesh/gltf_animation.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,18 @@ TEST(GltfAnimation, StepChannelsJumpAtTheirKeys) {
   expect_vertex(jump.frames[1], 2, 2, 0, 0);
   expect_vertex(jump.frames[2], 2, 2, 0, 5);
   EXPECT_EQ(sample_gltf_animation(path, 100.0, 0, /*max_frames=*/7).frames.size(), 7u);
+}
+
+TEST(GltfAnimation, UnskinnedMeshesMoveOnlyWithTheirOwnNode) {
+  test::ScratchDir dir;
+  std::string json = test::HandWrittenSkin().json(/*animated=*/true);
+  json.replace(json.find(R"("mesh": 0, "skin": 0,)"), std::strlen(R"("mesh": 0, "skin": 0,)"), R"("mesh": 0,)");
+  const auto path = dir.write("rigid.gltf", json);
+  const Mesh rest = read_gltf(path);  // placed by the mesh node's translation (100, 0, 0)
+  const AnimationFrames bend = sample_gltf_animation(path, 4.0);
+  ASSERT_EQ(bend.frames.size(), 5u);
+  // The animation turns joints, not the mesh's node: an unskinned mesh stays where it is.
+  for (const Mesh& frame : bend.frames) EXPECT_TRUE(frame.vertices.isApprox(rest.vertices, 1e-6f));
 }
 
 TEST(GltfAnimation, FilesWithoutThatAnimationAreOneLineErrors) {

@@ -120,7 +120,8 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
   for (const tinygltf::Node& node : document.model.nodes) rest.push_back(gltf_node_transform(node));
   std::vector<Eigen::Matrix4d> rest_local;
   for (const GltfNodeTransform& transform : rest) rest_local.push_back(transform.local());
-  const std::vector<Eigen::Matrix4d> rest_world = world_transforms(document, rest_local);
+  std::vector<Eigen::Matrix4d> rest_world_inverse = world_transforms(document, rest_local);
+  for (Eigen::Matrix4d& matrix : rest_world_inverse) matrix = matrix.inverse().eval();
   std::vector<int> joint_nodes;
   if (meshes.skin >= 0) joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
 
@@ -144,6 +145,9 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
     std::vector<Eigen::Matrix4d> local;
     for (const GltfNodeTransform& transform : pose) local.push_back(transform.local());
     const std::vector<Eigen::Matrix4d> world = world_transforms(document, local);
+    // How each node moved since rest: what an unskinned vertex, placed at rest by read_gltf, follows.
+    std::vector<Eigen::Matrix4d> moved(world.size());
+    for (std::size_t n = 0; n < world.size(); ++n) moved[n] = world[n] * rest_world_inverse[n];
     std::vector<Eigen::Matrix4d> joint_matrices;
     for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
       joint_matrices.push_back(world[static_cast<std::size_t>(joint_nodes[j])] * bind.skin->inverse_bind_matrices[j].cast<double>());
@@ -169,8 +173,7 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
         posed = (blend / total) * at_rest;  // weights renormalised, as viewers do
       } else if (const std::size_t node = static_cast<std::size_t>(meshes.vertex_nodes[static_cast<std::size_t>(v)]);
                  document.model.nodes[node].skin < 0) {
-        // Unskinned: read_gltf placed it with the node's rest transform; move it with the node.
-        posed = world[node] * rest_world[node].inverse() * at_rest;
+        posed = moved[node] * at_rest;  // unskinned: rigidly with its node
       } else {
         posed = at_rest;  // a skinned mesh's vertex with no weight stays in bind space
       }
