@@ -33,6 +33,7 @@ skinpose_add_tests(mesh_tests
   mesh/subset_interpolation_test.cpp
   mesh/topology_test.cpp
   mesh/validate_test.cpp
+  mesh/weight_diffusion_test.cpp
   mesh/weld_test.cpp)
 target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
 # Tests that need MakeHuman data read it from $SKINPOSE_MAKEHUMAN, else from beside the repo.
@@ -42,7 +43,9 @@ skinpose_add_tests(body_tests
   body/bone_alignment_test.cpp
   body/bvh_test.cpp
   body/lbs_test.cpp
+  body/anatomical_poses_test.cpp
   body/makehuman_body_test.cpp
+  body/makehuman_native_skinning_test.cpp
   body/makehuman_shape_test.cpp
   body/pose_test.cpp
   body/skeleton_test.cpp
@@ -51,9 +54,11 @@ skinpose_add_tests(body_tests
 target_compile_definitions(body_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
 skinpose_add_tests(data_tests
+  data/native_protocol_test.cpp
   data/pair_dataset_test.cpp
   data/pair_generator_test.cpp)
 target_link_libraries(data_tests PRIVATE skinpose_data nlohmann_json::nlohmann_json)
+target_compile_definitions(data_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
 skinpose_add_tests(nn_tests
   nn/layers_test.cpp
@@ -61,7 +66,7 @@ skinpose_add_tests(nn_tests
   nn/skinpose_model_test.cpp)
 target_link_libraries(nn_tests PRIVATE skinpose_nn)
 
-skinpose_add_tests(infer_tests infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
+skinpose_add_tests(infer_tests infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer)
 
 skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp eval/resolution_sweep_test.cpp)

@@ -45,6 +45,9 @@ double median_ms(int repeat, const std::function<void()>& work) {
   return ms[ms.size() / 2];
 }
 
+/// The fit is timed at this many steps (or the default, when that is on).
+constexpr int kBenchFitIterations = kDefaultFitIterations > 0 ? kDefaultFitIterations : 10;
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -85,6 +88,10 @@ void add_bench_command(CLI::App& app) {
                        median_ms(r, [&] { (void)transfer_pose(model, small.source, small.reference); }), 0, ""});
     timings.push_back({fmt::format("transfer, {} vertices each", big.source.vertex_count()),
                        median_ms(r, [&] { (void)transfer_pose(model, big.source, big.reference); }), 0, ""});
+    PoseTransferOptions fitted;
+    fitted.fit.iterations = kBenchFitIterations;
+    timings.push_back({fmt::format("transfer + {} fit steps, {} vertices each", fitted.fit.iterations, big.source.vertex_count()),
+                       median_ms(r, [&] { (void)transfer_pose(model, big.source, big.reference, fitted); }), 0, ""});
     const double sequence_ms = median_ms(r, [&] { (void)transfer_sequence(model, motion.source, motion.frames, names, sequence); });
     timings.push_back({fmt::format("sequence of {} frames, batch {}", motion.frames.size(), sequence.batch), sequence_ms,
                        1000.0 * static_cast<double>(motion.frames.size()) / sequence_ms, "frames"});

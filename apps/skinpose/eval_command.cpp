@@ -18,6 +18,8 @@ void add_eval_command(CLI::App& app) {
     std::vector<std::string> models;
     int max_pairs = -1;
     int residual_smoothing = kDefaultResidualSmoothing;
+    float weight_diffusion = kDefaultWeightDiffusion;
+    int fit_iterations = kDefaultFitIterations;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2)");
@@ -26,11 +28,15 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
   command->add_option("--json", options->json, "also write the report as JSON");
   command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
+  command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
+  command->add_option("--fit-iterations", options->fit_iterations, "as for transfer")->check(CLI::Range(0, 1000));
   command->callback([options] {
     EvaluationOptions evaluation;
     evaluation.pairs = options->pairs;
     evaluation.max_pairs = options->max_pairs;
     evaluation.residual_smoothing = options->residual_smoothing;
+    evaluation.weight_diffusion = options->weight_diffusion;
+    evaluation.fit_iterations = options->fit_iterations;
     if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     const EvaluationReport report = evaluate(evaluation);

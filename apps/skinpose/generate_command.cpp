@@ -1,11 +1,15 @@
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "commands.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/runtime/threads.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/random.h"
 
 namespace skinpose::cli {
 
@@ -22,6 +26,7 @@ void add_generate_command(CLI::App& app) {
     double library = 0.15;
     int subdivisions = 0;
     int motion_frames = 0;
+    std::string protocol = "generated";
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("generate", "Write a test set of (source, reference, target) pairs with ground-truth rigs");
@@ -38,14 +43,23 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   command->add_option("--subdivide", options->subdivisions, "midpoint-subdivide every mesh N times after generating (very fine test meshes)")
       ->check(CLI::Range(0, 3));
-  command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
-      ->check(CLI::Range(0.0, 1.0));
+  auto* library = command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
+                      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--protocol", options->protocol,
+                      "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
+                      "poses, per-bone perturbations, another vertex subset; docs/training_data.md)")
+      ->check(CLI::IsMember({"generated", "native"}))
+      ->excludes(library);
   command->callback([options] {
-    std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices);
-    PairGeneratorOptions generator_options;
+    const bool native = options->protocol == "native";
+    // The native protocol's meshes are another simplification than any the networks train on.
+    const std::uint64_t subset_seed = native ? mix_seed(options->seed ^ 0x6e6174697665ull) | 1u : 0;
+    std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices, subset_seed);
+    if (native && !body->has_native_skinning()) throw InvalidInputError(fmt::format("--protocol native: {} has no native rig (MakeHuman has)", body->description()));
+    PairGeneratorOptions generator_options = native ? native_protocol_options() : PairGeneratorOptions{};
     generator_options.input_noise = options->noise;
     generator_options.poses.max_yaw_degrees = options->yaw;
-    generator_options.library_probability = options->library;
+    if (!native) generator_options.library_probability = options->library;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {
       write_motion(options->out, generator.generate_motion(options->seed, options->motion_frames));
@@ -56,6 +70,7 @@ void add_generate_command(CLI::App& app) {
     dataset.seed = options->seed;
     dataset.threads = thread_count();
     dataset.subdivisions = options->subdivisions;
+    dataset.protocol = options->protocol;
     write_pair_dataset(options->out, generator, dataset);
   });
 }

@@ -1,6 +1,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,7 @@
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/train/trainer.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/random.h"
 
 namespace skinpose::cli {
 
@@ -36,6 +39,17 @@ void add_train_command(CLI::App& app) {
     std::string transfer_prior = "source";
     long long stop_after = -1;
     bool paper_weight_loss = false;
+    // The data (docs/training_data.md, "Training on the task"); defaults are the seed's generator.
+    int subsets = 1;
+    std::vector<int> subset_vertices = {700, 1500};
+    double library = 0.15;
+    double recombination = 0.0;
+    double anatomical = 0.0;
+    double native = 0.0;
+    float bone_perturbation = 8.0f;
+    double self_pairs = 0.0;
+    float yaw = 0.0f;
+    float tilt = 0.0f;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("train", "Train the rigging and transfer networks (the seed's three stages)");
@@ -59,6 +73,20 @@ void add_train_command(CLI::App& app) {
   command->add_option("--lr-scale", options->learning_rate_scale, "multiplies the paper's learning rate of every stage")->check(CLI::Range(1e-3, 1e3));
   command->add_option("--warmup", options->warmup, "steps of linear learning-rate warm-up at each stage's start (for fine-tuning; default 0)")
       ->check(CLI::Range(0LL, 100'000'000LL));
+  command->add_option("--subsets", options->subsets, "train on this many random vertex subsets per body (1: the network's own only)")
+      ->check(CLI::Range(1, 64));
+  command->add_option("--subset-vertices", options->subset_vertices, "MIN MAX: the vertex counts of --subsets")->expected(2)->check(CLI::Range(100, 13380));
+  command->add_option("--library-poses", options->library, "probability of a pose from the training BVH library")->check(CLI::Range(0.0, 1.0));
+  command->add_option("--recombine", options->recombination, "probability that a library pose takes limbs from other poses")->check(CLI::Range(0.0, 1.0));
+  command->add_option("--anatomical", options->anatomical, "probability of an extreme anatomical pose (sitting, kneeling, crouching, ...)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--native-skinning", options->native, "probability of a pair posed by MakeHuman's own 163-bone skinning")->check(CLI::Range(0.0, 1.0));
+  command->add_option("--bone-perturbation", options->bone_perturbation, "natively posed pairs: random turn of every bone, up to degrees")
+      ->check(CLI::Range(0.0f, 45.0f));
+  command->add_option("--self-pairs", options->self_pairs, "probability of reference = source, and again of the source's body in another pose")
+      ->check(CLI::Range(0.0, 0.5));
+  command->add_option("--yaw", options->yaw, "random turn of every body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
+  command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
   command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
   command->add_flag("--cross-entropy", options->ablation.cross_entropy, "ablation N(K): cross-entropy weight loss instead of KL");
@@ -66,8 +94,34 @@ void add_train_command(CLI::App& app) {
   command->callback([options] {
     PairGeneratorOptions generator_options;
     generator_options.input_noise = options->noise;
+    generator_options.library_probability = options->library;
+    generator_options.limb_recombination = options->recombination;
+    generator_options.anatomical_probability = options->anatomical;
+    generator_options.native_probability = options->native;
+    generator_options.bone_perturbation_degrees = options->bone_perturbation;
+    generator_options.identical_pair_probability = options->self_pairs;
+    generator_options.same_body_probability = options->self_pairs;
+    generator_options.poses.max_yaw_degrees = options->yaw;
+    generator_options.max_tilt_degrees = options->tilt;
+    if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
-    auto generator = std::make_shared<const PairGenerator>(body, generator_options);
+    TrainingData data;
+    data.validation = std::make_shared<const PairGenerator>(body, generator_options);
+    if (options->subsets == 1) data.generators.push_back(data.validation);
+    for (int s = 0; options->subsets > 1 && s < options->subsets; ++s) {
+      // Vertex counts spread evenly over the range; each subset another simplification.
+      const int low = options->subset_vertices[0], high = options->subset_vertices[1];
+      const int vertices = low + (high - low) * s / (options->subsets - 1);
+      data.generators.push_back(std::make_shared<const PairGenerator>(
+          std::shared_ptr<const BodyModel>(open_body_model(options->body, vertices, mix_seed(options->seed + static_cast<std::uint64_t>(s)) | 1u)),
+          generator_options));
+    }
+    if (body->has_native_skinning()) {
+      // Tuning pairs of the native protocol at a subset of their own (never a test seed's).
+      data.native_validation = std::make_shared<const PairGenerator>(
+          std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices, mix_seed(options->seed ^ 0x74756e65ull) | 1u)),
+          native_protocol_options());
+    }
     TrainOptions train_options;
     train_options.out = options->out;
     if (options->stage == "all") {
@@ -94,10 +148,24 @@ void add_train_command(CLI::App& app) {
     train_options.network.network_vertices = body->vertex_count();
     train_options.network.ablation = options->ablation;
     train_options.network.transfer_prior = options->transfer_prior;
-    train_options.data_description = {{"body", body->description()}, {"noise", options->noise}, {"library_poses", generator_options.library_probability}};
-    const ValidationResult result = train(train_options, generator);
-    fmt::print("{}: validation PMD {:.3f}e-4 (identity {:.3f}e-4), joint error {:.1f} mm, weight L1 {:.3f}\n", options->out, result.pmd * 1e4,
-               result.identity_pmd * 1e4, result.joint_error_mm, result.weight_l1);
+    train_options.data_description = {{"body", body->description()},
+                                      {"noise", options->noise},
+                                      {"subsets", options->subsets},
+                                      {"subset_vertices", options->subset_vertices},
+                                      {"library_poses", options->library},
+                                      {"recombine", options->recombination},
+                                      {"anatomical", options->anatomical},
+                                      {"native_skinning", options->native},
+                                      {"bone_perturbation_degrees", options->bone_perturbation},
+                                      {"self_pairs", options->self_pairs},
+                                      {"yaw_degrees", options->yaw},
+                                      {"tilt_degrees", options->tilt}};
+    const Validation result = train(train_options, data);
+    for (const auto& [name, v] : {std::pair{"generated", result.generated}, std::pair{"native", result.native}}) {
+      if (std::string(name) == "native" && !result.has_native) continue;
+      fmt::print("{}: {} validation PMD {:.3f}e-4 (identity {:.3f}e-4), joint error {:.1f} mm, weight L1 {:.3f}\n", options->out, name,
+                 v.pmd * 1e4, v.identity_pmd * 1e4, v.joint_error_mm, v.weight_l1);
+    }
   });
 }
 

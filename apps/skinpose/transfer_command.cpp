@@ -67,6 +67,8 @@ void run_sequence(const Options& options) {
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
   sequence.residual_smoothing = options.residual_smoothing;
+  sequence.weight_diffusion = options.weight_diffusion;
+  sequence.fit.iterations = options.fit_iterations;
   const SequenceResult result = transfer_sequence(model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
@@ -84,6 +86,8 @@ void add_transfer_command(CLI::App& app) {
     double fps = 30.0;
     int batch = 8;
     int residual_smoothing = kDefaultResidualSmoothing;
+    float weight_diffusion = kDefaultWeightDiffusion;
+    int fit_iterations = kDefaultFitIterations;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -97,6 +101,12 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--residual-smoothing", options->residual_smoothing,
                       "smoothing sweeps of the network's correction over skeleton LBS (0: the network's output as is)")
       ->check(CLI::Range(0, 10000));
+  command->add_option("--weight-diffusion", options->weight_diffusion,
+                      "λ of the implicit diffusion of the source's predicted weights before they skin it (0: as predicted)")
+      ->check(CLI::Range(0.0f, 1e4f));
+  command->add_option("--fit-iterations", options->fit_iterations,
+                      "Gauss-Newton steps of test-time pose fitting after the networks (0: off)")
+      ->check(CLI::Range(0, 1000));
   command->add_option("--fps", options->fps, "animated .glb/.gltf references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
@@ -125,6 +135,8 @@ void add_transfer_command(CLI::App& app) {
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
     transfer.residual_smoothing = options->residual_smoothing;
+    transfer.weight_diffusion = options->weight_diffusion;
+    transfer.fit.iterations = options->fit_iterations;
     const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

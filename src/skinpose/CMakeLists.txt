@@ -35,6 +35,7 @@ add_library(skinpose_mesh
   mesh/topology.cpp
   mesh/triangulate.cpp
   mesh/validate.cpp
+  mesh/weight_diffusion.cpp
   mesh/weld.cpp)
 target_link_libraries(skinpose_mesh
   PUBLIC skinpose_util Eigen3::Eigen
@@ -47,8 +48,10 @@ add_library(skinpose_body
   body/bone_alignment.cpp
   body/bvh.cpp
   body/lbs.cpp
+  body/anatomical_poses.cpp
   body/makehuman_body.cpp
   body/makehuman_data.cpp
+  body/makehuman_native_skinning.cpp
   body/makehuman_poses.cpp
   body/makehuman_shape.cpp
   body/makehuman_target.cpp
@@ -104,6 +107,7 @@ skinpose_enable_warnings(skinpose_train)
 # infer/: the networks on a user's meshes: network resolution and back, rigs, pose transfer.
 add_library(skinpose_infer
   infer/network_mesh.cpp
+  infer/pose_fitting.cpp
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp

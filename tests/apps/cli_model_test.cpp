@@ -178,10 +178,21 @@ TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   const CliRun run = run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{}' --model '{}' --json '{}'", f.dir.path("pairs").string(), f.model,
                                                 f.dir.path("report.json").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* row : {"tiny.pt", "N(D) skeleton LBS", "oracle rig + N(D)", "identity"}) EXPECT_NE(run.out.find(row), std::string::npos) << row;
+  for (const char* row : {"tiny.pt", "N(D) skeleton LBS", "oracle rig + N(D)", "identity", "generated protocol", "torn"}) {
+    EXPECT_NE(run.out.find(row), std::string::npos) << row;
+  }
   const nlohmann::json report = nlohmann::json::parse(read_file_bytes(f.dir.path("report.json")));
   EXPECT_EQ(report["pairs"], 2);
+  EXPECT_EQ(report["protocol"], "generated");
   EXPECT_EQ(report["rows"].size(), 4u);
+  EXPECT_TRUE(report["rows"][3].contains("torn_percent"));
+  // Diffused weights change the model's row and leave the identity's alone.
+  const CliRun diffused = run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{}' --model '{}' --weight-diffusion 5 --json '{}'",
+                                                     f.dir.path("pairs").string(), f.model, f.dir.path("diffused.json").string()));
+  ASSERT_EQ(diffused.exit_code, 0) << diffused.err;
+  const nlohmann::json again = nlohmann::json::parse(read_file_bytes(f.dir.path("diffused.json")));
+  EXPECT_NE(again["rows"][0]["pmd_1e4"], report["rows"][0]["pmd_1e4"]);
+  EXPECT_EQ(again["rows"][3]["pmd_1e4"], report["rows"][3]["pmd_1e4"]);
 }
 
 TEST(CliModel, BenchTimesEveryStepAsJson) {
@@ -190,9 +201,10 @@ TEST(CliModel, BenchTimesEveryStepAsJson) {
   const CliRun run = run_cli(f.dir, fmt::format("--threads 1 bench --json --repeat 1 --model '{}' --body 'smpl:{}'", f.model, smpl.string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json report = nlohmann::json::parse(run.out);
-  ASSERT_EQ(report["rows"].size(), 8u);
+  ASSERT_EQ(report["rows"].size(), 9u);
   for (const auto& row : report["rows"]) EXPECT_GT(row["median_ms"].get<double>(), 0.0) << row["what"];
-  EXPECT_GT(report["rows"][7]["frames_per_second"].get<double>(), 0.0);
+  EXPECT_NE(report["rows"][7]["what"].get<std::string>().find("fit steps"), std::string::npos);
+  EXPECT_GT(report["rows"][8]["frames_per_second"].get<double>(), 0.0);
 }
 
 TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {

@@ -116,6 +116,9 @@ TEST(Cli, GenerateAndRenderRejectBadInput) {
   expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body makehuman:'{}'", dir.path("o").string(), dir.path("nomh").string())),
                         "nomh");
   expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body unicorn", dir.path("o").string())), "--body 'unicorn'");
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --protocol native --body smpl:'{}'", dir.path("o").string(), smpl.string())),
+                        "has no native rig");
   write_mesh(dir.path("m.obj"), test::cube());
   dir.write("bad.rig.json", "{}");
   expect_one_line_error(run_cli(dir, fmt::format("render '{}' --rig '{}' -o '{}'", dir.path("m.obj").string(), dir.path("bad.rig.json").string(),

@@ -10,39 +10,21 @@
 #include "skinpose/body/lbs.h"
 #include "skinpose/util/error.h"
 #include "support/expect_error.h"
+#include "support/makehuman_suite.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
 namespace {
 
-std::filesystem::path data_directory() {
-  const char* from_environment = std::getenv("SKINPOSE_MAKEHUMAN");
-  return from_environment ? from_environment : SKINPOSE_DEFAULT_MAKEHUMAN;
-}
-
-/// One full-resolution body for the whole suite: loading the ~800 targets takes a second.
-class MakeHumanBodyTest : public ::testing::Test {
+class MakeHumanBodyTest : public test::MakeHumanSuite {
  protected:
-  static void SetUpTestSuite() {
-    if (!std::filesystem::exists(data_directory() / "mesh" / "base.obj")) return;
-    body_ = new MakeHumanBody(std::make_shared<const MakeHumanData>(data_directory()));
-  }
-  static void TearDownTestSuite() {
-    delete body_;
-    body_ = nullptr;
-  }
-  void SetUp() override {
-    if (body_ == nullptr) GTEST_SKIP() << "MakeHuman data not found at " << data_directory() << " (set SKINPOSE_MAKEHUMAN)";
-  }
   static float height_cm(const ShapedBody& body) { return 100.0f * (body.vertices.col(1).maxCoeff() - body.vertices.col(1).minCoeff()); }
   std::vector<float> shape_with(std::initializer_list<std::pair<const char*, float>> values) const {
     std::vector<float> shape = body_->shape_space().default_shape();
     for (const auto& [name, value] : values) shape[body_->shape_space().parameter_index(name)] = value;
     return shape;
   }
-  static MakeHumanBody* body_;
 };
-MakeHumanBody* MakeHumanBodyTest::body_ = nullptr;
 
 TEST_F(MakeHumanBodyTest, HeightsMatchTheReadmeMeasurements) {
   // MakeHuman's own combination rule gives these body-only heights (data README).
@@ -132,8 +114,10 @@ TEST_F(MakeHumanBodyTest, NinetyDegreeElbowMovesTheHandAndNotTheFeet) {
 
 TEST_F(MakeHumanBodyTest, TPoseFromTheLibraryLiftsWristsToShoulderHeight) {
   // The data README: applying tpose.bvh with LBS lifts the wrists to shoulder height.
-  ASSERT_EQ(body_->pose_library().size(), 12u);
-  const Pose& tpose = body_->pose_library().back();  // files are sorted: tpose.bvh is last
+  // 12 BVH files: 8 for training (tpose.bvh, sorted last, among them), 4 held out.
+  ASSERT_EQ(body_->pose_library().size(), 8u);
+  ASSERT_EQ(body_->held_out_poses().size(), 4u);
+  const Pose& tpose = body_->pose_library().back();
   const ShapedBody body = body_->shaped(shape_with({}));
   const PosedBody posed = body_->posed(body, tpose);
   for (const char* side : {"left", "right"}) {

@@ -1,5 +1,8 @@
 #include "skinpose/data/pair_generator.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/body/smpl_body.h"
@@ -54,6 +57,44 @@ TEST_F(PairGeneratorTest, GroundTruthJointsArePosed) {
   const PosedBody posed = body->posed(shape_b, pair.reference_parameters.pose);
   const float lift = shape_b.vertices.col(1).minCoeff() - posed.vertices.col(1).minCoeff();
   EXPECT_TRUE(pair.reference_rig.joints.isApprox(posed.joints.rowwise() + Eigen::RowVector3f(0, lift, 0), 1e-6f));
+}
+
+TEST_F(PairGeneratorTest, SelfPairsReturnTheSourceAsTarget) {
+  PairGeneratorOptions options;
+  options.identical_pair_probability = 1.0;
+  const PairGenerator identical(body, options);
+  for (std::uint64_t index = 0; index < 4; ++index) {
+    const TrainingPair pair = identical.generate(8, index);
+    EXPECT_EQ(pair.target.vertices, pair.source.vertices);
+    EXPECT_EQ(pair.reference_parameters.shape, pair.source_parameters.shape);
+    // The reference is the same body in the same pose, in an order of its own.
+    for (int i = 0; i < body->vertex_count(); ++i) {
+      EXPECT_EQ(pair.reference.vertices.row(i), pair.source.vertices.row(std::find(pair.source_order.begin(), pair.source_order.end(),
+                                                                                   pair.reference_order[i]) - pair.source_order.begin()));
+    }
+  }
+  options.identical_pair_probability = 0.0;
+  options.same_body_probability = 1.0;
+  const TrainingPair same_body = PairGenerator(body, options).generate(8, 0);
+  EXPECT_EQ(same_body.reference_parameters.shape, same_body.source_parameters.shape);
+  EXPECT_NE(same_body.target.vertices, same_body.source.vertices);
+}
+
+TEST_F(PairGeneratorTest, YawAndTiltTurnEveryPoseAboutThePelvis) {
+  PairGeneratorOptions options;
+  options.poses.max_yaw_degrees = 90.0f;
+  options.max_tilt_degrees = 10.0f;
+  const PairGenerator generator(body, options);
+  double largest_yaw = 0;
+  for (std::uint64_t index = 0; index < 16; ++index) {
+    const Eigen::Matrix3f pelvis = generator.generate(2, index).source_parameters.pose.rotations[0];
+    // Tilted by at most 10°: the body's up axis stays within 10° of the vertical.
+    EXPECT_GT((pelvis * Eigen::Vector3f::UnitY()).y(), std::cos(10.5f * static_cast<float>(EIGEN_PI) / 180.0f));
+    const Eigen::Vector3f front = pelvis * Eigen::Vector3f::UnitZ();
+    largest_yaw = std::max(largest_yaw, std::abs(std::atan2(static_cast<double>(front.x()), static_cast<double>(front.z()))));
+  }
+  EXPECT_GT(largest_yaw, 45.0 * EIGEN_PI / 180.0);
+  EXPECT_LT(largest_yaw, 101.0 * EIGEN_PI / 180.0);
 }
 
 TEST_F(PairGeneratorTest, SameSeedSameBytesOnAnyThreadCount) {

@@ -27,6 +27,18 @@ TEST(Metrics, EdgeLengthErrorAveragesOverUniqueEdges) {
   EXPECT_NEAR(edge_length_error(stretched, mesh.vertices, mesh.triangles), (2 * 1.0 + diagonal * diagonal) / 5.0, 1e-6);
 }
 
+TEST(Metrics, TornEdgesCountLengthsOffByMoreThanTwice) {
+  const Mesh mesh = test::grid(1, 1);  // 5 edges: 2 horizontal (1), 2 vertical (1), the diagonal (√2)
+  Vertices stretched = mesh.vertices;
+  stretched.col(0) *= 2.5f;  // horizontals 1 → 2.5 (torn), diagonal √2 → √7.25 (1.9×, not torn)
+  EXPECT_NEAR(torn_edge_fraction(stretched, mesh.vertices, mesh.triangles), 2.0 / 5.0, 1e-12);
+  Vertices squashed = mesh.vertices;
+  squashed.col(1) *= 0.4f;  // verticals 1 → 0.4: shorter by more than 2× is torn too
+  EXPECT_NEAR(torn_edge_fraction(squashed, mesh.vertices, mesh.triangles), 2.0 / 5.0, 1e-12);
+  EXPECT_EQ(torn_edge_fraction(mesh.vertices, mesh.vertices, mesh.triangles), 0.0);
+  EXPECT_NEAR(torn_edge_fraction(stretched, mesh.vertices, mesh.triangles, /*ratio=*/3.0), 0.0, 1e-12);
+}
+
 TEST(Metrics, ChamferIgnoresVertexOrder) {
   const Mesh mesh = test::icosphere(1);
   const Vertices reversed = mesh.vertices.colwise().reverse();

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "skinpose/body/skeleton.h"
+
 namespace skinpose::test {
 
 Mesh icosphere(int subdivisions) {
@@ -139,6 +141,21 @@ std::filesystem::path ScratchDir::write(std::string_view name, std::string_view 
   std::ofstream stream(file, std::ios::binary);
   stream.write(content.data(), static_cast<std::streamsize>(content.size()));
   return file;
+}
+
+JointPositions standing_skeleton() {
+  JointPositions joints(kJointCount, 3);
+  const auto set = [&](const char* name, float x, float y, float z) { joints.row(skeleton_joint_index(name)) << x, y, z; };
+  set("pelvis", 0, 1.0f, 0);
+  set("spine1", 0, 1.1f, 0), set("spine2", 0, 1.25f, 0), set("spine3", 0, 1.4f, 0), set("neck", 0, 1.55f, 0), set("head", 0, 1.65f, 0);
+  for (const float side : {1.0f, -1.0f}) {
+    const std::string prefix = side > 0 ? "left_" : "right_";
+    const auto at = [&](const char* name, float x, float y, float z) { set((prefix + name).c_str(), side * x, y, z); };
+    at("hip", 0.1f, 0.95f, 0), at("knee", 0.1f, 0.5f, 0), at("ankle", 0.1f, 0.08f, 0), at("foot", 0.1f, 0.02f, 0.12f);
+    at("collar", 0.08f, 1.45f, 0), at("shoulder", 0.18f, 1.45f, 0), at("elbow", 0.38f, 1.25f, 0), at("wrist", 0.55f, 1.08f, 0),
+        at("hand", 0.62f, 1.01f, 0);
+  }
+  return joints;
 }
 
 }  // namespace skinpose::test

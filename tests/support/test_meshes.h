@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/rig.h"
 
 namespace skinpose::test {
 
@@ -32,6 +33,10 @@ Mesh two_tetrahedra();
 /// A chain of `joint_count` joints named "joint_0", "joint_1", … (each the parent of the
 /// next), identity inverse bind matrices, every vertex weighted 1 to joint 0.
 Skin chain_skin(int vertex_count, int joint_count);
+
+/// The 24-joint skeleton standing in an A-pose (meters, +Y up, facing +Z, pelvis at 1 m):
+/// joint positions [24,3] in the SMPL order of skeleton.h.
+JointPositions standing_skeleton();
 
 /// A fresh folder under the system temp directory, removed with its content on destruction.
 class ScratchDir {

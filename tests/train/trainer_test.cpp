@@ -101,18 +101,18 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   options.network = test::tiny_network();
   torch::manual_seed(5);
   options.out = dir.path("straight.pt");
-  train(options, generator);
+  train(options, {{generator}, generator, nullptr});
   const std::vector<double> straight = logged_losses(dir.path("straight.pt.log.jsonl"));
   ASSERT_EQ(straight.size(), 8u);
 
   torch::manual_seed(5);
   options.out = dir.path("resumed.pt");
   options.stop_after = 6;  // stops inside stage 3, after its second step
-  train(options, generator);
+  train(options, {{generator}, generator, nullptr});
   options.stop_after = -1;
   options.resume = true;
   torch::manual_seed(99);  // resuming must not depend on the initial weights
-  train(options, generator);
+  train(options, {{generator}, generator, nullptr});
   const std::vector<double> resumed = logged_losses(dir.path("resumed.pt.log.jsonl"));
   ASSERT_EQ(resumed.size(), 8u);
   for (std::size_t i = 0; i < straight.size(); ++i) EXPECT_DOUBLE_EQ(resumed[i], straight[i]) << "step " << i;
@@ -136,7 +136,7 @@ TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransfer
   options.network.transfer_prior = "skeleton_lbs";
   options.init_rigging = dir.path("rig.pt");
   options.out = dir.path("prior.pt");
-  train(options, generator);
+  train(options, {{generator}, generator, nullptr});
   const LoadedModel trained = load_model(dir.path("prior.pt"));
   EXPECT_EQ(trained.model->config().transfer_prior, "skeleton_lbs");
   auto expected = rigged->rigging->named_parameters();
@@ -144,7 +144,7 @@ TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransfer
 
   options.network.rig_head_width = 7;  // another rigging shape is refused, naming the file
   options.out = dir.path("bad.pt");
-  EXPECT_THROW(train(options, generator), InvalidInputError);
+  EXPECT_THROW(train(options, {{generator}, generator, nullptr}), InvalidInputError);
 }
 
 TEST_F(SyntheticTraining, InitGoesOnAtAnotherNetworkResolutionButNotAnotherShape) {
@@ -164,14 +164,14 @@ TEST_F(SyntheticTraining, InitGoesOnAtAnotherNetworkResolutionButNotAnotherShape
   options.network.network_vertices = 144;
   options.init = dir.path("coarse.pt");
   options.out = dir.path("fine.pt");
-  train(options, generator);
+  train(options, {{generator}, generator, nullptr});
   const LoadedModel trained = load_model(dir.path("fine.pt"));
   EXPECT_EQ(trained.model->config().network_vertices, 144);
   auto expected = initial->rigging->named_parameters();
   for (const auto& item : trained.model->rigging->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), *expected.find(item.key()))) << item.key();
   options.network.decoder_width = 32;
   options.out = dir.path("other.pt");
-  EXPECT_THROW(train(options, generator), InvalidInputError);
+  EXPECT_THROW(train(options, {{generator}, generator, nullptr}), InvalidInputError);
 }
 
 }  // namespace

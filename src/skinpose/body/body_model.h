@@ -19,6 +19,9 @@ namespace skinpose {
 struct ShapedBody {
   Vertices vertices;      ///< [V,3] at the model's resolution
   JointPositions joints;  ///< [24,3] rest joints of this shape
+  /// [B,3] rest heads of the bones of the model's own full rig (MakeHuman: 163), in the
+  /// order its native skinning uses; empty for a model without one
+  Vertices bone_heads;
 };
 
 /// A shaped body in a pose.
@@ -51,8 +54,18 @@ class BodyModel {
   /// The body posed by LBS (plus pose-dependent corrections where the model has them).
   virtual PosedBody posed(const ShapedBody& body, const Pose& pose) const = 0;
 
-  /// Poses that come with the model (MakeHuman's BVH files); empty when it has none.
+  /// The body posed by the model's own full rig where it has one (MakeHuman: all 163 bones
+  /// with their own weights, DESIGN §12), every fine bone turned at random by up to
+  /// `perturbation_degrees`; a model without one poses by posed().
+  virtual PosedBody posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const;
+  virtual bool has_native_skinning() const { return false; }
+
+  /// Poses that come with the model for training (MakeHuman's BVH files less the held-out
+  /// ones); empty when it has none.
   virtual const std::vector<Pose>& pose_library() const;
+  /// Poses that come with the model but that training never uses: the native test
+  /// protocol's (docs/training_data.md lists them).
+  virtual const std::vector<Pose>& held_out_poses() const;
 
   /// The ground-truth rig: the 24 joints at `joints` [24,3] (rest or posed) with the
   /// model's weights.
@@ -64,7 +77,11 @@ class BodyModel {
 inline constexpr int kDefaultNetworkVertexCount = 2000;
 
 /// `makehuman`, `makehuman:DIR` or `smpl:FILE.npz`, at `vertices` network resolution
-/// (0: the model's full resolution). Throws InvalidInputError for an unknown kind.
-std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices);
+/// (0: the model's full resolution). `subset_seed` 0 simplifies the rest mesh as it is (the
+/// networks' own subset); any other seed simplifies a copy jittered by that seed, so each
+/// seed gives another vertex subset of about the same count (MakeHuman; SMPL keeps its one
+/// subset). Throws InvalidInputError for
+/// an unknown kind.
+std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices, std::uint64_t subset_seed = 0);
 
 }  // namespace skinpose

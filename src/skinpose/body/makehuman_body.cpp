@@ -66,13 +66,27 @@ const MakeHumanJointMapping& makehuman_joint_mapping() {
   return mapping;
 }
 
+const std::vector<std::string>& makehuman_held_out_pose_names() {
+  static const std::vector<std::string> names = {"benchmark", "fight04", "gym01", "standing05"};
+  return names;
+}
+
+namespace {
+
+std::vector<std::int32_t> all_body_vertices() {
+  std::vector<std::int32_t> all(kMakeHumanBodyVertexCount);
+  std::iota(all.begin(), all.end(), 0);
+  return all;
+}
+
+}  // namespace
+
 MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vector<std::int32_t> body_vertices, Triangles triangles)
-    : data_(std::move(data)), space_(data_->target_names()), body_vertices_(std::move(body_vertices)), triangles_(std::move(triangles)) {
-  if (body_vertices_.empty()) {
-    body_vertices_.resize(kMakeHumanBodyVertexCount);
-    std::iota(body_vertices_.begin(), body_vertices_.end(), 0);
-    triangles_ = data_->body_triangles();
-  }
+    : data_(std::move(data)),
+      space_(data_->target_names()),
+      body_vertices_(body_vertices.empty() ? all_body_vertices() : std::move(body_vertices)),
+      triangles_(triangles.size() == 0 && body_vertices_.size() == kMakeHumanBodyVertexCount ? data_->body_triangles() : std::move(triangles)),
+      native_(*data_, body_vertices_) {
   for (std::size_t i = 0; i < body_vertices_.size(); ++i) {
     if (body_vertices_[i] < 0 || body_vertices_[i] >= kMakeHumanBodyVertexCount || (i > 0 && body_vertices_[i] <= body_vertices_[i - 1])) {
       throw InvalidInputError("MakeHumanBody: body vertex subset must be ascending indices in [0, 13380)");
@@ -151,12 +165,25 @@ MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vec
     }
   }
   joint_source_weights_ = std::move(joint_source_weights);
+  for (const std::string& joint : native_.head_joints()) {
+    bone_head_sources_.emplace_back();
+    for (const std::int32_t v : data_->joint_vertices(joint)) {
+      auto [entry, inserted] = morphed_index.try_emplace(v, static_cast<std::int32_t>(morphed_vertices_.size()));
+      if (inserted) morphed_vertices_.push_back(v);
+      bone_head_sources_.back().push_back(entry->second);
+    }
+  }
   morphed_base_.resize(static_cast<Eigen::Index>(morphed_vertices_.size()), 3);
   for (std::size_t i = 0; i < morphed_vertices_.size(); ++i) {
     morphed_base_.row(static_cast<Eigen::Index>(i)) = data_->base_vertices().row(morphed_vertices_[i]);
   }
 
-  pose_library_ = makehuman_pose_library(*data_);
+  const std::vector<std::string>& held_out = makehuman_held_out_pose_names();
+  const std::vector<Pose> library = makehuman_pose_library(*data_);
+  for (std::size_t p = 0; p < library.size(); ++p) {
+    const std::string stem = data_->pose_files()[p].stem().string();
+    (std::find(held_out.begin(), held_out.end(), stem) != held_out.end() ? held_out_poses_ : pose_library_).push_back(library[p]);
+  }
 
   // Every target, restricted to the morphed set, read on all cores (≈800 files).
   std::vector<std::int32_t> local_of(static_cast<std::size_t>(data_->base_vertices().rows()), -1);
@@ -193,6 +220,11 @@ ShapedBody MakeHumanBody::shaped(const std::vector<float>& shape) const {
   for (int j = 0; j < kJointCount; ++j) {
     for (std::size_t s = 0; s < joint_sources_[j].size(); ++s) body.joints.row(j) += joint_source_weights_[j][s] * morphed.row(joint_sources_[j][s]);
   }
+  body.bone_heads = Vertices::Zero(static_cast<Eigen::Index>(bone_head_sources_.size()), 3);
+  for (std::size_t b = 0; b < bone_head_sources_.size(); ++b) {
+    for (const std::int32_t s : bone_head_sources_[b]) body.bone_heads.row(static_cast<Eigen::Index>(b)) += morphed.row(s);
+    body.bone_heads.row(static_cast<Eigen::Index>(b)) /= static_cast<float>(bone_head_sources_[b].size());
+  }
   return body;
 }
 
@@ -200,6 +232,10 @@ PosedBody MakeHumanBody::posed(const ShapedBody& body, const Pose& pose) const {
   const Transforms transforms = skinning_transforms(body.joints, skeleton_joint_parent_list(),
                                                     std::vector<Eigen::Matrix3f>(pose.rotations.begin(), pose.rotations.end()));
   return {skin_vertices(body.vertices, vertex_joints_, vertex_weights_, transforms), posed_joints(body.joints, transforms)};
+}
+
+PosedBody MakeHumanBody::posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const {
+  return native_.posed(body, native_.bone_rotations(pose, perturbation_degrees, random));
 }
 
 }  // namespace skinpose

@@ -9,6 +9,7 @@
 
 #include "skinpose/body/body_model.h"
 #include "skinpose/body/makehuman_data.h"
+#include "skinpose/body/makehuman_native_skinning.h"
 #include "skinpose/body/makehuman_shape.h"
 
 namespace skinpose {
@@ -22,6 +23,9 @@ struct MakeHumanJointMapping {
   std::vector<std::vector<std::string>> position_bones;
 };
 const MakeHumanJointMapping& makehuman_joint_mapping();
+
+/// The BVH poses (file stems) that training never uses: the native test protocol's.
+const std::vector<std::string>& makehuman_held_out_pose_names();
 
 /// How much weight the top-4 cut dropped (before renormalising), over the body vertices.
 struct WeightTruncation {
@@ -45,7 +49,10 @@ class MakeHumanBody final : public BodyModel {
   std::vector<float> shape_from_json(const nlohmann::json& json) const override { return space_.from_json(json); }
   ShapedBody shaped(const std::vector<float>& shape) const override;
   PosedBody posed(const ShapedBody& body, const Pose& pose) const override;
+  PosedBody posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const override;
+  bool has_native_skinning() const override { return true; }
   const std::vector<Pose>& pose_library() const override { return pose_library_; }
+  const std::vector<Pose>& held_out_poses() const override { return held_out_poses_; }
 
   const MakeHumanShapeSpace& shape_space() const { return space_; }
   const WeightTruncation& weight_truncation() const { return truncation_; }
@@ -66,12 +73,15 @@ class MakeHumanBody final : public BodyModel {
   JointWeights vertex_weights_;
   WeightTruncation truncation_;
   std::vector<Pose> pose_library_;
+  std::vector<Pose> held_out_poses_;
+  MakeHumanNativeSkinning native_;
   // The morphed set: the model's vertices first, then the joint-defining vertices.
   std::vector<std::int32_t> morphed_vertices_;
   Vertices morphed_base_;
   std::vector<LocalTarget> targets_;  // one per shape-space rule, restricted to the morphed set
   std::vector<std::vector<std::int32_t>> joint_sources_;  // [24] morphed-set indices averaged per joint
   std::vector<std::vector<float>> joint_source_weights_;  // [24] their weights (sum 1 per joint)
+  std::vector<std::vector<std::int32_t>> bone_head_sources_;  // [B] morphed-set indices averaged per bone head
 };
 
 }  // namespace skinpose

@@ -71,6 +71,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
         {"reference_rig", name + "_reference.rig.json"},
         {"source_parameters", parameters_json(generator.body(), pair.source_parameters)},
         {"reference_parameters", parameters_json(generator.body(), pair.reference_parameters)},
+        {"native_skinning", pair.native},
     };
     const long long finished = ++done;
     const std::lock_guard<std::mutex> lock(progress_mutex);
@@ -82,6 +83,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
   const nlohmann::json manifest = {
       {"format", kManifestFormat},
       {"version", kManifestVersion},
+      {"protocol", options.protocol},
       {"seed", options.seed},
       {"pairs", options.pairs},
       {"body", generator.body().description()},
@@ -93,8 +95,16 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
         {"input_noise", generator_options.input_noise},
         {"max_yaw_degrees", generator_options.poses.max_yaw_degrees},
         {"calm_probability", generator_options.poses.calm_probability},
+        {"max_tilt_degrees", generator_options.max_tilt_degrees},
         {"library_probability", generator_options.library_probability},
-        {"library_poses", generator.body().pose_library().size()}}},
+        {"library_poses", generator_options.held_out_library ? "held out" : "training"},
+        {"library_pose_count", (generator_options.held_out_library ? generator.body().held_out_poses() : generator.body().pose_library()).size()},
+        {"limb_recombination", generator_options.limb_recombination},
+        {"anatomical_probability", generator_options.anatomical_probability},
+        {"native_probability", generator_options.native_probability},
+        {"bone_perturbation_degrees", generator_options.bone_perturbation_degrees},
+        {"identical_pair_probability", generator_options.identical_pair_probability},
+        {"same_body_probability", generator_options.same_body_probability}}},
       {"items", items},
   };
   const std::string text = manifest.dump(1);
@@ -113,7 +123,9 @@ void write_motion(const std::filesystem::path& directory, const Motion& motion) 
   }
 }
 
-std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory) {
+namespace {
+
+nlohmann::json read_manifest(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "manifest.json";
   nlohmann::json manifest;
   try {
@@ -127,6 +139,13 @@ std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory
   if (manifest.value("version", 0) != kManifestVersion) {
     throw InvalidInputError(fmt::format("{}: manifest version {} is not supported (expected {})", path.string(), manifest.value("version", 0), kManifestVersion));
   }
+  return manifest;
+}
+
+}  // namespace
+
+std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory) {
+  const nlohmann::json manifest = read_manifest(directory);
   std::vector<PairFiles> pairs;
   try {
     for (const auto& item : manifest.at("items")) {
@@ -135,9 +154,15 @@ std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory
                        directory / item.at("reference_rig").get<std::string>()});
     }
   } catch (const nlohmann::json::exception& error) {
-    throw ParseError(fmt::format("{}: malformed manifest ({})", path.string(), error.what()));
+    throw ParseError(fmt::format("{}: malformed manifest ({})", (directory / "manifest.json").string(), error.what()));
   }
   return pairs;
+}
+
+std::string read_pair_protocol(const std::filesystem::path& directory) {
+  const nlohmann::json manifest = read_manifest(directory);
+  const auto found = manifest.find("protocol");
+  return found != manifest.end() && found->is_string() ? found->get<std::string>() : "generated";
 }
 
 }  // namespace skinpose

@@ -21,6 +21,9 @@ struct PairDatasetOptions {
   /// Midpoint subdivisions applied to every mesh and rig after generation (0: none): very
   /// fine versions of the same pairs, for the resolution sweep.
   int subdivisions = 0;
+  /// Recorded in the manifest: "generated" (our training distribution) or "native"
+  /// (native_protocol_options()); eval reports it.
+  std::string protocol = "generated";
 };
 
 /// Generates and writes the pairs, then the manifest (last, so a folder with a manifest is
@@ -39,5 +42,7 @@ struct PairFiles {
 
 /// The pairs listed in DIR/manifest.json. Throws IoError/ParseError naming the manifest.
 std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory);
+/// The manifest's protocol ("generated" for sets written before protocols existed).
+std::string read_pair_protocol(const std::filesystem::path& directory);
 
 }  // namespace skinpose

@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include "skinpose/body/anatomical_poses.h"
+#include "skinpose/body/skeleton.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"
 #include "skinpose/util/random.h"
@@ -43,6 +45,28 @@ Rig reordered(const Rig& rig, const std::vector<std::int32_t>& order) {
   return out;
 }
 
+/// The five limb groups that recombination swaps between poses.
+const std::vector<std::vector<int>>& limb_groups() {
+  static const std::vector<std::vector<int>> groups = [] {
+    std::vector<std::vector<int>> out;
+    for (const std::vector<const char*>& names :
+         {std::vector<const char*>{"left_collar", "left_shoulder", "left_elbow", "left_wrist", "left_hand"},
+          {"right_collar", "right_shoulder", "right_elbow", "right_wrist", "right_hand"},
+          {"left_hip", "left_knee", "left_ankle", "left_foot"},
+          {"right_hip", "right_knee", "right_ankle", "right_foot"},
+          {"spine1", "spine2", "spine3", "neck", "head"}}) {
+      out.emplace_back();
+      for (const char* name : names) out.back().push_back(skeleton_joint_index(name));
+    }
+    return out;
+  }();
+  return groups;
+}
+
+Eigen::Matrix3f turn_about(const Eigen::Vector3f& axis, double degrees) {
+  return Eigen::AngleAxisf(static_cast<float>(degrees * EIGEN_PI / 180.0), axis.normalized()).toRotationMatrix();
+}
+
 void add_noise(Vertices& vertices, float sigma, Random& random) {
   if (sigma <= 0.0f) return;
   for (Eigen::Index i = 0; i < vertices.size(); ++i) vertices.data()[i] += sigma * static_cast<float>(random.normal());
@@ -50,22 +74,69 @@ void add_noise(Vertices& vertices, float sigma, Random& random) {
 
 }  // namespace
 
-PairGenerator::PairGenerator(std::shared_ptr<const BodyModel> body, PairGeneratorOptions options)
-    : body_(std::move(body)), options_(options), poses_(options.poses) {}
+PairGeneratorOptions native_protocol_options() {
+  PairGeneratorOptions options;
+  options.library_probability = 0.5;  // held-out BVH poses, else an extreme anatomical pose
+  options.held_out_library = true;
+  options.anatomical_probability = 1.0;
+  options.native_probability = 1.0;
+  options.bone_perturbation_degrees = 10.0f;
+  return options;
+}
 
-PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pose) const {
-  PosedBody posed = body_->posed(body, pose);
+namespace {
+
+PoseSamplerOptions without_yaw(PoseSamplerOptions options) {
+  options.max_yaw_degrees = 0.0f;  // the generator turns every pose itself
+  return options;
+}
+
+}  // namespace
+
+PairGenerator::PairGenerator(std::shared_ptr<const BodyModel> body, PairGeneratorOptions options)
+    : body_(std::move(body)), options_(options), poses_(without_yaw(options.poses)) {}
+
+PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pose, Random* turns) const {
+  PosedBody posed = turns != nullptr ? body_->posed_natively(body, pose, options_.bone_perturbation_degrees, *turns) : body_->posed(body, pose);
   const float lift = body.vertices.col(1).minCoeff() - posed.vertices.col(1).minCoeff();
   posed.vertices.col(1).array() += lift;
   posed.joints.col(1).array() += lift;
   return posed;
 }
 
-Pose PairGenerator::sample_pose(Random& random) const {
-  const std::vector<Pose>& library = body_->pose_library();
-  if (library.empty() || !random.chance(options_.library_probability)) return poses_.sample(random);
+Pose PairGenerator::library_pose(Random& random) const {
+  const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
   const Pose& pose = library[random.below(library.size())];
   return random.chance(0.5) ? mirrored(pose) : pose;
+}
+
+Pose PairGenerator::sample_pose(Random& random) const {
+  const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
+  Pose pose;
+  if (!library.empty() && random.chance(options_.library_probability)) {
+    pose = library_pose(random);
+    if (random.chance(options_.limb_recombination)) {
+      for (const std::vector<int>& group : limb_groups()) {
+        if (!random.chance(0.5)) continue;
+        const Pose other = random.chance(0.5) ? library_pose(random) : poses_.sample(random);
+        for (const int j : group) pose.rotations[j] = other.rotations[j];
+      }
+    }
+  } else if (random.chance(options_.anatomical_probability)) {
+    pose = anatomical_pose(static_cast<AnatomicalPose>(random.below(kAnatomicalPoseCount)), /*jitter_degrees=*/8.0f, random);
+  } else {
+    pose = poses_.sample(random);
+  }
+  // The whole body turns: a yaw about the vertical, then a small tilt about a horizontal axis.
+  const double yaw = random.uniform(-1.0, 1.0) * options_.poses.max_yaw_degrees;
+  Eigen::Matrix3f orientation = turn_about(Eigen::Vector3f::UnitY(), yaw);
+  if (options_.max_tilt_degrees > 0.0f) {
+    const double heading = random.uniform(0.0, 2.0 * EIGEN_PI);
+    const Eigen::Vector3f axis(static_cast<float>(std::cos(heading)), 0.0f, static_cast<float>(std::sin(heading)));
+    orientation = turn_about(axis, random.uniform(-1.0, 1.0) * options_.max_tilt_degrees) * orientation;
+  }
+  pose.rotations[0] = orientation * pose.rotations[0];
+  return pose;
 }
 
 TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) const {
@@ -76,12 +147,22 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   pair.source_parameters.pose = sample_pose(random);
   pair.reference_parameters.shape = body_->sample_shape(random);
   pair.reference_parameters.pose = sample_pose(random);
+  pair.native = body_->has_native_skinning() && random.chance(options_.native_probability);
+  const bool identical = random.chance(options_.identical_pair_probability);
+  const bool same_body = identical || random.chance(options_.same_body_probability);
+  if (same_body) pair.reference_parameters.shape = pair.source_parameters.shape;
+  if (identical) pair.reference_parameters.pose = pair.source_parameters.pose;
+  // The per-bone turns of a native pair: the reference's also pose the target, and a self
+  // pair's reference takes the source's.
+  Random source_turns(random.next_u64());
+  Random reference_turns = identical ? source_turns : Random(random.next_u64());
+  Random target_turns = reference_turns;
 
   const ShapedBody source_body = body_->shaped(pair.source_parameters.shape);
-  const ShapedBody reference_body = body_->shaped(pair.reference_parameters.shape);
-  const PosedBody source = posed_on_ground(source_body, pair.source_parameters.pose);
-  const PosedBody reference = posed_on_ground(reference_body, pair.reference_parameters.pose);
-  const PosedBody target = posed_on_ground(source_body, pair.reference_parameters.pose);
+  const ShapedBody reference_body = same_body ? source_body : body_->shaped(pair.reference_parameters.shape);
+  const PosedBody source = posed_on_ground(source_body, pair.source_parameters.pose, pair.native ? &source_turns : nullptr);
+  const PosedBody reference = posed_on_ground(reference_body, pair.reference_parameters.pose, pair.native ? &reference_turns : nullptr);
+  const PosedBody target = posed_on_ground(source_body, pair.reference_parameters.pose, pair.native ? &target_turns : nullptr);
 
   pair.source_order = random_order(body_->vertex_count(), random, options_.permute_vertices);
   pair.reference_order = random_order(body_->vertex_count(), random, options_.permute_vertices);

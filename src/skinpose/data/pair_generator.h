@@ -18,23 +18,52 @@
 namespace skinpose {
 
 struct PairGeneratorOptions {
+  /// The sampler's ranges; its yaw is applied by the generator to every pose, whatever its
+  /// source, with the tilt below.
   PoseSamplerOptions poses;
+  /// Random tilt of the whole body about a horizontal axis, up to ± this many degrees.
+  float max_tilt_degrees = 0.0f;
   /// Probability that a pose comes from the body model's pose library (when it has one),
   /// mirrored half of the time, instead of the sampler.
   double library_probability = 0.15;
+  /// Take library poses from the body's held-out poses, which training never sees (the
+  /// native test protocol), instead of its training library.
+  bool held_out_library = false;
+  /// Probability that a library pose has its limbs recombined: each of its five limb groups
+  /// (the arms, the legs, the trunk with the head) is, with probability 1/2, taken from
+  /// another library pose or the sampler.
+  double limb_recombination = 0.0;
+  /// Probability of an extreme anatomical pose (anatomical_poses.h), jittered by ±8°.
+  double anatomical_probability = 0.0;
+  /// Probability that a pair is posed by the body model's own full rig (MakeHuman's 163
+  /// bones, BodyModel::posed_natively) instead of the 24-joint LBS, each fine bone turned
+  /// at random by up to `bone_perturbation_degrees` (the reference's turns carry over to
+  /// the target).
+  double native_probability = 0.0;
+  float bone_perturbation_degrees = 0.0f;
+  /// Probability of a self pair: the reference is the source itself (the target is the
+  /// source); and of the source's own body in another pose as the reference.
+  double identical_pair_probability = 0.0;
+  double same_body_probability = 0.0;
   bool permute_vertices = true;
   /// Standard deviation (meters) of Gaussian noise added to source and reference vertices.
   float input_noise = 0.0f;
 };
 
+/// The two ways pairs are made (DESIGN §12): our generator's training distribution, and the
+/// native protocol that judges from outside it (MakeHuman's own skinning, held-out BVH and
+/// extreme anatomical poses, per-bone perturbations).
+PairGeneratorOptions native_protocol_options();
+
 /// The parameters of one generated body.
 struct BodyParameters {
   std::vector<float> shape;
-  Pose pose;
+  Pose pose;  ///< the 24-joint pose (before per-bone perturbation, for a natively posed pair)
 };
 
 struct TrainingPair {
   std::uint64_t index = 0;
+  bool native = false;                  ///< posed by the body's own full rig
   BodyParameters source_parameters;     ///< shape a, pose p
   BodyParameters reference_parameters;  ///< shape b, pose q
   Mesh source;                          ///< permuted, noisy
@@ -71,9 +100,11 @@ class PairGenerator {
   Motion generate_motion(std::uint64_t seed, int frames, int keys = 4) const;
 
  private:
-  /// The body posed and re-grounded: its lowest point stays at the rest pose's height.
-  PosedBody posed_on_ground(const ShapedBody& body, const Pose& pose) const;
+  /// The body posed (natively with the turns drawn from `turns`) and re-grounded: its
+  /// lowest point stays at the rest pose's height.
+  PosedBody posed_on_ground(const ShapedBody& body, const Pose& pose, Random* turns = nullptr) const;
   Pose sample_pose(Random& random) const;
+  Pose library_pose(Random& random) const;
 
   std::shared_ptr<const BodyModel> body_;
   PairGeneratorOptions options_;

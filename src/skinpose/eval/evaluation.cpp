@@ -1,5 +1,6 @@
 #include "skinpose/eval/evaluation.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>
@@ -26,12 +27,15 @@ struct Pair {
 /// Sums of a method's per-pair scores; divided by the pair count at the end.
 struct Accumulator {
   MethodScores sum;
+  std::vector<double> pmds;
   int rigged = 0;
 
   Accumulator() { sum.joint_error_mm = sum.weight_l1 = 0; }  // sums, not the "no rig" marker
 
   void add(const Vertices& predicted, const Pair& pair, double seconds, const Rig* rig) {
-    sum.pmd += point_mean_squared_distance(predicted, pair.target.vertices);
+    pmds.push_back(point_mean_squared_distance(predicted, pair.target.vertices));
+    sum.pmd += pmds.back();
+    sum.torn += torn_edge_fraction(predicted, pair.target.vertices, pair.source.triangles);
     sum.edge_length += edge_length_error(predicted, pair.target.vertices, pair.source.triangles);
     sum.chamfer += chamfer_distance(predicted, pair.target.vertices);
     sum.max_distance += max_vertex_distance(predicted, pair.target.vertices);
@@ -46,7 +50,11 @@ struct Accumulator {
   MethodScores mean(int pairs) const {
     MethodScores m = sum;
     const double n = std::max(pairs, 1);
-    m.pmd /= n, m.edge_length /= n, m.chamfer /= n, m.max_distance /= n, m.seconds_per_pair /= n;
+    m.pmd /= n, m.edge_length /= n, m.chamfer /= n, m.max_distance /= n, m.seconds_per_pair /= n, m.torn /= n;
+    std::vector<double> sorted = pmds;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t half = sorted.size() / 2;
+    m.median_pmd = sorted.empty() ? 0.0 : sorted.size() % 2 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
     m.joint_error_mm = rigged > 0 ? sum.joint_error_mm / rigged : -1;
     m.weight_l1 = rigged > 0 ? sum.weight_l1 / rigged : -1;
     return m;
@@ -69,9 +77,11 @@ std::string method_name(const std::filesystem::path& path, const NetworkConfig& 
 }
 
 /// Generated pairs are in the networks' frame already: meters, +Y up, +Z front.
-PoseTransferOptions transfer_options(const PairFiles& files, int residual_smoothing) {
+PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOptions& evaluation) {
   PoseTransferOptions options;
-  options.residual_smoothing = residual_smoothing;
+  options.residual_smoothing = evaluation.residual_smoothing;
+  options.weight_diffusion = evaluation.weight_diffusion;
+  options.fit.iterations = evaluation.fit_iterations;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
   options.source_name = files.source.string();
   options.reference_name = files.reference.string();
@@ -106,7 +116,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     }
     for (std::size_t m = 0; m < models.size(); ++m) {
       const auto start = Clock::now();
-      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i], options.residual_smoothing));
+      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i], options));
       model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
       if (m == 0) {
         const auto skeleton_start = Clock::now();
@@ -123,6 +133,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   progress.finish();
 
   EvaluationReport report;
+  report.protocol = read_pair_protocol(options.pairs);
   report.pairs = static_cast<int>(files.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
     report.rows.push_back(model_rows[m].mean(report.pairs));
@@ -139,13 +150,16 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
 }
 
 std::string format_report(const EvaluationReport& report) {
-  std::string out = fmt::format("{} pairs; PMD, EL, CD x1e-4 m^2; MaxDist x1e-1 m; joints mm; weights L1; time per pair\n", report.pairs);
-  out += fmt::format("{:<28} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7} {:>9}\n", "method", "PMD", "EL", "CD", "MaxDist", "joints", "W L1", "ms/pair");
+  std::string out = fmt::format("{} pairs, {} protocol; PMD (mean, median), EL, CD x1e-4 m^2; torn % of edges; MaxDist x1e-1 m; joints mm; weights L1; time per pair\n",
+                                report.pairs, report.protocol);
+  out += fmt::format("{:<28} {:>9} {:>9} {:>9} {:>9} {:>7} {:>8} {:>8} {:>7} {:>9}\n", "method", "PMD", "median", "EL", "CD", "torn", "MaxDist", "joints", "W L1",
+                     "ms/pair");
   for (const MethodScores& row : report.rows) {
     const std::string joints = row.joint_error_mm < 0 ? "-" : fmt::format("{:.1f}", row.joint_error_mm);
     const std::string weights = row.weight_l1 < 0 ? "-" : fmt::format("{:.3f}", row.weight_l1);
-    out += fmt::format("{:<28} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.3f} {:>8} {:>7} {:>9.1f}\n", row.method, row.pmd * 1e4, row.edge_length * 1e4,
-                       row.chamfer * 1e4, row.max_distance * 10, joints, weights, row.seconds_per_pair * 1e3);
+    out += fmt::format("{:<28} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>8.3f} {:>8} {:>7} {:>9.1f}\n", row.method, row.pmd * 1e4,
+                       row.median_pmd * 1e4, row.edge_length * 1e4, row.chamfer * 1e4, 100.0 * row.torn, row.max_distance * 10, joints, weights,
+                       row.seconds_per_pair * 1e3);
   }
   return out;
 }
@@ -153,13 +167,14 @@ std::string format_report(const EvaluationReport& report) {
 nlohmann::json report_json(const EvaluationReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const MethodScores& row : report.rows) {
-    nlohmann::json item = {{"method", row.method}, {"pmd_1e4", row.pmd * 1e4}, {"el_1e4", row.edge_length * 1e4}, {"cd_1e4", row.chamfer * 1e4},
+    nlohmann::json item = {{"method", row.method}, {"pmd_1e4", row.pmd * 1e4}, {"median_pmd_1e4", row.median_pmd * 1e4}, {"torn_percent", 100.0 * row.torn},
+                           {"el_1e4", row.edge_length * 1e4}, {"cd_1e4", row.chamfer * 1e4},
                            {"max_dist_1e1", row.max_distance * 10}, {"seconds_per_pair", row.seconds_per_pair}};
     if (row.joint_error_mm >= 0) item["joint_error_mm"] = row.joint_error_mm;
     if (row.weight_l1 >= 0) item["weight_l1"] = row.weight_l1;
     rows.push_back(item);
   }
-  return {{"format", "skinpose-eval"}, {"version", 1}, {"pairs", report.pairs}, {"rows", rows}};
+  return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs}, {"rows", rows}};
 }
 
 }  // namespace skinpose

@@ -20,6 +20,8 @@ namespace skinpose {
 struct MethodScores {
   std::string method;
   double pmd = 0, edge_length = 0, chamfer = 0, max_distance = 0;  ///< meters², meters², meters², meters
+  double median_pmd = 0;  ///< the median pair's PMD: the error is uneven across pairs
+  double torn = 0;        ///< fraction of edges more than 2× longer or shorter than the truth's
   double joint_error_mm = -1;  ///< source rig; -1 where the method has no rig of its own
   double weight_l1 = -1;
   double seconds_per_pair = 0;
@@ -30,10 +32,13 @@ struct EvaluationOptions {
   std::vector<std::filesystem::path> models; ///< at least one
   int max_pairs = -1;                        ///< -1: all
   int residual_smoothing = 10;               ///< PoseTransferOptions::residual_smoothing (its default)
+  float weight_diffusion = 0.0f;             ///< PoseTransferOptions::weight_diffusion
+  int fit_iterations = 0;                    ///< PoseTransferOptions::fit (0: the networks alone)
   bool show_progress = true;
 };
 
 struct EvaluationReport {
+  std::string protocol;  ///< the data set's: "generated" or "native" (docs/training_data.md)
   int pairs = 0;
   std::vector<MethodScores> rows;
 };

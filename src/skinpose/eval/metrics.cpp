@@ -113,6 +113,19 @@ double edge_length_error(const Vertices& predicted, const Vertices& truth, const
   return sum / static_cast<double>(edges.rows());
 }
 
+double torn_edge_fraction(const Vertices& predicted, const Vertices& truth, const Triangles& triangles, double ratio) {
+  require_same_shape(predicted, truth, "torn edges");
+  const Edges edges = unique_edges(triangles);
+  if (edges.rows() == 0) return 0.0;
+  long long torn = 0;
+  for (Eigen::Index e = 0; e < edges.rows(); ++e) {
+    const double a = (predicted.row(edges(e, 0)) - predicted.row(edges(e, 1))).norm();
+    const double b = (truth.row(edges(e, 0)) - truth.row(edges(e, 1))).norm();
+    torn += a > ratio * b || b > ratio * a;
+  }
+  return static_cast<double>(torn) / static_cast<double>(edges.rows());
+}
+
 double chamfer_distance(const Vertices& predicted, const Vertices& truth) {
   if (predicted.rows() == 0 || truth.rows() == 0) throw InvalidInputError("CD: empty point set");
   const Vertices p = bbox_centred(predicted), g = bbox_centred(truth);

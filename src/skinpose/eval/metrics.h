@@ -19,6 +19,11 @@ double point_mean_squared_distance(const Vertices& predicted, const Vertices& tr
 /// EL: mean over the unique edges of `triangles` of (|e_pred| − |e_gt|)².
 double edge_length_error(const Vertices& predicted, const Vertices& truth, const Triangles& triangles);
 
+/// Torn edges: the fraction of the unique edges of `triangles` whose predicted length is more
+/// than `ratio` times longer or shorter than the truth's (DESIGN §12; a zero-length truth
+/// edge counts when the prediction's is not zero).
+double torn_edge_fraction(const Vertices& predicted, const Vertices& truth, const Triangles& triangles, double ratio = 2.0);
+
 /// CD: mean squared nearest-neighbour distance predicted → truth plus truth → predicted, on
 /// bbox-centred meshes (exact, not sampled).
 double chamfer_distance(const Vertices& predicted, const Vertices& truth);

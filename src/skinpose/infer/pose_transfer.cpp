@@ -57,9 +57,42 @@ Vertices smoothed(const Vertices& values, const VertexRings& rings, int sweeps) 
   return current;
 }
 
+/// The fit's problem for one reference: the source at its kept vertices (canonical frame,
+/// rest) with its skinning rig, and the reference's network mesh with its predicted rig.
+PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& reference, const NetworkRig& reference_rig) {
+  PoseFitProblem problem;
+  problem.source = s.network.simplified.mesh.vertices;
+  problem.source_joints = s.kept_rig.vertex_joints;
+  problem.source_weights = s.kept_rig.vertex_weights;
+  problem.source_rest = s.kept_rig.joints;
+  problem.parents = s.config.joint_parents;
+  problem.reference = Vertices(tensor_values(reference.vertices[0]));
+  const VertexValues weights = tensor_values(reference_rig.weights[0]);
+  problem.reference_parts.resize(static_cast<std::size_t>(weights.rows()));
+  for (Eigen::Index v = 0; v < weights.rows(); ++v) weights.row(v).maxCoeff(&problem.reference_parts[static_cast<std::size_t>(v)]);
+  problem.reference_joints = JointPositions(tensor_values(reference_rig.joints[0]));
+  return problem;
+}
+
+/// The network's correction over LBS follows the fit: each vertex's residual turns with the
+/// blend of its joints' rotation changes.
+Vertices turned_residual(const Vertices& residual, const Rig& rig, const Transforms& before, const Transforms& after) {
+  Vertices out(residual.rows(), 3);
+  for (Eigen::Index v = 0; v < residual.rows(); ++v) {
+    Eigen::Matrix3f turn = Eigen::Matrix3f::Zero();
+    for (Eigen::Index k = 0; k < rig.vertex_joints.cols(); ++k) {
+      const auto joint = static_cast<std::size_t>(rig.vertex_joints(v, k));
+      turn += rig.vertex_weights(v, k) * after[joint].topLeftCorner<3, 3>() * before[joint].topLeftCorner<3, 3>().transpose();
+    }
+    out.row(v) = (turn * residual.row(v).transpose()).transpose();
+  }
+  return out;
+}
+
 }  // namespace
 
-PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name)
+PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name,
+                               float weight_diffusion)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.config = model->config();
@@ -70,9 +103,11 @@ PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, co
   s.welded = weld_vertices(to_canonical(s.frame, source_file));
   s.network = prepare_network_mesh(s.welded.mesh, s.config, name);
   s.network_rig = run_rigging_net(model, s.network);
-  s.kept_rig = network_resolution_rig(s.config, s.network, s.network_rig);
+  // The transfer network reads the raw prediction; skinning uses the diffused weights.
+  const NetworkRig skinning_rig = diffused(s.network_rig, s.network, weight_diffusion);
+  s.kept_rig = network_resolution_rig(s.config, s.network, skinning_rig);
   s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
-  s.rig = full_resolution_rig(s.config, s.network, s.network_rig, *s.interpolator);
+  s.rig = full_resolution_rig(s.config, s.network, skinning_rig, *s.interpolator);
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
 }
 
@@ -98,7 +133,7 @@ Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vert
 
 std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
-                                   int residual_smoothing) {
+                                   int residual_smoothing, const PoseFitOptions& fit) {
   const PreparedSource::State& s = source.state();
   std::vector<FramePose> frames(references.size());
   const torch::Device device = model->parameters().front().device();
@@ -147,6 +182,11 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
                                               s.config.joint_parents);
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
       frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
+      if (fit.iterations > 0) {
+        const Transforms fitted = fit_pose(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
+        frame.kept_residual = turned_residual(frame.kept_residual, s.kept_rig, frame.transforms, fitted);
+        frame.transforms = fitted;
+      }
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
@@ -158,9 +198,10 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
 }
 
 PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
-  const PreparedSource prepared(model, source, options.source_frame, options.source_name);
+  const PreparedSource prepared(model, source, options.source_frame, options.source_name, options.weight_diffusion);
   FramePose frame =
-      std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing).front());
+      std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit)
+                    .front());
   PoseTransferResult result;
   result.posed = prepared.assemble(frame.transforms, frame.kept_residual);
   result.source_rig = prepared.file_rig();

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "skinpose/body/lbs.h"
+#include "skinpose/infer/pose_fitting.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
@@ -28,11 +29,19 @@ namespace skinpose {
 /// smooth corrections (pose-dependent bulges), and what varies from vertex to vertex in it
 /// is the network's noise. 0 keeps the network's output exactly at the kept vertices.
 inline constexpr int kDefaultResidualSmoothing = 10;
+/// λ of the implicit diffusion (mesh/weight_diffusion.h) applied to the source's predicted
+/// weights before they skin it (the networks themselves see the raw prediction). Chosen on
+/// tuning pairs of both protocols (docs/inference.md).
+inline constexpr float kDefaultWeightDiffusion = 0.0f;
+/// Gauss-Newton steps of test-time pose fitting (pose_fitting.h) by default; 0: off.
+inline constexpr int kDefaultFitIterations = 0;
 
 struct PoseTransferOptions {
   FrameOptions source_frame, reference_frame;
   std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
   int residual_smoothing = kDefaultResidualSmoothing;
+  float weight_diffusion = kDefaultWeightDiffusion;
+  PoseFitOptions fit;  ///< test-time pose fitting after the networks (iterations 0: off)
 };
 
 struct PoseTransferResult {
@@ -48,7 +57,8 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const
 /// The source made ready once: frame, welded mesh, network mesh, rigs, interpolator.
 class PreparedSource {
  public:
-  PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name);
+  /// `weight_diffusion`: λ for the weights that skin the source (kDefaultWeightDiffusion).
+  PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion);
   ~PreparedSource();
   PreparedSource(PreparedSource&&) noexcept;
 
@@ -82,6 +92,6 @@ struct FramePose {
 /// `batch` at a time.
 std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1,
-                                   int residual_smoothing = kDefaultResidualSmoothing);
+                                   int residual_smoothing = kDefaultResidualSmoothing, const PoseFitOptions& fit = {});
 
 }  // namespace skinpose

@@ -9,6 +9,7 @@
 
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/nn/mesh_topology.h"
+#include "skinpose/mesh/weight_diffusion.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
@@ -55,6 +56,13 @@ void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
   }
 }
 
+NetworkRig diffused(const NetworkRig& rig, const NetworkMesh& mesh, float lambda) {
+  if (lambda == 0.0f) return rig;
+  VertexValues weights = diffuse_vertex_values(tensor_values(rig.weights[0]), mesh.simplified.mesh.triangles, lambda);
+  const torch::Tensor tensor = torch::from_blob(weights.data(), {1, weights.rows(), weights.cols()}, torch::kFloat32).clone();
+  return {tensor, rig.joints};
+}
+
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig) {
   Rig out = empty_rig(config, rig, mesh.centre);
   set_sparse_weights(out, tensor_values(rig.weights[0]), config.sparse_top_k);
@@ -68,12 +76,12 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
   return out;
 }
 
-Rig predict_rig(SkinposeModel& model, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options) {
+Rig predict_rig(SkinposeModel& model, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options, float weight_diffusion) {
   const CanonicalFrame frame = canonical_frame(file_mesh, frame_options, name);
   const WeldedMesh welded = weld_vertices(to_canonical(frame, file_mesh));  // seams are one surface point
   const NetworkMesh prepared = prepare_network_mesh(welded.mesh, model->config(), name);
   const SubsetInterpolator interpolator(welded.mesh, prepared.simplified.kept_vertices);
-  const Rig rig = full_resolution_rig(model->config(), prepared, run_rigging_net(model, prepared), interpolator);
+  const Rig rig = full_resolution_rig(model->config(), prepared, diffused(run_rigging_net(model, prepared), prepared, weight_diffusion), interpolator);
   return from_canonical(frame, unweld(rig, welded.original_to_welded));
 }
 

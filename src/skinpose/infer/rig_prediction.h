@@ -26,6 +26,10 @@ NetworkRig run_rigging_net(SkinposeModel& model, const NetworkMesh& mesh);
 /// interpolation never makes, fall back to the root joint).
 void set_sparse_weights(Rig& rig, const VertexValues& dense, int k);
 
+/// The rig with its weights diffused over the network mesh (mesh/weight_diffusion.h, λ =
+/// `lambda`; 0 returns it as it is). Rows keep summing to 1; the top-k cut comes later.
+NetworkRig diffused(const NetworkRig& rig, const NetworkMesh& mesh, float lambda);
+
 /// The rig at the network's resolution (the kept vertices), in the user's frame.
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig);
 
@@ -35,6 +39,7 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
 
 /// All of it for one mesh: into the networks' frame (user_frame.h), prepare, run, carry
 /// back, and the joints back into the file's frame. `name` prefixes errors.
-Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {});
+/// `weight_diffusion`: λ of the weights' diffusion before they are carried back.
+Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {}, float weight_diffusion = 0.0f);
 
 }  // namespace skinpose

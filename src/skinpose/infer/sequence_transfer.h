@@ -21,6 +21,8 @@ struct SequenceOptions {
   int batch = 8;                 ///< reference frames per network pass
   double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
   int residual_smoothing = kDefaultResidualSmoothing;  ///< as PoseTransferOptions
+  float weight_diffusion = kDefaultWeightDiffusion;    ///< as PoseTransferOptions
+  PoseFitOptions fit;                                  ///< as PoseTransferOptions
   bool show_progress = true;
 };
 

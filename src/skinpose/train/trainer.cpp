@@ -32,11 +32,13 @@ namespace {
 /// timing, and resuming at step s sees exactly what an uninterrupted run would.
 class BatchPrefetcher {
  public:
-  BatchPrefetcher(const PairGenerator& generator, std::uint64_t seed, int batch, int joints, int knn, long long first, long long last)
-      : worker_([this, &generator, seed, batch, joints, knn, first, last] {
+  BatchPrefetcher(const std::vector<std::shared_ptr<const PairGenerator>>& generators, std::uint64_t seed, int batch, int joints, int knn,
+                  long long first, long long last)
+      : worker_([this, &generators, seed, batch, joints, knn, first, last] {
           for (long long step = first; step < last; ++step) {
             TrainingBatch made;
             try {
+              const PairGenerator& generator = *generators[item_seed(seed ^ 0x737562736574ull, static_cast<std::uint64_t>(step)) % generators.size()];
               made = make_training_batch(generator.generate_batch(seed, static_cast<std::uint64_t>(step * batch), batch, 1), joints, knn);
             } catch (...) {
               const std::lock_guard<std::mutex> lock(mutex_);
@@ -109,9 +111,27 @@ nlohmann::json validation_json(const ValidationResult& v) {
   return {{"pmd_1e4", v.pmd * 1e4}, {"identity_pmd_1e4", v.identity_pmd * 1e4}, {"joint_error_mm", v.joint_error_mm}, {"weight_l1", v.weight_l1}};
 }
 
-/// What a stage optimises for its "best" checkpoint: the rig in stage 1, the transfer after.
-double objective(const ValidationResult& v, const StageSettings& stage) {
+nlohmann::json validation_json(const Validation& v) {
+  nlohmann::json json = validation_json(v.generated);
+  if (v.has_native) json["native"] = validation_json(v.native);
+  return json;
+}
+
+/// What a stage optimises for its "best" checkpoint: the rig in stage 1, the transfer after;
+/// on the native protocol where there is one (judged outside the training distribution).
+double objective(const Validation& validation, const StageSettings& stage) {
+  const ValidationResult& v = validation.has_native ? validation.native : validation.generated;
   return stage.train_transfer ? v.pmd : v.joint_error_mm / 1000.0 + 0.01 * v.weight_l1;
+}
+
+std::vector<TrainingBatch> validation_batches(const PairGenerator& generator, std::uint64_t seed, int pairs, int batch, int joints, int knn,
+                                              const torch::Device& device) {
+  std::vector<TrainingBatch> batches;
+  for (int first = 0; first < pairs; first += batch) {
+    const int count = std::min(batch, pairs - first);
+    batches.push_back(make_training_batch(generator.generate_batch(seed, static_cast<std::uint64_t>(first), count, 2), joints, knn).to(device));
+  }
+  return batches;
 }
 
 std::filesystem::path beside(const std::filesystem::path& out, const char* suffix) {
@@ -188,8 +208,9 @@ void copy_parameters(const torch::nn::Module& from, torch::nn::Module& to, const
 
 }  // namespace
 
-ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGenerator> generator) {
+Validation train(const TrainOptions& options, const TrainingData& data) {
   if (options.stages.empty() || options.stages.size() != options.steps.size()) throw InvalidInputError("train: one step count per stage");
+  if (data.generators.empty() || !data.validation) throw InvalidInputError("train: no training data");
   if (options.batch < 1) throw InvalidInputError(fmt::format("--batch: expected at least 1, got {}", options.batch));
   const torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
   if (device.is_cuda() && !torch::cuda::is_available()) {
@@ -213,12 +234,20 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
   model->to(device);
   const int joints = options.network.joint_count();
 
-  std::vector<TrainingBatch> validation;
   const std::uint64_t validation_seed = mix_seed(options.seed ^ 0x76616c6964ull);
-  for (int first = 0; first < options.validation_pairs; first += options.batch) {
-    const int count = std::min(options.batch, options.validation_pairs - first);
-    validation.push_back(make_training_batch(generator->generate_batch(validation_seed, static_cast<std::uint64_t>(first), count, 2), joints, options.network.knn).to(device));
-  }
+  const std::vector<TrainingBatch> validation =
+      validation_batches(*data.validation, validation_seed, options.validation_pairs, options.batch, joints, options.network.knn, device);
+  const std::vector<TrainingBatch> native_validation =
+      data.native_validation ? validation_batches(*data.native_validation, validation_seed, options.validation_pairs, options.batch, joints,
+                                                  options.network.knn, device)
+                             : std::vector<TrainingBatch>{};
+  const auto validate_all = [&] {
+    Validation v;
+    v.generated = validate(model, validation);
+    v.has_native = !native_validation.empty();
+    if (v.has_native) v.native = validate(model, native_validation);
+    return v;
+  };
 
   Checkpoint position;
   const std::filesystem::path checkpoint_path = beside(options.out, ".ckpt");
@@ -227,7 +256,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
     position = load_checkpoint(checkpoint_path, model, nullptr);
   }
   std::ofstream log(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
-  ValidationResult last;
+  Validation last;
   long long steps_this_run = 0;
   bool stopped = false;
   for (std::size_t index = static_cast<std::size_t>(position.stage_index); index < options.stages.size(); ++index) {
@@ -245,7 +274,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
     }
     const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
-    BatchPrefetcher batches(*generator, stage_seed, options.batch, joints, options.network.knn, step, steps);
+    BatchPrefetcher batches(data.generators, stage_seed, options.batch, joints, options.network.knn, step, steps);
     ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr, step);
     for (; step < steps; ++step) {
       schedule.apply(optimizer, step);
@@ -265,7 +294,7 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
       ++steps_this_run;
       stopped = options.stop_after >= 0 && steps_this_run >= options.stop_after;
       if (done % options.validate_every == 0 || done == steps || stopped) {
-        last = validate(model, validation);
+        last = validate_all();
         nlohmann::json line = validation_json(last);
         line["stage"] = stage.stage;
         line["step"] = done;
@@ -282,7 +311,9 @@ ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGe
       if (stopped) break;
     }
     if (stopped) break;
-    progress.finish(fmt::format("PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", last.pmd * 1e4, last.identity_pmd * 1e4, last.joint_error_mm));
+    const ValidationResult& shown = last.has_native ? last.native : last.generated;
+    progress.finish(fmt::format("{}PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", last.has_native ? "native " : "", shown.pmd * 1e4,
+                                shown.identity_pmd * 1e4, shown.joint_error_mm));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   save_model(options.out, model,

@@ -48,8 +48,23 @@ struct ValidationResult {
   double weight_l1 = 0;     ///< mean over vertices of Σ_j |W − Ŵ|
 };
 
+/// Validation on the training distribution and, where given, on the native protocol.
+struct Validation {
+  ValidationResult generated;
+  ValidationResult native;
+  bool has_native = false;
+};
+
+/// Where training pairs come from: one generator per vertex subset (batch s draws all its
+/// pairs from one of them, chosen by the stage's seed and s), and the fixed validation sets.
+struct TrainingData {
+  std::vector<std::shared_ptr<const PairGenerator>> generators;
+  std::shared_ptr<const PairGenerator> validation;         ///< the training distribution at the network's own subset
+  std::shared_ptr<const PairGenerator> native_validation;  ///< optional: the native protocol (tuning pairs, never a test seed)
+};
+
 /// Runs the stages; returns the last validation. Throws skinpose errors for bad options or
 /// an unreadable checkpoint.
-ValidationResult train(const TrainOptions& options, std::shared_ptr<const PairGenerator> generator);
+Validation train(const TrainOptions& options, const TrainingData& data);
 
 }  // namespace skinpose

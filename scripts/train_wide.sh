@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Issue 11's recipe: training on the task, not on one generator (docs/training_data.md,
+# "Training on the task"). One stretch = a rig run (stage 1) then the transfer re-fitted to
+# that rig (stage 2), both from the previous stretch's model, on pairs that mix our 24-joint
+# LBS with MakeHuman's native 163-bone skinning, recombined and extreme poses, yaw and tilt,
+# self pairs and 8 vertex subsets of 700-1500 vertices. Each run resumes from its checkpoint,
+# so the script can be stopped and run again; validation covers both protocols.
+# Usage: scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+skinpose=./build/apps/skinpose/skinpose
+from=$1
+out=$2
+rig_steps=${3:-2500}
+transfer_steps=${4:-2500}
+seed=${5:-11}
+mkdir -p "$out"
+data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
+      --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --tilt 8 --noise 0.002)
+common=(--batch 4 --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validate-every 250
+        --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
+
+# run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
+run() {
+  local model=$1 stage=$2 steps=$3
+  shift 3
+  [[ -f $model ]] && return
+  local resume=()
+  [[ -f $model.ckpt ]] && resume=(--resume)
+  "$skinpose" --threads 2 train --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
+}
+
+run "$out/rig.pt" 1 "$rig_steps" --init "$from"
+# The rig run's best on the native tuning pairs feeds the transfer run.
+run "$out/model.pt" 2 "$transfer_steps" --init "$from" --init-rigging "$out/rig.pt.best"

@@ -1,0 +1,358 @@
+#include "skinpose/infer/pose_fitting.h"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+
+#include "skinpose/util/error.h"
+
+namespace skinpose {
+
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+Eigen::Vector3d apply(const Eigen::Matrix4f& a, const Eigen::Vector3d& p) {
+  return a.topLeftCorner<3, 3>().cast<double>() * p + a.topRightCorner<3, 1>().cast<double>();
+}
+
+/// in_subtree[j][k]: joint k is j or one of its descendants.
+std::vector<std::vector<char>> subtree_table(const std::vector<int>& parents) {
+  const std::size_t joints = parents.size();
+  std::vector<std::vector<char>> table(joints, std::vector<char>(joints, 0));
+  for (std::size_t k = 0; k < joints; ++k) {
+    for (int j = static_cast<int>(k); j >= 0; j = parents[static_cast<std::size_t>(j)]) table[static_cast<std::size_t>(j)][k] = 1;
+  }
+  return table;
+}
+
+void check_source(const PoseFitProblem& problem, const Transforms& transforms) {
+  const auto joints = problem.parents.size();
+  if (transforms.size() != joints || static_cast<std::size_t>(problem.source_rest.rows()) != joints) {
+    throw InvalidInputError(fmt::format("pose fit: {} parents, {} transforms, {} joints", joints, transforms.size(), problem.source_rest.rows()));
+  }
+  if (problem.source_joints.rows() != problem.source.rows() || problem.source_weights.rows() != problem.source.rows()) {
+    throw InvalidInputError("pose fit: source influences of another length than its vertices");
+  }
+  for (std::size_t j = 0; j < joints; ++j) {
+    if (problem.parents[j] >= static_cast<int>(j)) throw InvalidInputError("pose fit: parents must precede children");
+  }
+}
+
+Eigen::MatrixXd skinned_points(const PoseFitProblem& problem, const Transforms& transforms) {
+  const Eigen::Index vertices = problem.source.rows();
+  Eigen::MatrixXd posed(vertices, 3);
+  for (Eigen::Index v = 0; v < vertices; ++v) {
+    const Eigen::Vector3d rest = problem.source.row(v).transpose().cast<double>();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (Eigen::Index k = 0; k < problem.source_joints.cols(); ++k) {
+      const float w = problem.source_weights(v, k);
+      if (w != 0.0f) p += w * apply(transforms[static_cast<std::size_t>(problem.source_joints(v, k))], rest);
+    }
+    posed.row(v) = p.transpose();
+  }
+  return posed;
+}
+
+Eigen::MatrixXd posed_joint_points(const PoseFitProblem& problem, const Transforms& transforms) {
+  Eigen::MatrixXd posed(problem.source_rest.rows(), 3);
+  for (Eigen::Index j = 0; j < posed.rows(); ++j) {
+    posed.row(j) = apply(transforms[static_cast<std::size_t>(j)], problem.source_rest.row(j).transpose().cast<double>()).transpose();
+  }
+  return posed;
+}
+
+/// d(posed vertex v)/d(increments) [3, 3J+3]: a turn ω_j of joint j's subtree about the
+/// posed joint moves v by ω_j × Σ_{k in subtree(j)} w_k (A_k v − c_j).
+Eigen::MatrixXd skinned_vertex_jacobian(const PoseFitProblem& problem, const std::vector<std::vector<char>>& in_subtree,
+                                        const Eigen::MatrixXd& posed_joints, const Transforms& transforms, int v) {
+  const auto joints = static_cast<int>(problem.parents.size());
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(3, 3 * joints + 3);
+  const Eigen::Vector3d rest = problem.source.row(v).transpose().cast<double>();
+  for (int j = 0; j < joints; ++j) {
+    Eigen::Vector3d lever = Eigen::Vector3d::Zero();
+    bool touched = false;
+    for (Eigen::Index k = 0; k < problem.source_joints.cols(); ++k) {
+      const int joint = problem.source_joints(v, k);
+      const float w = problem.source_weights(v, k);
+      if (w == 0.0f || !in_subtree[static_cast<std::size_t>(j)][static_cast<std::size_t>(joint)]) continue;
+      lever += w * (apply(transforms[static_cast<std::size_t>(joint)], rest) - posed_joints.row(j).transpose());
+      touched = true;
+    }
+    if (touched) jacobian.block<3, 3>(0, 3 * j) = -skew(lever);
+  }
+  jacobian.block<3, 3>(0, 3 * joints) = Eigen::Matrix3d::Identity();
+  return jacobian;
+}
+
+void check(const PoseFitProblem& problem, const Transforms& transforms) {
+  check_source(problem, transforms);
+  if (static_cast<std::size_t>(problem.reference_joints.rows()) != problem.parents.size()) {
+    throw InvalidInputError(fmt::format("pose fit: {} reference joints for {} parents", problem.reference_joints.rows(), problem.parents.size()));
+  }
+  if (problem.reference_parts.size() != static_cast<std::size_t>(problem.reference.rows())) {
+    throw InvalidInputError("pose fit: reference parts of another length than its vertices");
+  }
+}
+
+/// Everything the energy and its Jacobian need at one set of transforms.
+class FitState {
+ public:
+  FitState(const PoseFitProblem& problem, const Transforms& start)
+      : problem_(problem), joints_(static_cast<int>(problem.parents.size())), in_subtree_(subtree_table(problem.parents)) {
+    // Source parts: each vertex's dominant joint.
+    source_part_.resize(static_cast<std::size_t>(problem.source.rows()));
+    source_members_.resize(static_cast<std::size_t>(joints_));
+    for (Eigen::Index v = 0; v < problem.source.rows(); ++v) {
+      Eigen::Index best = 0;
+      problem.source_weights.row(v).maxCoeff(&best);
+      source_part_[static_cast<std::size_t>(v)] = problem.source_joints(v, best);
+      source_members_[static_cast<std::size_t>(source_part_[static_cast<std::size_t>(v)])].push_back(static_cast<int>(v));
+    }
+    // The reference, scaled to the source's skeleton and put at the start pose's root.
+    double source_length = 0, reference_length = 0;
+    for (int j = 1; j < joints_; ++j) {
+      const int parent = problem.parents[static_cast<std::size_t>(j)];
+      source_length += (problem.source_rest.row(j) - problem.source_rest.row(parent)).norm();
+      reference_length += (problem.reference_joints.row(j) - problem.reference_joints.row(parent)).norm();
+    }
+    const double scale = reference_length > 1e-9 ? source_length / reference_length : 1.0;
+    const Eigen::Vector3d reference_root = problem.reference_joints.row(0).transpose().cast<double>();
+    const Eigen::Vector3d posed_root = apply(start[0], problem.source_rest.row(0).transpose().cast<double>());
+    reference_.resize(problem.reference.rows(), 3);
+    reference_members_.resize(static_cast<std::size_t>(joints_));
+    for (Eigen::Index u = 0; u < problem.reference.rows(); ++u) {
+      reference_.row(u) = (scale * (problem.reference.row(u).transpose().cast<double>() - reference_root) + posed_root).transpose();
+      const int part = problem.reference_parts[static_cast<std::size_t>(u)];
+      if (part < 0 || part >= joints_) throw InvalidInputError(fmt::format("pose fit: reference part {} is no joint", part));
+      reference_members_[static_cast<std::size_t>(part)].push_back(static_cast<int>(u));
+    }
+    bone_directions_.resize(static_cast<std::size_t>(joints_), Eigen::Vector3d::Zero());
+    for (int j = 1; j < joints_; ++j) {
+      const Eigen::Vector3d bone =
+          (problem.reference_joints.row(j) - problem.reference_joints.row(problem.parents[static_cast<std::size_t>(j)])).transpose().cast<double>();
+      if (bone.norm() > 1e-9) bone_directions_[static_cast<std::size_t>(j)] = bone.normalized();
+    }
+  }
+
+  int joints() const { return joints_; }
+  int unknowns() const { return 3 * joints_ + 3; }
+  const std::vector<std::vector<char>>& in_subtree() const { return in_subtree_; }
+
+  /// The skinned source [V,3] and the posed joints [J,3] at `transforms`.
+  void pose(const Transforms& transforms) {
+    posed_ = skinned_points(problem_, transforms);
+    posed_joints_ = posed_joint_points(problem_, transforms);
+  }
+
+  /// One residual of the surface term: posed source vertex `vertex` against a fixed point.
+  struct Match {
+    int vertex;
+    Eigen::Vector3d target;
+  };
+  /// Nearest points part by part, both ways, at the current pose.
+  void match(std::vector<Match>& forward, std::vector<Match>& backward) const {
+    forward.clear();
+    backward.clear();
+    for (int part = 0; part < joints_; ++part) {
+      const auto& sources = source_members_[static_cast<std::size_t>(part)];
+      const auto& references = reference_members_[static_cast<std::size_t>(part)];
+      if (sources.empty() || references.empty()) continue;
+      for (const int v : sources) {
+        double best = std::numeric_limits<double>::infinity();
+        int nearest = references.front();
+        for (const int u : references) {
+          const double d = (posed_.row(v) - reference_.row(u)).squaredNorm();
+          if (d < best) best = d, nearest = u;
+        }
+        forward.push_back({v, reference_.row(nearest).transpose()});
+      }
+      for (const int u : references) {
+        double best = std::numeric_limits<double>::infinity();
+        int nearest = sources.front();
+        for (const int v : sources) {
+          const double d = (posed_.row(v) - reference_.row(u)).squaredNorm();
+          if (d < best) best = d, nearest = v;
+        }
+        backward.push_back({nearest, reference_.row(u).transpose()});
+      }
+    }
+  }
+
+  Eigen::MatrixXd vertex_jacobian(int v, const Transforms& transforms) const {
+    return skinned_vertex_jacobian(problem_, in_subtree_, posed_joints_, transforms, v);
+  }
+
+  const Eigen::MatrixXd& posed() const { return posed_; }
+  const Eigen::MatrixXd& posed_joints() const { return posed_joints_; }
+  const Eigen::Vector3d& bone_direction(int joint) const { return bone_directions_[static_cast<std::size_t>(joint)]; }
+
+ private:
+  const PoseFitProblem& problem_;
+  int joints_;
+  std::vector<std::vector<char>> in_subtree_;
+  std::vector<int> source_part_;
+  std::vector<std::vector<int>> source_members_, reference_members_;
+  Eigen::MatrixXd reference_;
+  std::vector<Eigen::Vector3d> bone_directions_;
+  Eigen::MatrixXd posed_, posed_joints_;
+};
+
+double geman_mcclure(double squared, double scale2) { return scale2 * squared / (squared + scale2); }
+double geman_mcclure_weight(double squared, double scale2) {
+  const double t = scale2 / (squared + scale2);
+  return t * t;  // IRLS weight: ρ'(r²)·2 normalised so that it is 1 at r = 0
+}
+
+/// Energy terms at the current pose; `turns` [3J] the accumulated increments (the prior).
+double energy(const FitState& state, const std::vector<FitState::Match>& forward, const std::vector<FitState::Match>& backward,
+              const Eigen::VectorXd& turns, const PoseFitProblem& problem, const PoseFitOptions& options) {
+  const double scale2 = static_cast<double>(options.robust_scale) * options.robust_scale;
+  double surface = 0;
+  for (const auto* matches : {&forward, &backward}) {
+    if (matches->empty()) continue;
+    double sum = 0;
+    for (const FitState::Match& m : *matches) sum += geman_mcclure((state.posed().row(m.vertex).transpose() - m.target).squaredNorm(), scale2);
+    surface += sum / static_cast<double>(matches->size());
+  }
+  double bones = 0;
+  const int joints = state.joints();
+  for (int j = 1; j < joints; ++j) {
+    const Eigen::Vector3d u = (state.posed_joints().row(j) - state.posed_joints().row(problem.parents[static_cast<std::size_t>(j)])).transpose();
+    bones += (u - u.norm() * state.bone_direction(j)).squaredNorm();
+  }
+  bones /= std::max(joints - 1, 1);
+  const double prior = turns.squaredNorm() / std::max(joints, 1);
+  return surface + options.bone_weight * bones + options.prior_weight * prior;
+}
+
+}  // namespace
+
+Transforms apply_increments(const PoseFitProblem& problem, const Transforms& transforms, const Eigen::VectorXd& step) {
+  const int joints = static_cast<int>(problem.parents.size());
+  if (step.size() != 3 * joints + 3) throw InvalidInputError(fmt::format("pose fit: {} increments for {} joints", step.size(), joints));
+  const std::vector<std::vector<char>> in_subtree = subtree_table(problem.parents);
+  Transforms out = transforms;
+  for (int j = 0; j < joints; ++j) {
+    const Eigen::Vector3d omega = step.segment<3>(3 * j);
+    if (omega.squaredNorm() == 0.0) continue;
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
+    const Eigen::Vector3d centre = apply(out[static_cast<std::size_t>(j)], problem.source_rest.row(j).transpose().cast<double>());
+    Eigen::Matrix4d about = Eigen::Matrix4d::Identity();
+    about.topLeftCorner<3, 3>() = turn;
+    about.topRightCorner<3, 1>() = centre - turn * centre;
+    for (int k = 0; k < joints; ++k) {
+      if (in_subtree[static_cast<std::size_t>(j)][static_cast<std::size_t>(k)]) out[static_cast<std::size_t>(k)] = (about * out[static_cast<std::size_t>(k)].cast<double>()).cast<float>();
+    }
+  }
+  const Eigen::Vector3f translation = step.tail<3>().cast<float>();
+  for (Eigen::Matrix4f& a : out) a.topRightCorner<3, 1>() += translation;
+  return out;
+}
+
+Eigen::MatrixXd skinned_jacobian(const PoseFitProblem& problem, const Transforms& transforms) {
+  check_source(problem, transforms);
+  const std::vector<std::vector<char>> in_subtree = subtree_table(problem.parents);
+  const Eigen::MatrixXd posed_joints = posed_joint_points(problem, transforms);
+  Eigen::MatrixXd jacobian(3 * problem.source.rows(), 3 * static_cast<Eigen::Index>(problem.parents.size()) + 3);
+  for (Eigen::Index v = 0; v < problem.source.rows(); ++v) {
+    jacobian.middleRows(3 * v, 3) = skinned_vertex_jacobian(problem, in_subtree, posed_joints, transforms, static_cast<int>(v));
+  }
+  return jacobian;
+}
+
+double pose_fit_energy(const PoseFitProblem& problem, const Transforms& start, const Transforms& transforms, const PoseFitOptions& options) {
+  check(problem, transforms);
+  FitState state(problem, start);
+  state.pose(transforms);
+  std::vector<FitState::Match> forward, backward;
+  state.match(forward, backward);
+  // The prior of an arbitrary pair of transforms: each joint's relative rotation angle.
+  Eigen::VectorXd turns = Eigen::VectorXd::Zero(3 * state.joints());
+  for (int j = 0; j < state.joints(); ++j) {
+    const Eigen::Matrix3d relative =
+        transforms[static_cast<std::size_t>(j)].topLeftCorner<3, 3>().cast<double>() * start[static_cast<std::size_t>(j)].topLeftCorner<3, 3>().cast<double>().transpose();
+    const Eigen::AngleAxisd angle_axis(relative);
+    turns.segment<3>(3 * j) = angle_axis.angle() * angle_axis.axis();
+  }
+  return energy(state, forward, backward, turns, problem, options);
+}
+
+Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options) {
+  check(problem, start);
+  if (options.iterations <= 0) return start;
+  FitState state(problem, start);
+  const int n = state.unknowns(), joints = state.joints();
+  const double scale2 = static_cast<double>(options.robust_scale) * options.robust_scale;
+  Transforms current = start;
+  Eigen::VectorXd turns = Eigen::VectorXd::Zero(3 * joints);
+  std::vector<FitState::Match> forward, backward;
+  state.pose(current);
+  state.match(forward, backward);
+  double current_energy = energy(state, forward, backward, turns, problem, options);
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
+    // Surface: IRLS on the Geman-McClure cost, each direction a mean.
+    for (const auto* matches : {&forward, &backward}) {
+      if (matches->empty()) continue;
+      const double share = 1.0 / static_cast<double>(matches->size());
+      for (const FitState::Match& m : *matches) {
+        const Eigen::Vector3d r = state.posed().row(m.vertex).transpose() - m.target;
+        const double w = share * geman_mcclure_weight(r.squaredNorm(), scale2);
+        const Eigen::MatrixXd jacobian = state.vertex_jacobian(m.vertex, current);
+        normal.noalias() += w * jacobian.transpose() * jacobian;
+        gradient.noalias() += w * jacobian.transpose() * r;
+      }
+    }
+    // Bones: the posed bone against its length along the reference's direction.
+    const double bone_share = options.bone_weight / std::max(joints - 1, 1);
+    for (int j = 1; j < joints; ++j) {
+      const int parent = problem.parents[static_cast<std::size_t>(j)];
+      const Eigen::Vector3d u = (state.posed_joints().row(j) - state.posed_joints().row(parent)).transpose();
+      const Eigen::Vector3d r = u - u.norm() * state.bone_direction(j);
+      Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(3, n);
+      for (int i = 0; i < joints; ++i) {
+        if (state.in_subtree()[static_cast<std::size_t>(i)][static_cast<std::size_t>(parent)]) jacobian.block<3, 3>(0, 3 * i) = -skew(u);
+      }
+      normal.noalias() += bone_share * jacobian.transpose() * jacobian;
+      gradient.noalias() += bone_share * jacobian.transpose() * r;
+    }
+    // Prior: the accumulated turn of each joint (its Jacobian is the identity, to first order).
+    const double prior_share = options.prior_weight / std::max(joints, 1);
+    normal.topLeftCorner(3 * joints, 3 * joints).diagonal().array() += prior_share;
+    gradient.head(3 * joints) += prior_share * turns;
+
+    double damping = options.damping;
+    bool improved = false;
+    for (int attempt = 0; attempt < 6 && !improved; ++attempt, damping *= 10) {
+      Eigen::MatrixXd damped = normal;
+      damped.diagonal() += damping * normal.diagonal().cwiseMax(1e-9);
+      const Eigen::VectorXd step = -damped.ldlt().solve(gradient);
+      if (!step.allFinite()) break;
+      const Transforms trial = apply_increments(problem, current, step);
+      const Eigen::VectorXd trial_turns = turns + step.head(3 * joints);
+      state.pose(trial);
+      std::vector<FitState::Match> trial_forward, trial_backward;
+      state.match(trial_forward, trial_backward);
+      const double trial_energy = energy(state, trial_forward, trial_backward, trial_turns, problem, options);
+      if (trial_energy < current_energy) {
+        current = trial, turns = trial_turns, current_energy = trial_energy;
+        forward = std::move(trial_forward), backward = std::move(trial_backward);
+        improved = true;
+      }
+    }
+    if (!improved) break;  // a local minimum at this damping range
+    state.pose(current);
+  }
+  return current;
+}
+
+}  // namespace skinpose

@@ -1,0 +1,57 @@
+#pragma once
+/// \file pose_fitting.h
+/// Test-time pose fitting (issue 11 §4): after the networks, the source's joint transforms
+/// are refined so that the source, skinned by its own weights, lies on the reference part by
+/// part. Gauss-Newton over one rotation per joint (a world-frame increment that turns the
+/// joint's subtree about the joint) and the root's translation, with analytic Jacobians of
+/// LBS (Eigen, no autograd), minimising
+///   - a symmetric, robust (Geman-McClure) point-to-point distance between each source part
+///     and the reference's same part (parts: each vertex's dominant joint), with the
+///     reference scaled to the source's skeleton size;
+///   - bone directions against the reference's predicted joints;
+///   - a prior that keeps every joint's turn near the start.
+
+#include <vector>
+
+#include "skinpose/body/lbs.h"
+#include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/rig.h"
+
+namespace skinpose {
+
+struct PoseFitOptions {
+  int iterations = 0;           ///< Gauss-Newton steps; 0: off
+  float robust_scale = 0.05f;   ///< meters: the Geman-McClure scale of the surface term
+  float bone_weight = 0.2f;     ///< per bone, against the surface term's mean per point
+  float prior_weight = 0.05f;   ///< per joint, on the turn (radians) away from the start
+  float damping = 1e-3f;        ///< Levenberg-Marquardt, relative to the system's diagonal
+};
+
+/// The source (at the network's resolution, rest pose) and the reference, both rigged.
+struct PoseFitProblem {
+  Vertices source;                 ///< [V,3] rest
+  JointIndices source_joints;      ///< [V,K] influences
+  JointWeights source_weights;     ///< [V,K]
+  JointPositions source_rest;      ///< [J,3] rest joints
+  std::vector<int> parents;        ///< [J], parents first
+  Vertices reference;              ///< [W,3]
+  std::vector<int> reference_parts;  ///< [W] each vertex's dominant joint
+  JointPositions reference_joints;   ///< [J,3] predicted, in the reference's frame
+};
+
+/// The refined transforms [J] (source rest → posed), from `start` [J].
+Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options);
+
+/// The fit's energy at `transforms` (for tests and progress): surface + bones + prior, with
+/// the prior measured from `start`.
+double pose_fit_energy(const PoseFitProblem& problem, const Transforms& start, const Transforms& transforms, const PoseFitOptions& options);
+
+/// The Jacobian of the skinned source [3V, 3J+3] with respect to the increments (one
+/// world-frame rotation vector per joint, then the root translation) at `transforms`.
+Eigen::MatrixXd skinned_jacobian(const PoseFitProblem& problem, const Transforms& transforms);
+
+/// `transforms` after applying the increments `step` [3J+3] (the parametrisation the
+/// Jacobian is of).
+Transforms apply_increments(const PoseFitProblem& problem, const Transforms& transforms, const Eigen::VectorXd& step);
+
+}  // namespace skinpose
