@@ -5,6 +5,8 @@
 # LBS with MakeHuman's native 163-bone skinning, recombined and extreme poses, yaw and tilt,
 # self pairs and 8 vertex subsets of 700-1500 vertices. Each run resumes from its checkpoint,
 # so the script can be stopped and run again; validation covers both protocols.
+# Every stretch validates on the same pairs (--validation-seed 11), so the curve is one run's;
+# give each stretch its own SEED for new training pairs.
 # Usage: scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +19,7 @@ seed=${5:-11}
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --tilt 8 --noise 0.002)
-common=(--batch 4 --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validate-every 250
+common=(--batch 4 --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 
 # run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.

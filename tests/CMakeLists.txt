@@ -69,7 +69,7 @@ target_link_libraries(nn_tests PRIVATE skinpose_nn)
 skinpose_add_tests(infer_tests infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer)
 
-skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp eval/resolution_sweep_test.cpp)
+skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/metrics_test.cpp eval/resolution_sweep_test.cpp eval/self_pair_test.cpp)
 target_link_libraries(eval_tests PRIVATE skinpose_eval)
 target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                               SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")

@@ -19,7 +19,7 @@ void add_eval_command(CLI::App& app) {
     int max_pairs = -1;
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
-    int fit_iterations = kDefaultFitIterations;
+    PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2)");
@@ -29,14 +29,21 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--json", options->json, "also write the report as JSON");
   command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
   command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
-  command->add_option("--fit-iterations", options->fit_iterations, "as for transfer")->check(CLI::Range(0, 1000));
+  command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
+  // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
+  command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));
+  command->add_option("--fit-bones", options->fit.bone_weight, "weight of the fit's bone directions")->check(CLI::Range(0.0f, 1e6f));
+  command->add_option("--fit-robust-scale", options->fit.robust_scale, "Geman-McClure scale of the fit's surface term (meters)")
+      ->check(CLI::Range(1e-4f, 10.0f));
+  command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
+      ->check(CLI::Range(0.0f, 10.0f));
   command->callback([options] {
     EvaluationOptions evaluation;
     evaluation.pairs = options->pairs;
     evaluation.max_pairs = options->max_pairs;
     evaluation.residual_smoothing = options->residual_smoothing;
     evaluation.weight_diffusion = options->weight_diffusion;
-    evaluation.fit_iterations = options->fit_iterations;
+    evaluation.fit = options->fit;
     if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     const EvaluationReport report = evaluate(evaluation);

@@ -6,7 +6,6 @@
 #include "commands.h"
 #include "frame_options.h"
 #include "model_option.h"
-#include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/util/file_extension.h"
 #include "skinpose/mesh/mesh_io.h"
@@ -18,7 +17,7 @@ void add_rig_command(CLI::App& app) {
   struct Options {
     std::string mesh, out, model;
     FrameFlags frame;
-    float weight_diffusion = kDefaultWeightDiffusion;
+    float weight_diffusion = 0.0f;  // the rig as predicted; transfer diffuses before skinning
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
@@ -26,7 +25,7 @@ void add_rig_command(CLI::App& app) {
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);
   add_frame_options(command, options->frame);
-  command->add_option("--weight-diffusion", options->weight_diffusion, "λ of the implicit diffusion of the predicted weights (0: as predicted)")
+  command->add_option("--weight-diffusion", options->weight_diffusion, "λ of the implicit diffusion of the predicted weights (default 0: as predicted; transfer skins with 10)")
       ->check(CLI::Range(0.0f, 1e4f));
   command->callback([options] {
     const std::string extension = lowercase_extension(options->out);

@@ -29,6 +29,7 @@ void add_train_command(CLI::App& app) {
     std::string body = "makehuman";
     int vertices = kDefaultNetworkVertexCount;
     std::uint64_t seed = 1;
+    std::uint64_t validation_seed = 0;
     float noise = 0.002f;
     long long validate_every = 250;
     int validation_pairs = 16;
@@ -63,6 +64,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--body", options->body, "makehuman, makehuman:DIR or smpl:FILE.npz");
   command->add_option("--vertices", options->vertices, "network resolution")->check(CLI::Range(100, 100'000));
   command->add_option("--seed", options->seed, "seed of the training and validation pairs");
+  command->add_option("--validation-seed", options->validation_seed, "seed of the validation pairs alone (default: from --seed)");
   command->add_option("--noise", options->noise, "Gaussian noise on input vertices (meters)")->check(CLI::Range(0.0f, 0.05f));
   command->add_option("--validate-every", options->validate_every, "steps between validations and checkpoints")->check(CLI::Range(1LL, 1'000'000LL));
   command->add_option("--validation-pairs", options->validation_pairs, "size of the fixed validation set")->check(CLI::Range(1, 10'000));
@@ -119,7 +121,7 @@ void add_train_command(CLI::App& app) {
     if (body->has_native_skinning()) {
       // Tuning pairs of the native protocol at a subset of their own (never a test seed's).
       data.native_validation = std::make_shared<const PairGenerator>(
-          std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices, mix_seed(options->seed ^ 0x74756e65ull) | 1u)),
+          std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices, mix_seed((options->validation_seed != 0 ? options->validation_seed : options->seed) ^ 0x74756e65ull) | 1u)),
           native_protocol_options());
     }
     TrainOptions train_options;
@@ -139,6 +141,7 @@ void add_train_command(CLI::App& app) {
     train_options.stop_after = options->stop_after;
     train_options.device = options->device;
     train_options.seed = options->seed;
+    train_options.validation_seed = options->validation_seed;
     train_options.validate_every = options->validate_every;
     train_options.validation_pairs = options->validation_pairs;
     train_options.learning_rate_scale = options->learning_rate_scale;

@@ -105,7 +105,7 @@ void add_transfer_command(CLI::App& app) {
                       "λ of the implicit diffusion of the source's predicted weights before they skin it (0: as predicted)")
       ->check(CLI::Range(0.0f, 1e4f));
   command->add_option("--fit-iterations", options->fit_iterations,
-                      "Gauss-Newton steps of test-time pose fitting after the networks (0: off)")
+                      "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));
   command->add_option("--fps", options->fps, "animated .glb/.gltf references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));

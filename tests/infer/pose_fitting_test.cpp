@@ -105,7 +105,8 @@ TEST(PoseFitting, RecoversAPerturbedPoseFromTheReferenceSurface) {
   PoseFitOptions options;
   options.iterations = 30;
   options.prior_weight = 0.0f;  // the truth is far from the start here; the prior is tested below
-  const Transforms fitted = fit_pose(problem, start, options);
+  const PoseFit fit = fit_pose(problem, start, options);
+  const Transforms& fitted = fit.transforms;
   // The fit anchors the reference at the posed root, so compare shapes, not places.
   const auto centred = [](const Vertices& v) { return Vertices(v.rowwise() - v.colwise().mean()); };
   const double before = (centred(skinned(problem, start)) - centred(problem.reference)).rowwise().norm().mean();
@@ -113,6 +114,7 @@ TEST(PoseFitting, RecoversAPerturbedPoseFromTheReferenceSurface) {
   EXPECT_GT(before, 0.02);
   EXPECT_LT(after, 0.2 * before);
   EXPECT_LT(pose_fit_energy(problem, start, fitted, options), pose_fit_energy(problem, start, start, options));
+  EXPECT_LT(fit.mean_distance, 0.3 * before);  // what transfer's acceptance reads
 }
 
 TEST(PoseFitting, ZeroIterationsOrAStrongPriorKeepTheStart) {
@@ -124,12 +126,12 @@ TEST(PoseFitting, ZeroIterationsOrAStrongPriorKeepTheStart) {
   problem.reference_joints = posed_joints(problem.source_rest, truth);
   const Transforms start = random_pose(problem, 25.0, 5);
   PoseFitOptions options;
-  const Transforms untouched = fit_pose(problem, start, options);
+  const Transforms untouched = fit_pose(problem, start, options).transforms;
   for (std::size_t j = 0; j < start.size(); ++j) EXPECT_EQ(untouched[j], start[j]);
   options.iterations = 10;
-  const Transforms free_fit = fit_pose(problem, start, options);
+  const Transforms free_fit = fit_pose(problem, start, options).transforms;
   options.prior_weight = 1e6f;
-  const Transforms held = fit_pose(problem, start, options);
+  const Transforms held = fit_pose(problem, start, options).transforms;
   // The prior holds the joints' turns (the root's translation stays free).
   const auto turned = [&](const Transforms& t) {
     double most = 0;

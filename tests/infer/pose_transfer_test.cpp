@@ -75,10 +75,10 @@ TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
   EXPECT_TRUE(result.posed.vertices.allFinite());
   expect_valid_rig(result.source_rig, source.vertex_count());
 
-  // The full-resolution rig is the network's rig wherever a vertex was kept.
+  // The full-resolution rig is the network's (diffused) rig wherever a vertex was kept.
   const NetworkMesh s = prepare_network_mesh(source, model->config(), "s");
   EXPECT_LT(std::abs(s.vertex_count() - 300), 30);
-  const Rig kept = network_resolution_rig(model->config(), s, run_rigging_net(model, s));
+  const Rig kept = network_resolution_rig(model->config(), s, diffused(run_rigging_net(model, s), s, kDefaultWeightDiffusion));
   for (int k = 0; k < s.vertex_count(); k += 17) {
     const int v = s.simplified.kept_vertices[static_cast<std::size_t>(k)];
     EXPECT_EQ(result.source_rig.vertex_joints.row(v), kept.vertex_joints.row(k));
@@ -89,7 +89,7 @@ TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
 TEST(PoseTransfer, PredictRigMatchesTheTransfersSourceRig) {
   SkinposeModel model = tiny_model(300);
   const Mesh source = stretched_sphere(4, 2.0f);
-  const Rig rig = predict_rig(model, source, "s");
+  const Rig rig = predict_rig(model, source, "s", {}, kDefaultWeightDiffusion);  // transfer skins with diffused weights
   const PoseTransferResult result = transfer_pose(model, source, stretched_sphere(2, 1.0f));
   EXPECT_EQ(rig.vertex_joints, result.source_rig.vertex_joints);
   EXPECT_TRUE(rig.joints.isApprox(result.source_rig.joints));

@@ -55,6 +55,7 @@ struct Accumulator {
     std::sort(sorted.begin(), sorted.end());
     const std::size_t half = sorted.size() / 2;
     m.median_pmd = sorted.empty() ? 0.0 : sorted.size() % 2 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
+    m.pair_pmd = pmds;
     m.joint_error_mm = rigged > 0 ? sum.joint_error_mm / rigged : -1;
     m.weight_l1 = rigged > 0 ? sum.weight_l1 / rigged : -1;
     return m;
@@ -81,7 +82,7 @@ PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOpt
   PoseTransferOptions options;
   options.residual_smoothing = evaluation.residual_smoothing;
   options.weight_diffusion = evaluation.weight_diffusion;
-  options.fit.iterations = evaluation.fit_iterations;
+  options.fit = evaluation.fit;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
   options.source_name = files.source.string();
   options.reference_name = files.reference.string();
@@ -172,6 +173,9 @@ nlohmann::json report_json(const EvaluationReport& report) {
                            {"max_dist_1e1", row.max_distance * 10}, {"seconds_per_pair", row.seconds_per_pair}};
     if (row.joint_error_mm >= 0) item["joint_error_mm"] = row.joint_error_mm;
     if (row.weight_l1 >= 0) item["weight_l1"] = row.weight_l1;
+    nlohmann::json per_pair = nlohmann::json::array();
+    for (const double pmd : row.pair_pmd) per_pair.push_back(pmd * 1e4);
+    item["pair_pmd_1e4"] = per_pair;
     rows.push_back(item);
   }
   return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs}, {"rows", rows}};

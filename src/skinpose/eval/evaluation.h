@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "skinpose/infer/pose_transfer.h"
+
 namespace skinpose {
 
 struct MethodScores {
@@ -25,15 +27,16 @@ struct MethodScores {
   double joint_error_mm = -1;  ///< source rig; -1 where the method has no rig of its own
   double weight_l1 = -1;
   double seconds_per_pair = 0;
+  std::vector<double> pair_pmd;  ///< [pairs] each pair's PMD, in the manifest's order
 };
 
 struct EvaluationOptions {
   std::filesystem::path pairs;               ///< a folder written by `skinpose generate`
   std::vector<std::filesystem::path> models; ///< at least one
   int max_pairs = -1;                        ///< -1: all
-  int residual_smoothing = 10;               ///< PoseTransferOptions::residual_smoothing (its default)
-  float weight_diffusion = 0.0f;             ///< PoseTransferOptions::weight_diffusion
-  int fit_iterations = 0;                    ///< PoseTransferOptions::fit (0: the networks alone)
+  int residual_smoothing = kDefaultResidualSmoothing;  ///< PoseTransferOptions::residual_smoothing
+  float weight_diffusion = kDefaultWeightDiffusion;  ///< PoseTransferOptions::weight_diffusion
+  PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< PoseTransferOptions::fit (0: the networks alone)
   bool show_progress = true;
 };
 

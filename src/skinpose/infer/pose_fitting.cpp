@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include "skinpose/util/error.h"
@@ -285,9 +286,42 @@ double pose_fit_energy(const PoseFitProblem& problem, const Transforms& start, c
   return energy(state, forward, backward, turns, problem, options);
 }
 
-Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options) {
-  check(problem, start);
-  if (options.iterations <= 0) return start;
+Transforms articulated(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents) {
+  Transforms out = transforms;
+  for (std::size_t j = 0; j < transforms.size(); ++j) {
+    // The nearest rotation: a blend-fitted transform need not be exactly rigid.
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(transforms[j].topLeftCorner<3, 3>().cast<double>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d rotation = svd.matrixU() * svd.matrixV().transpose();
+    if (rotation.determinant() < 0) {
+      Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+      flip(2, 2) = -1;
+      rotation = svd.matrixU() * flip * svd.matrixV().transpose();
+    }
+    const Eigen::Vector3d joint = rest.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
+    const int parent = parents[j];
+    const Eigen::Vector3d posed = parent < 0 ? apply(transforms[j], joint) : apply(out[static_cast<std::size_t>(parent)], joint);
+    out[j].topLeftCorner<3, 3>() = rotation.cast<float>();
+    out[j].topRightCorner<3, 1>() = (posed - rotation * joint).cast<float>();
+  }
+  return out;
+}
+
+double mean_distance(const FitState& state, const std::vector<FitState::Match>& forward, const std::vector<FitState::Match>& backward) {
+  double total = 0;
+  int terms = 0;
+  for (const auto* matches : {&forward, &backward}) {
+    if (matches->empty()) continue;
+    double sum = 0;
+    for (const FitState::Match& m : *matches) sum += (state.posed().row(m.vertex).transpose() - m.target).norm();
+    total += sum / static_cast<double>(matches->size());
+    ++terms;
+  }
+  return terms > 0 ? total / terms : std::numeric_limits<double>::infinity();
+}
+
+PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start, const PoseFitOptions& options) {
+  check(problem, network_start);
+  const Transforms start = options.iterations > 0 ? articulated(network_start, problem.source_rest, problem.parents) : network_start;
   FitState state(problem, start);
   const int n = state.unknowns(), joints = state.joints();
   const double scale2 = static_cast<double>(options.robust_scale) * options.robust_scale;
@@ -297,7 +331,7 @@ Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, cons
   state.pose(current);
   state.match(forward, backward);
   double current_energy = energy(state, forward, backward, turns, problem, options);
-  for (int iteration = 0; iteration < options.iterations; ++iteration) {
+  for (int iteration = 0; iteration < options.iterations; ++iteration) {  // none: the start's distance
     Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
     // Surface: IRLS on the Geman-McClure cost, each direction a mean.
@@ -352,7 +386,9 @@ Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, cons
     if (!improved) break;  // a local minimum at this damping range
     state.pose(current);
   }
-  return current;
+  state.pose(current);
+  state.match(forward, backward);
+  return {current, mean_distance(state, forward, backward)};
 }
 
 }  // namespace skinpose

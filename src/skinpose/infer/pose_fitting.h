@@ -23,8 +23,17 @@ struct PoseFitOptions {
   int iterations = 0;           ///< Gauss-Newton steps; 0: off
   float robust_scale = 0.05f;   ///< meters: the Geman-McClure scale of the surface term
   float bone_weight = 0.2f;     ///< per bone, against the surface term's mean per point
-  float prior_weight = 0.05f;   ///< per joint, on the turn (radians) away from the start
+  float prior_weight = 0.005f;   ///< per joint, on the turn (radians) away from the start
   float damping = 1e-3f;        ///< Levenberg-Marquardt, relative to the system's diagonal
+  /// meters: transfer uses the fit only where it explains the reference this well (mean
+  /// part-wise distance, both ways): the source's own body in the reference's pose. Elsewhere
+  /// (another body, a rig too unsure for the parts to match) the networks' result stands.
+  float accept_distance = 0.02f;
+
+  PoseFitOptions& with_iterations(int steps) {
+    iterations = steps;
+    return *this;
+  }
 };
 
 /// The source (at the network's resolution, rest pose) and the reference, both rigged.
@@ -39,8 +48,19 @@ struct PoseFitProblem {
   JointPositions reference_joints;   ///< [J,3] predicted, in the reference's frame
 };
 
-/// The refined transforms [J] (source rest → posed), from `start` [J].
-Transforms fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options);
+/// `transforms` [J] made articulated: each joint keeps its rotation, and sits where its
+/// parent's transform carries it (the root stays), so bones keep their rest lengths. The
+/// fit's parametrisation moves only articulated bodies.
+Transforms articulated(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents);
+
+struct PoseFit {
+  Transforms transforms;     ///< [J] source rest → posed
+  double mean_distance = 0;  ///< meters: part-wise nearest distance at the end, mean of both ways
+};
+
+/// The refined transforms from `start` [J] made articulated (with zero iterations: `start`
+/// as it is, and its distance).
+PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options);
 
 /// The fit's energy at `transforms` (for tests and progress): surface + bones + prior, with
 /// the prior measured from `start`.

@@ -9,6 +9,7 @@
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/nn/mesh_topology.h"
+#include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
@@ -72,21 +73,6 @@ PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& re
   for (Eigen::Index v = 0; v < weights.rows(); ++v) weights.row(v).maxCoeff(&problem.reference_parts[static_cast<std::size_t>(v)]);
   problem.reference_joints = JointPositions(tensor_values(reference_rig.joints[0]));
   return problem;
-}
-
-/// The network's correction over LBS follows the fit: each vertex's residual turns with the
-/// blend of its joints' rotation changes.
-Vertices turned_residual(const Vertices& residual, const Rig& rig, const Transforms& before, const Transforms& after) {
-  Vertices out(residual.rows(), 3);
-  for (Eigen::Index v = 0; v < residual.rows(); ++v) {
-    Eigen::Matrix3f turn = Eigen::Matrix3f::Zero();
-    for (Eigen::Index k = 0; k < rig.vertex_joints.cols(); ++k) {
-      const auto joint = static_cast<std::size_t>(rig.vertex_joints(v, k));
-      turn += rig.vertex_weights(v, k) * after[joint].topLeftCorner<3, 3>() * before[joint].topLeftCorner<3, 3>().transpose();
-    }
-    out.row(v) = (turn * residual.row(v).transpose()).transpose();
-  }
-  return out;
 }
 
 }  // namespace
@@ -183,9 +169,18 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
       frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
       if (fit.iterations > 0) {
-        const Transforms fitted = fit_pose(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
-        frame.kept_residual = turned_residual(frame.kept_residual, s.kept_rig, frame.transforms, fitted);
-        frame.transforms = fitted;
+        const PoseFit fitted = fit_pose(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
+        if (fitted.mean_distance <= fit.accept_distance) {
+          // The network's correction belongs to its own pose, not the fitted one: the result
+          // is the articulated LBS alone, a deformation that cannot tear.
+          frame.kept_residual.setZero();
+          frame.transforms = fitted.transforms;
+          // The fit anchors the reference at the network's posed root; the result goes where
+          // the source was (bounding-box centres), as the networks are trained to put it.
+          const Vertices fitted_kept = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
+          const Eigen::Vector3f shift = s.network.centre - bounding_box(fitted_kept).center();
+          for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += shift;
+        }
       }
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);

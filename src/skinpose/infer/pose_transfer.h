@@ -32,16 +32,19 @@ inline constexpr int kDefaultResidualSmoothing = 10;
 /// λ of the implicit diffusion (mesh/weight_diffusion.h) applied to the source's predicted
 /// weights before they skin it (the networks themselves see the raw prediction). Chosen on
 /// tuning pairs of both protocols (docs/inference.md).
-inline constexpr float kDefaultWeightDiffusion = 0.0f;
-/// Gauss-Newton steps of test-time pose fitting (pose_fitting.h) by default; 0: off.
-inline constexpr int kDefaultFitIterations = 0;
+inline constexpr float kDefaultWeightDiffusion = 10.0f;
+/// Gauss-Newton steps of test-time pose fitting (pose_fitting.h) by default; 0: off. Its
+/// result is used where it explains the reference (PoseFitOptions::accept_distance).
+inline constexpr int kDefaultFitIterations = 10;
 
 struct PoseTransferOptions {
   FrameOptions source_frame, reference_frame;
   std::string source_name = "source", reference_name = "reference";  ///< prefix errors (file names)
   int residual_smoothing = kDefaultResidualSmoothing;
   float weight_diffusion = kDefaultWeightDiffusion;
-  PoseFitOptions fit;  ///< test-time pose fitting after the networks (iterations 0: off)
+  /// Test-time pose fitting after the networks (iterations 0: off). When on, the result is
+  /// the source's articulated LBS under the fitted transforms, without the network's residual.
+  PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
 };
 
 struct PoseTransferResult {

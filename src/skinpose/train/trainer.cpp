@@ -234,7 +234,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
   model->to(device);
   const int joints = options.network.joint_count();
 
-  const std::uint64_t validation_seed = mix_seed(options.seed ^ 0x76616c6964ull);
+  const std::uint64_t validation_seed = mix_seed((options.validation_seed != 0 ? options.validation_seed : options.seed) ^ 0x76616c6964ull);
   const std::vector<TrainingBatch> validation =
       validation_batches(*data.validation, validation_seed, options.validation_pairs, options.batch, joints, options.network.knn, device);
   const std::vector<TrainingBatch> native_validation =

@@ -29,6 +29,7 @@ struct TrainOptions {
   std::filesystem::path init_rigging;  ///< start the rigging net only from this model file (same rigging shapes)
   std::string device = "cpu";
   std::uint64_t seed = 1;              ///< training pairs; validation uses a seed derived from it
+  std::uint64_t validation_seed = 0;   ///< 0: derived from `seed`; fix it to compare stretches of one run
   int validation_pairs = 16;
   long long validate_every = 250;
   long long log_every = 10;
