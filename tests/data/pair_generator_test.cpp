@@ -97,6 +97,18 @@ TEST_F(PairGeneratorTest, YawAndTiltTurnEveryPoseAboutThePelvis) {
   EXPECT_LT(largest_yaw, 101.0 * EIGEN_PI / 180.0);
 }
 
+TEST_F(PairGeneratorTest, EveryPoseNamesWhereItCameFrom) {
+  EXPECT_EQ(PairGenerator(body).generate(1, 0).source_parameters.pose_source, "sampler");
+  PairGeneratorOptions options;
+  options.anatomical_probability = 1.0;
+  const PairGenerator extreme(body, options);
+  const std::vector<std::string> classes = {"sitting", "kneeling", "crouching", "lying", "arms_overhead", "twisted_spine"};
+  for (std::uint64_t index = 0; index < 6; ++index) {
+    const TrainingPair pair = extreme.generate(1, index);
+    EXPECT_NE(std::find(classes.begin(), classes.end(), pair.reference_parameters.pose_source), classes.end()) << pair.reference_parameters.pose_source;
+  }
+}
+
 TEST_F(PairGeneratorTest, SameSeedSameBytesOnAnyThreadCount) {
   const PairGenerator generator(body);
   const std::vector<TrainingPair> one = generator.generate_batch(7, 10, 6, 1);

@@ -24,7 +24,7 @@ constexpr int kManifestVersion = 1;
 std::string stem(long long index) { return fmt::format("{:05}", index); }
 
 nlohmann::json parameters_json(const BodyModel& body, const BodyParameters& parameters) {
-  return {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}};
+  return {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}, {"pose_source", parameters.pose_source}};
 }
 
 /// The pair with source, target and reference (and rigs) subdivided once; the target

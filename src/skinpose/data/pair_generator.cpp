@@ -110,12 +110,15 @@ Pose PairGenerator::library_pose(Random& random) const {
   return random.chance(0.5) ? mirrored(pose) : pose;
 }
 
-Pose PairGenerator::sample_pose(Random& random) const {
+Pose PairGenerator::sample_pose(Random& random, std::string* source) const {
   const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
   Pose pose;
+  std::string from = "sampler";
   if (!library.empty() && random.chance(options_.library_probability)) {
     pose = library_pose(random);
+    from = "library";
     if (random.chance(options_.limb_recombination)) {
+      from = "library, recombined";
       for (const std::vector<int>& group : limb_groups()) {
         if (!random.chance(0.5)) continue;
         const Pose other = random.chance(0.5) ? library_pose(random) : poses_.sample(random);
@@ -123,7 +126,9 @@ Pose PairGenerator::sample_pose(Random& random) const {
       }
     }
   } else if (random.chance(options_.anatomical_probability)) {
-    pose = anatomical_pose(static_cast<AnatomicalPose>(random.below(kAnatomicalPoseCount)), /*jitter_degrees=*/8.0f, random);
+    const auto which = static_cast<AnatomicalPose>(random.below(kAnatomicalPoseCount));
+    pose = anatomical_pose(which, /*jitter_degrees=*/8.0f, random);
+    from = anatomical_pose_name(which);
   } else {
     pose = poses_.sample(random);
   }
@@ -136,6 +141,7 @@ Pose PairGenerator::sample_pose(Random& random) const {
     orientation = turn_about(axis, random.uniform(-1.0, 1.0) * options_.max_tilt_degrees) * orientation;
   }
   pose.rotations[0] = orientation * pose.rotations[0];
+  if (source != nullptr) *source = from;
   return pose;
 }
 
@@ -144,14 +150,14 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   TrainingPair pair;
   pair.index = index;
   pair.source_parameters.shape = body_->sample_shape(random);
-  pair.source_parameters.pose = sample_pose(random);
+  pair.source_parameters.pose = sample_pose(random, &pair.source_parameters.pose_source);
   pair.reference_parameters.shape = body_->sample_shape(random);
-  pair.reference_parameters.pose = sample_pose(random);
+  pair.reference_parameters.pose = sample_pose(random, &pair.reference_parameters.pose_source);
   pair.native = body_->has_native_skinning() && random.chance(options_.native_probability);
   const bool identical = random.chance(options_.identical_pair_probability);
   const bool same_body = identical || random.chance(options_.same_body_probability);
   if (same_body) pair.reference_parameters.shape = pair.source_parameters.shape;
-  if (identical) pair.reference_parameters.pose = pair.source_parameters.pose;
+  if (identical) pair.reference_parameters = pair.source_parameters;
   // The per-bone turns of a native pair: the reference's also pose the target, and a self
   // pair's reference takes the source's.
   Random source_turns(random.next_u64());

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "skinpose/body/body_model.h"
@@ -59,6 +60,9 @@ PairGeneratorOptions native_protocol_options();
 struct BodyParameters {
   std::vector<float> shape;
   Pose pose;  ///< the 24-joint pose (before per-bone perturbation, for a natively posed pair)
+  /// where the pose came from: "sampler", "library", "library, recombined" or an
+  /// anatomical class ("lying", …), for breakdowns of the error by pose
+  std::string pose_source;
 };
 
 struct TrainingPair {
@@ -103,7 +107,8 @@ class PairGenerator {
   /// The body posed (natively with the turns drawn from `turns`) and re-grounded: its
   /// lowest point stays at the rest pose's height.
   PosedBody posed_on_ground(const ShapedBody& body, const Pose& pose, Random* turns = nullptr) const;
-  Pose sample_pose(Random& random) const;
+  /// A pose from the sampler, the library or an anatomical class; `source` names which.
+  Pose sample_pose(Random& random, std::string* source = nullptr) const;
   Pose library_pose(Random& random) const;
 
   std::shared_ptr<const BodyModel> body_;
