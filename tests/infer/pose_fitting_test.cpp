@@ -104,7 +104,8 @@ TEST(PoseFitting, RecoversAPerturbedPoseFromTheReferenceSurface) {
   const Transforms start = apply_increments(problem, truth, offset);
   PoseFitOptions options;
   options.iterations = 30;
-  options.prior_weight = 0.0f;  // the truth is far from the start here; the prior is tested below
+  options.prior_weight = 0.0f;        // the truth is far from the start here; the prior is tested below
+  options.abandon_distance = 1.0f;    // the fit itself is under test, not transfer's early stop
   const PoseFit fit = fit_pose(problem, start, options);
   const Transforms& fitted = fit.transforms;
   // The fit anchors the reference at the posed root, so compare shapes, not places.
@@ -129,6 +130,7 @@ TEST(PoseFitting, ZeroIterationsOrAStrongPriorKeepTheStart) {
   const Transforms untouched = fit_pose(problem, start, options).transforms;
   for (std::size_t j = 0; j < start.size(); ++j) EXPECT_EQ(untouched[j], start[j]);
   options.iterations = 10;
+  options.abandon_distance = 1.0f;
   const Transforms free_fit = fit_pose(problem, start, options).transforms;
   options.prior_weight = 1e6f;
   const Transforms held = fit_pose(problem, start, options).transforms;

@@ -306,6 +306,8 @@ Transforms articulated(const Transforms& transforms, const JointPositions& rest,
   return out;
 }
 
+namespace {
+
 double mean_distance(const FitState& state, const std::vector<FitState::Match>& forward, const std::vector<FitState::Match>& backward) {
   double total = 0;
   int terms = 0;
@@ -318,6 +320,8 @@ double mean_distance(const FitState& state, const std::vector<FitState::Match>& 
   }
   return terms > 0 ? total / terms : std::numeric_limits<double>::infinity();
 }
+
+}  // namespace
 
 PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start, const PoseFitOptions& options) {
   check(problem, network_start);
@@ -385,6 +389,7 @@ PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start,
     }
     if (!improved) break;  // a local minimum at this damping range
     state.pose(current);
+    if (iteration == 1 && mean_distance(state, forward, backward) > options.abandon_distance) break;
   }
   state.pose(current);
   state.match(forward, backward);

@@ -29,6 +29,9 @@ struct PoseFitOptions {
   /// part-wise distance, both ways): the source's own body in the reference's pose. Elsewhere
   /// (another body, a rig too unsure for the parts to match) the networks' result stands.
   float accept_distance = 0.02f;
+  /// meters: after two steps a fit still this far from the reference stops (it would not be
+  /// accepted; other bodies stay 4–18 cm away), so trying costs little where it cannot help.
+  float abandon_distance = 0.05f;
 
   PoseFitOptions& with_iterations(int steps) {
     iterations = steps;
