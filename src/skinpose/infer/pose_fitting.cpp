@@ -158,6 +158,17 @@ class FitState {
     int vertex;
     Eigen::Vector3d target;
   };
+  /// The candidate row of `points` nearest to `point` (brute force: a part has ~50 points).
+  static int nearest(const Eigen::RowVector3d& point, const Eigen::MatrixXd& points, const std::vector<int>& candidates) {
+    double best = std::numeric_limits<double>::infinity();
+    int found = candidates.front();
+    for (const int c : candidates) {
+      const double d = (points.row(c) - point).squaredNorm();
+      if (d < best) best = d, found = c;
+    }
+    return found;
+  }
+
   /// Nearest points part by part, both ways, at the current pose.
   void match(std::vector<Match>& forward, std::vector<Match>& backward) const {
     forward.clear();
@@ -166,24 +177,8 @@ class FitState {
       const auto& sources = source_members_[static_cast<std::size_t>(part)];
       const auto& references = reference_members_[static_cast<std::size_t>(part)];
       if (sources.empty() || references.empty()) continue;
-      for (const int v : sources) {
-        double best = std::numeric_limits<double>::infinity();
-        int nearest = references.front();
-        for (const int u : references) {
-          const double d = (posed_.row(v) - reference_.row(u)).squaredNorm();
-          if (d < best) best = d, nearest = u;
-        }
-        forward.push_back({v, reference_.row(nearest).transpose()});
-      }
-      for (const int u : references) {
-        double best = std::numeric_limits<double>::infinity();
-        int nearest = sources.front();
-        for (const int v : sources) {
-          const double d = (posed_.row(v) - reference_.row(u)).squaredNorm();
-          if (d < best) best = d, nearest = v;
-        }
-        backward.push_back({nearest, reference_.row(u).transpose()});
-      }
+      for (const int v : sources) forward.push_back({v, reference_.row(nearest(posed_.row(v), reference_, references)).transpose()});
+      for (const int u : references) backward.push_back({nearest(reference_.row(u), posed_, sources), reference_.row(u).transpose()});
     }
   }
 
