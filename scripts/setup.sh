@@ -10,6 +10,7 @@ packages=(
   libtorch-dev libopenblas0-pthread      # LibTorch 1.13 (CPU) with the threaded OpenBLAS
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libtinygltf-dev libstb-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev libzip-dev
+  libgloo-dev                            # headers of c10d's Gloo backend (data-parallel training)
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels                      # characters made elsewhere, read by tests in place
   assimp-utils                           # the assimp CLI: converts one of them to an animated GLB in a test
@@ -28,7 +29,11 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+# SKINPOSE_TORCH_PREFIX builds against another LibTorch than Debian's, e.g. a CUDA one from pip:
+#   SKINPOSE_TORCH_PREFIX=$(python3 -c 'import torch; print(torch.utils.cmake_prefix_path)') bash scripts/setup.sh
+torch_prefix=()
+[[ -z ${SKINPOSE_TORCH_PREFIX:-} ]] || torch_prefix=(-DCMAKE_PREFIX_PATH="$SKINPOSE_TORCH_PREFIX")
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${torch_prefix[@]}"
 cmake --build build --parallel "$jobs"
 
 # The main job on the shipped defaults: a transfer between two generated bodies, OBJ and PNG.

@@ -7,7 +7,10 @@
 # so the script can be stopped and run again; validation covers both protocols.
 # Every stretch validates on the same pairs (--validation-seed 11), so the curve is one run's;
 # give each stretch its own SEED for new training pairs.
-# Usage: scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# RANKS=N trains data-parallel in N local processes (scripts/train_distributed.sh), each with
+# batch 4/N, so the pairs and the result are those of one process; on 2 cores, RANKS=2 makes
+# twice the steps per second (docs/distributed_training.md). A run may resume at another N.
+# Usage: [RANKS=N] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=./build/apps/skinpose/skinpose
@@ -16,10 +19,13 @@ out=$2
 rig_steps=${3:-2500}
 transfer_steps=${4:-2500}
 seed=${5:-11}
+ranks=${RANKS:-1}
+batch=4
+(( batch % ranks == 0 )) || { echo "train_wide: RANKS must divide the batch of $batch" >&2; exit 2; }
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --tilt 8 --noise 0.002)
-common=(--batch 4 --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
+common=(--batch $(( batch / ranks )) --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 
 # run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
@@ -29,9 +35,13 @@ run() {
   [[ -f $model ]] && return
   local resume=()
   [[ -f $model.ckpt ]] && resume=(--resume)
-  "$skinpose" --threads 2 train --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
+  local launcher=("$skinpose" --threads 2 train)
+  (( ranks == 1 )) || launcher=(scripts/train_distributed.sh "$ranks")
+  "${launcher[@]}" --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
 }
 
 run "$out/rig.pt" 1 "$rig_steps" --init "$from"
-# The rig run's best on the native tuning pairs feeds the transfer run.
+# The rig run's best on the native tuning pairs feeds the transfer run; TRANSFER_STEPS=0 skips it
+# (the rig run's model file holds every weight).
+(( transfer_steps > 0 )) || exit 0
 run "$out/model.pt" 2 "$transfer_steps" --init "$from" --init-rigging "$out/rig.pt.best"

@@ -74,15 +74,21 @@ target_link_libraries(eval_tests PRIVATE skinpose_eval)
 target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                               SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(train_tests train/trainer_test.cpp)
+skinpose_add_tests(train_tests train/trainer_test.cpp train/distributed_training_test.cpp)
 target_link_libraries(train_tests PRIVATE skinpose_train)
+# The other ranks of the distributed tests run as processes of their own.
+add_executable(distributed_training_worker train/distributed_training_worker.cpp)
+target_link_libraries(distributed_training_worker PRIVATE skinpose_train skinpose_test_meshes)
+skinpose_enable_warnings(distributed_training_worker)
+target_compile_definitions(train_tests PRIVATE SKINPOSE_DISTRIBUTED_WORKER_PATH="$<TARGET_FILE:distributed_training_worker>")
+add_dependencies(train_tests distributed_training_worker)
 
 skinpose_add_tests(render_tests render/mesh_renderer_test.cpp)
 target_link_libraries(render_tests PRIVATE skinpose_render)
 
 skinpose_add_tests(cli_tests apps/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
+target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>" SKINPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests skinpose_cli)
 
 skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp)

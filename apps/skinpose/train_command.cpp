@@ -1,3 +1,4 @@
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -11,6 +12,7 @@
 #include "skinpose/body/body_model.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
+#include "skinpose/train/data_parallel.h"
 #include "skinpose/train/trainer.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/random.h"
@@ -51,6 +53,12 @@ void add_train_command(CLI::App& app) {
     double self_pairs = 0.0;
     float yaw = 0.0f;
     float tilt = 0.0f;
+    // Data-parallel training (docs/distributed_training.md); unset: from the environment.
+    int world_size = -1;
+    int rank = -1;
+    std::string dist_init;
+    int dist_timeout = 600;
+    long long replica_check_every = 0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("train", "Train the rigging and transfer networks (the seed's three stages)");
@@ -89,11 +97,26 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.5));
   command->add_option("--yaw", options->yaw, "random turn of every body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
   command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
+  command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
+      ->check(CLI::Range(1, 65536));
+  command->add_option("--rank", options->rank, "this process's rank, 0 to world size - 1 (default: RANK or SLURM_PROCID, else 0)")
+      ->check(CLI::Range(0, 65535));
+  command->add_option("--dist-init", options->dist_init, "where the ranks meet: tcp://HOST:PORT (rank 0 listens) or file://PATH (default: MASTER_ADDR, MASTER_PORT)");
+  command->add_option("--dist-timeout", options->dist_timeout, "seconds a rank waits for the others before it fails (rendezvous and every step)")
+      ->check(CLI::Range(1, 86400));
+  command->add_option("--check-replicas-every", options->replica_check_every, "steps between checks that all ranks hold the same weights (default: at each validation)")
+      ->check(CLI::Range(1LL, 1'000'000LL));
   command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
   command->add_flag("--cross-entropy", options->ablation.cross_entropy, "ablation N(K): cross-entropy weight loss instead of KL");
   command->add_flag("--all-ones-weights", options->ablation.all_ones_weights, "ablation N(W): all-ones weights in the transfer branch");
   command->callback([options] {
+    // The ranks meet first: a bad address or a missing rank fails before the data is made.
+    DistributedOptions distributed = distributed_options_from_environment(options->world_size, options->rank, options->dist_init);
+    distributed.timeout = std::chrono::seconds(options->dist_timeout);
+    distributed.device = options->device;
+    std::unique_ptr<DataParallel> parallel;
+    if (distributed.distributed()) parallel = std::make_unique<DataParallel>(distributed);
     PairGeneratorOptions generator_options;
     generator_options.input_noise = options->noise;
     generator_options.library_probability = options->library;
@@ -163,7 +186,10 @@ void add_train_command(CLI::App& app) {
                                       {"self_pairs", options->self_pairs},
                                       {"yaw_degrees", options->yaw},
                                       {"tilt_degrees", options->tilt}};
+    train_options.parallel = parallel.get();
+    train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);
+    if (parallel && !parallel->leader()) return;  // rank 0 reports
     for (const auto& [name, v] : {std::pair{"generated", result.generated}, std::pair{"native", result.native}}) {
       if (std::string(name) == "native" && !result.has_native) continue;
       fmt::print("{}: {} validation PMD {:.3f}e-4 (identity {:.3f}e-4), joint error {:.1f} mm, weight L1 {:.3f}\n", options->out, name,

@@ -88,14 +88,28 @@ add_library(skinpose_nn
 target_link_libraries(skinpose_nn PUBLIC skinpose_mesh torch nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_nn)
 
-# train/: losses, the three stages, checkpoints.
+# train/: losses, the three stages, checkpoints, data-parallel training.
 add_library(skinpose_train
   train/cosine_schedule.cpp
+  train/data_parallel.cpp
   train/losses.cpp
   train/trainer.cpp
   train/training_batch.cpp
   train/training_step.cpp)
 target_link_libraries(skinpose_train PUBLIC skinpose_nn skinpose_data)
+# c10d's backends are compiled into libtorch; their headers need gloo's (libgloo-dev) and the
+# macros LibTorch was built with. NCCL comes with a CUDA LibTorch.
+find_path(SKINPOSE_GLOO_INCLUDE_DIR gloo/algorithm.h HINTS ${TORCH_INSTALL_PREFIX}/include)
+if(SKINPOSE_GLOO_INCLUDE_DIR)
+  target_include_directories(skinpose_train PRIVATE ${SKINPOSE_GLOO_INCLUDE_DIR})
+  set_property(SOURCE train/data_parallel.cpp APPEND PROPERTY COMPILE_DEFINITIONS USE_C10D_GLOO SKINPOSE_WITH_GLOO)
+endif()
+if(TORCH_CUDA_LIBRARIES)
+  set_property(SOURCE train/data_parallel.cpp APPEND PROPERTY COMPILE_DEFINITIONS USE_C10D_NCCL SKINPOSE_WITH_NCCL)
+endif()
+if(NOT SKINPOSE_GLOO_INCLUDE_DIR AND NOT TORCH_CUDA_LIBRARIES)
+  message(WARNING "gloo headers not found (Debian: libgloo-dev): training runs in one process only")
+endif()
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SKINPOSE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SKINPOSE_GIT_REVISION)

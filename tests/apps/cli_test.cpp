@@ -109,6 +109,25 @@ TEST(Cli, TrainWritesModelCheckpointAndLog) {
                         "no checkpoint to resume from");
 }
 
+TEST(Cli, DistributedLauncherTrainsTwoRanks) {
+  test::ScratchDir dir;
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  const std::string command =
+      fmt::format("SKINPOSE='{}' bash '{}/scripts/train_distributed.sh' 2 --out '{}' --body 'smpl:{}' --stage 1 --steps 2 --batch 1 "
+                  "--validation-pairs 1 --validate-every 1 --check-replicas-every 1 > '{}' 2>&1",
+                  SKINPOSE_CLI_PATH, SKINPOSE_SOURCE_DIR, dir.path("m.pt").string(), smpl.string(), dir.path("launcher.log").string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_file_bytes(dir.path("launcher.log"));
+  EXPECT_NE(read_file_bytes(dir.path("launcher.log")).find("validation PMD"), std::string::npos);
+  for (const char* file : {"m.pt", "m.pt.ckpt", "m.pt.best", "m.pt.log.jsonl", "m.pt.rank1.log"}) EXPECT_TRUE(std::filesystem::exists(dir.path(file))) << file;
+  EXPECT_EQ(nlohmann::json::parse(read_file_bytes(dir.path("m.pt.log.jsonl")).substr(0, read_file_bytes(dir.path("m.pt.log.jsonl")).find('\n')))["step"], 1);
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --world-size 2 --rank 0 --dist-init udp://x:1",
+                                                 dir.path("u.pt").string(), smpl.string())),
+                        "expected tcp://HOST:PORT or file://PATH");
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --world-size 2 --rank 0 --dist-init tcp://127.0.0.1:1 --dist-timeout 1",
+                                                 dir.path("u.pt").string(), smpl.string())),
+                        "cannot meet the other ranks");
+}
+
 TEST(Cli, GenerateAndRenderRejectBadInput) {
   test::ScratchDir dir;
   expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --body smpl:'{}'", dir.path("o").string(), dir.path("none.npz").string())),

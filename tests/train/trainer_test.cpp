@@ -16,6 +16,7 @@
 #include "skinpose/util/error.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
+#include "training_log.h"
 #include "support/tiny_network.h"
 
 namespace skinpose {
@@ -78,16 +79,6 @@ TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
   EXPECT_LT(last, first / 10.0) << "first " << first << " last " << last;
 }
 
-std::vector<double> logged_losses(const std::filesystem::path& log) {
-  std::vector<double> losses;
-  std::ifstream stream(log);
-  for (std::string line; std::getline(stream, line);) {
-    const nlohmann::json json = nlohmann::json::parse(line);
-    if (!json.contains("validation")) losses.push_back(json.at("loss").get<double>());
-  }
-  return losses;
-}
-
 TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   at::set_num_threads(1);
   TrainOptions options;
@@ -102,7 +93,7 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   torch::manual_seed(5);
   options.out = dir.path("straight.pt");
   train(options, {{generator}, generator, nullptr});
-  const std::vector<double> straight = logged_losses(dir.path("straight.pt.log.jsonl"));
+  const std::vector<double> straight = test::logged_losses(dir.path("straight.pt.log.jsonl"));
   ASSERT_EQ(straight.size(), 8u);
 
   torch::manual_seed(5);
@@ -113,7 +104,7 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   options.resume = true;
   torch::manual_seed(99);  // resuming must not depend on the initial weights
   train(options, {{generator}, generator, nullptr});
-  const std::vector<double> resumed = logged_losses(dir.path("resumed.pt.log.jsonl"));
+  const std::vector<double> resumed = test::logged_losses(dir.path("resumed.pt.log.jsonl"));
   ASSERT_EQ(resumed.size(), 8u);
   for (std::size_t i = 0; i < straight.size(); ++i) EXPECT_DOUBLE_EQ(resumed[i], straight[i]) << "step " << i;
   EXPECT_TRUE(std::filesystem::exists(dir.path("resumed.pt")));

@@ -46,7 +46,7 @@ LoadedModel load_model(const std::filesystem::path& path) {
   require_readable_file(path);
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(source);
+    archive.load_from(source, torch::Device(torch::kCPU));  // a model trained on a GPU loads here too
   } catch (const c10::Error& error) {
     throw ParseError(fmt::format("{}: not a skinpose model file (truncated or another format)", source));
   }

@@ -28,18 +28,22 @@ namespace skinpose {
 namespace {
 
 /// Makes the batches of one stage in order on a background thread, a few steps ahead.
-/// Batch s holds pairs s·B … s·B+B−1 of the stage's stream, so the data never depends on
+/// Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
+/// data-parallel), so the data never depends on
 /// timing, and resuming at step s sees exactly what an uninterrupted run would.
 class BatchPrefetcher {
  public:
-  BatchPrefetcher(const std::vector<std::shared_ptr<const PairGenerator>>& generators, std::uint64_t seed, int batch, int joints, int knn,
-                  long long first, long long last)
-      : worker_([this, &generators, seed, batch, joints, knn, first, last] {
+  /// `shard` of `shards`: this rank's part of each step's pairs (TrainOptions::parallel).
+  BatchPrefetcher(const std::vector<std::shared_ptr<const PairGenerator>>& generators, std::uint64_t seed, int batch, int shard, int shards,
+                  int joints, int knn, long long first, long long last)
+      : worker_([this, &generators, seed, batch, shard, shards, joints, knn, first, last] {
           for (long long step = first; step < last; ++step) {
             TrainingBatch made;
             try {
+              // The subset depends on the step alone: every rank's shard has the same vertex count.
               const PairGenerator& generator = *generators[item_seed(seed ^ 0x737562736574ull, static_cast<std::uint64_t>(step)) % generators.size()];
-              made = make_training_batch(generator.generate_batch(seed, static_cast<std::uint64_t>(step * batch), batch, 1), joints, knn);
+              const auto first_pair = static_cast<std::uint64_t>((step * shards + shard) * batch);
+              made = make_training_batch(generator.generate_batch(seed, first_pair, batch, 1), joints, knn);
             } catch (...) {
               const std::lock_guard<std::mutex> lock(mutex_);
               error_ = std::current_exception();
@@ -161,10 +165,11 @@ void save_checkpoint(const std::filesystem::path& path, SkinposeModel& model, to
   write_file_atomically(path, [&](std::ostream& stream) { archive.save_to(stream); });
 }
 
-Checkpoint load_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam* optimizer) {
+/// Onto `device`, whichever device wrote it.
+Checkpoint load_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam* optimizer, const torch::Device& device) {
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path.string());
+    archive.load_from(path.string(), device);
   } catch (const c10::Error&) {
     throw ParseError(fmt::format("{}: not a skinpose checkpoint (truncated or another format)", path.string()));
   }
@@ -233,12 +238,19 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
   }
   model->to(device);
   const int joints = options.network.joint_count();
+  DataParallel* const parallel = options.parallel;
+  const bool leader = parallel == nullptr || parallel->leader();
+  const int shard = parallel != nullptr ? parallel->rank() : 0, shards = parallel != nullptr ? parallel->world_size() : 1;
+  const auto check_replicas = [&](const std::string& when) {
+    if (parallel != nullptr) parallel->check_replicas(model->parameters(), when);
+  };
 
   const std::uint64_t validation_seed = mix_seed((options.validation_seed != 0 ? options.validation_seed : options.seed) ^ 0x76616c6964ull);
   const std::vector<TrainingBatch> validation =
-      validation_batches(*data.validation, validation_seed, options.validation_pairs, options.batch, joints, options.network.knn, device);
+      leader ? validation_batches(*data.validation, validation_seed, options.validation_pairs, options.batch, joints, options.network.knn, device)
+             : std::vector<TrainingBatch>{};
   const std::vector<TrainingBatch> native_validation =
-      data.native_validation ? validation_batches(*data.native_validation, validation_seed, options.validation_pairs, options.batch, joints,
+      leader && data.native_validation ? validation_batches(*data.native_validation, validation_seed, options.validation_pairs, options.batch, joints,
                                                   options.network.knn, device)
                              : std::vector<TrainingBatch>{};
   const auto validate_all = [&] {
@@ -253,9 +265,12 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
   const std::filesystem::path checkpoint_path = beside(options.out, ".ckpt");
   if (options.resume) {
     if (!std::filesystem::exists(checkpoint_path)) throw IoError(fmt::format("{}: no checkpoint to resume from", checkpoint_path.string()));
-    position = load_checkpoint(checkpoint_path, model, nullptr);
+    position = load_checkpoint(checkpoint_path, model, nullptr, device);
   }
-  std::ofstream log(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
+  // Every rank reads the same files; rank 0's weights win (a random start differs per process).
+  if (parallel != nullptr) parallel->broadcast_from_leader(model->parameters());
+  std::ofstream log;
+  if (leader) log.open(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
   Validation last;
   long long steps_this_run = 0;
   bool stopped = false;
@@ -268,32 +283,38 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     long long step = 0;
     double best = 1e30;
     if (options.resume && static_cast<long long>(index) == position.stage_index) {
-      const Checkpoint again = load_checkpoint(checkpoint_path, model, &optimizer);
+      const Checkpoint again = load_checkpoint(checkpoint_path, model, &optimizer, device);
       step = again.step;
       best = again.best;
     }
     const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
-    BatchPrefetcher batches(data.generators, stage_seed, options.batch, joints, options.network.knn, step, steps);
-    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress ? stderr : nullptr, step);
+    BatchPrefetcher batches(data.generators, stage_seed, options.batch, shard, shards, joints, options.network.knn, step, steps);
+    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress && leader ? stderr : nullptr, step);
     for (; step < steps; ++step) {
       schedule.apply(optimizer, step);
       const TrainingBatch batch = batches.next().to(device);
-      const StageLosses losses = training_step(model, optimizer, batch, stage, options.gradient_clip);
+      const StageLosses losses = training_step(model, optimizer, batch, stage, options.gradient_clip, parallel);
       const long long done = step + 1;
-      if (done % options.log_every == 0 || done == steps) {
-        log << nlohmann::json{{"stage", stage.stage}, {"step", done}, {"loss", losses.total.item<double>()},
-                              {"weights", losses.weights.item<double>()}, {"joints", losses.joints.item<double>()},
-                              {"vertices", losses.vertices.item<double>()}, {"edges", losses.edges.item<double>()},
-                              {"lr", schedule.rate(step)},
+      // The loss of the whole step's pairs: each rank's loss is a mean over an equal shard.
+      std::vector<double> terms = {losses.total.item<double>(), losses.weights.item<double>(), losses.joints.item<double>(),
+                                   losses.vertices.item<double>(), losses.edges.item<double>()};
+      if (parallel != nullptr) terms = parallel->average(terms);
+      if (leader && (done % options.log_every == 0 || done == steps)) {
+        log << nlohmann::json{{"stage", stage.stage}, {"step", done}, {"loss", terms[0]}, {"weights", terms[1]}, {"joints", terms[2]},
+                              {"vertices", terms[3]}, {"edges", terms[4]}, {"lr", schedule.rate(step)},
                               {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}}
                    .dump()
             << '\n' << std::flush;
       }
-      progress.update(done, fmt::format("loss {:.3e}", losses.total.item<double>()));
+      progress.update(done, fmt::format("loss {:.3e}", terms[0]));
       ++steps_this_run;
       stopped = options.stop_after >= 0 && steps_this_run >= options.stop_after;
-      if (done % options.validate_every == 0 || done == steps || stopped) {
+      const bool validating = done % options.validate_every == 0 || done == steps || stopped;
+      if (options.replica_check_every > 0 ? done % options.replica_check_every == 0 : validating) {
+        check_replicas(fmt::format("after stage {} step {}", stage.stage, done));
+      }
+      if (validating && leader) {
         last = validate_all();
         nlohmann::json line = validation_json(last);
         line["stage"] = stage.stage;
@@ -315,6 +336,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     progress.finish(fmt::format("{}PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", last.has_native ? "native " : "", shown.pmd * 1e4,
                                 shown.identity_pmd * 1e4, shown.joint_error_mm));
   }
+  if (!leader) return last;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   save_model(options.out, model,
              {{"data", options.data_description},
@@ -326,6 +348,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
               {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
               {"seed", options.seed},
               {"device", options.device},
+              {"world_size", shards},
               {"wall_seconds_last_run", seconds},
               {"validation", validation_json(last)},
               {"revision", SKINPOSE_GIT_REVISION}});

@@ -2,7 +2,7 @@
 /// \file trainer.h
 /// The seed's three-stage training (§4; one stage's step is training_step.h), on pairs
 /// generated on the fly in a background thread, with validation, a JSONL log, atomic
-/// checkpoints and exact resumption.
+/// checkpoints and exact resumption; data-parallel over several processes (data_parallel.h).
 
 #include <cstdint>
 #include <filesystem>
@@ -40,6 +40,13 @@ struct TrainOptions {
   bool show_progress = true;
   NetworkConfig network = NetworkConfig::standard();
   nlohmann::json data_description;     ///< recorded in the model file
+  /// Data-parallel run (not owned; null: this process alone). Rank r of W trains on pairs
+  /// (s·W + r)·B … (s·W + r)·B + B − 1 of step s's stream: together the ranks see exactly
+  /// the pairs of one process with batch W·B, whatever W is. Rank 0 alone validates, logs and
+  /// writes files; a resumed run may use another world size.
+  DataParallel* parallel = nullptr;
+  /// Steps between checks that every replica holds the same weights; 0: at each validation.
+  long long replica_check_every = 0;
 };
 
 struct ValidationResult {

@@ -69,11 +69,13 @@ std::vector<torch::Tensor> stage_parameters(SkinposeModel& model, const StageSet
 }
 
 StageLosses training_step(SkinposeModel& model, torch::optim::Optimizer& optimizer, const TrainingBatch& batch, const StageSettings& stage,
-                          double gradient_clip) {
+                          double gradient_clip, DataParallel* parallel) {
   optimizer.zero_grad();
   StageLosses losses = stage_losses(model, batch, stage);
   losses.total.backward();
-  torch::nn::utils::clip_grad_norm_(stage_parameters(model, stage), gradient_clip);
+  const std::vector<torch::Tensor> parameters = stage_parameters(model, stage);
+  if (parallel != nullptr) parallel->average_gradients(parameters);
+  torch::nn::utils::clip_grad_norm_(parameters, gradient_clip);
   optimizer.step();
   return losses;
 }

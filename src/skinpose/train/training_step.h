@@ -12,6 +12,7 @@
 #include <torch/types.h>
 
 #include "skinpose/nn/skinpose_model.h"
+#include "skinpose/train/data_parallel.h"
 #include "skinpose/train/training_batch.h"
 
 namespace skinpose {
@@ -38,8 +39,10 @@ StageLosses stage_losses(SkinposeModel& model, const TrainingBatch& batch, const
 /// The parameters the stage trains.
 std::vector<torch::Tensor> stage_parameters(SkinposeModel& model, const StageSettings& stage);
 
-/// zero_grad, stage_losses, backward, gradient-norm clipping at `gradient_clip`, step.
+/// zero_grad, stage_losses, backward, the gradients averaged over the ranks where `parallel`
+/// is given (before clipping, so every replica clips the same global gradient),
+/// gradient-norm clipping at `gradient_clip`, step.
 StageLosses training_step(SkinposeModel& model, torch::optim::Optimizer& optimizer, const TrainingBatch& batch, const StageSettings& stage,
-                          double gradient_clip);
+                          double gradient_clip, DataParallel* parallel = nullptr);
 
 }  // namespace skinpose
