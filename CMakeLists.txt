@@ -3,6 +3,7 @@ project(skinpose VERSION 0.1.0 LANGUAGES CXX)
 
 option(SKINPOSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKINPOSE_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+option(SKINPOSE_BUILD_PYTHON "Build the Python module into build/python (pybind11-dev, python3-dev)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -10,6 +11,10 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The Python module is a shared object made of our static libraries.
+if(SKINPOSE_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SkinposeDependencies)
@@ -17,6 +22,9 @@ include(SkinposeWarnings)
 
 add_subdirectory(src/skinpose)
 add_subdirectory(apps/skinpose)
+if(SKINPOSE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SKINPOSE_BUILD_TESTS OR SKINPOSE_BUILD_BENCHMARKS)
   add_subdirectory(tests/support)

@@ -19,3 +19,11 @@ endif()
 if(SKINPOSE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)    # libbenchmark-dev
 endif()
+if(SKINPOSE_BUILD_PYTHON)
+  # Debian's own Python (the one Blender 3.4 runs), even where another python3 comes first on PATH.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 REQUIRED CONFIG)  # pybind11-dev, python3-dev
+endif()

@@ -14,18 +14,26 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels                      # characters made elsewhere, read by tests in place
   assimp-utils                           # the assimp CLI: converts one of them to an animated GLB in a test
+  pybind11-dev python3-dev python3-numpy python3-pytest  # `import skinpose` (build/python) and its tests
 )
+# Debian's Blender runs the add-on's test (tests/blender/); without its recommends it installs in ~35 s.
+lean_packages=(blender)
 
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
+# The packages among "$@" that are not installed, one per line.
+not_installed() {
+  for package in "$@"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || echo "$package"
+  done
+}
+mapfile -t missing < <(not_installed "${packages[@]}")
+mapfile -t lean_missing < <(not_installed "${lean_packages[@]}")
+if ((${#missing[@]} + ${#lean_missing[@]})); then
+  echo "setup: installing ${missing[*]} ${lean_missing[*]}"
   sudo=""
   [[ $(id -u) -eq 0 ]] || sudo="sudo"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+  ((${#missing[@]} == 0)) || DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+  ((${#lean_missing[@]} == 0)) || DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${lean_missing[@]}"
 fi
 
 jobs=$(nproc)

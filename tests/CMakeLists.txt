@@ -95,3 +95,18 @@ skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp)
 target_link_libraries(cli_model_tests PRIVATE skinpose_nn assimp::assimp nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_model_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
 add_dependencies(cli_model_tests skinpose_cli)
+
+# The Python module (pytest, from the repository root so that ../shared is found as the CLI finds it).
+if(SKINPOSE_BUILD_PYTHON)
+  add_test(NAME Python.module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_skinpose.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SKINPOSE_CLI=$<TARGET_FILE:skinpose_cli>"
+                       TIMEOUT 600)
+endif()
+
+# The Blender add-on in Debian's Blender, headless (skips where Blender or MakeHuman is absent).
+if(SKINPOSE_BUILD_PYTHON)
+  add_test(NAME Blender.addon COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:skinpose_cli>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/blender_work)
+  set_tests_properties(Blender.addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

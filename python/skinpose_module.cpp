@@ -1,0 +1,316 @@
+// `import skinpose`: the library for Python (numpy arrays in and out), mirroring the CLI.
+// Errors are the CLI's one-line messages: IoError → OSError, the others → ValueError. The
+// GIL is released while the networks run; one model serves one call at a time.
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <c10/util/Exception.h>
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/rig_prediction.h"
+#include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/mesh/rig.h"
+#include "skinpose/mesh/validate.h"
+#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/runtime/threads.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/file_extension.h"
+
+namespace py = pybind11;
+using namespace skinpose;
+
+namespace {
+
+// C-contiguous arrays of the library's own types: no copy when the caller's already are.
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using IndexArray = py::array_t<std::int32_t, py::array::c_style | py::array::forcecast>;
+
+/// An [N,3] numpy array (float32 or float64; int for faces) as a Mesh's matrix.
+template <typename Matrix, typename Array>
+Matrix rows_of_three(const Array& array, const char* what) {
+  if (array.ndim() != 2 || array.shape(1) != 3) {
+    throw InvalidInputError(fmt::format("{}: expected an array of shape [N,3], got {} dimensions{}", what, array.ndim(),
+                                        array.ndim() == 2 ? fmt::format(" of shape [{},{}]", array.shape(0), array.shape(1)) : ""));
+  }
+  Matrix matrix(array.shape(0), 3);
+  std::copy(array.data(), array.data() + array.size(), matrix.data());
+  return matrix;
+}
+
+Mesh mesh_of(const FloatArray& vertices, const IndexArray& faces, const char* name) {
+  Mesh mesh;
+  mesh.vertices = rows_of_three<Vertices>(vertices, fmt::format("{} vertices", name).c_str());
+  mesh.triangles = rows_of_three<Triangles>(faces, fmt::format("{} faces", name).c_str());
+  validate_mesh(mesh, name);
+  return mesh;
+}
+
+/// A numpy array that owns a copy of an Eigen row-major matrix.
+template <typename Matrix>
+py::array_t<typename Matrix::Scalar> to_numpy(const Matrix& matrix) {
+  py::array_t<typename Matrix::Scalar> array({static_cast<py::ssize_t>(matrix.rows()), static_cast<py::ssize_t>(matrix.cols())});
+  std::copy(matrix.data(), matrix.data() + matrix.size(), array.mutable_data());
+  return array;
+}
+
+/// The frame of one mesh from keyword arguments; a reference's unset ones are the source's.
+FrameOptions frame_of(const std::optional<std::string>& up, const std::optional<std::string>& front, std::optional<float> meters_per_unit,
+                      const FrameOptions* fallback = nullptr) {
+  FrameOptions frame = fallback != nullptr ? *fallback : FrameOptions{};
+  if (up) {
+    frame.up = parse_axis(*up);
+    frame.front.reset();  // a new up axis has its own default front
+  }
+  if (front) frame.front = parse_axis(*front);
+  if (meters_per_unit) {
+    if (!(*meters_per_unit > 0)) throw InvalidInputError(fmt::format("meters_per_unit: expected > 0, got {}", *meters_per_unit));
+    frame.meters_per_unit = *meters_per_unit;
+  }
+  return frame;
+}
+
+std::string default_model_path() {
+  if (const char* path = std::getenv("SKINPOSE_MODEL"); path != nullptr && *path != '\0') return path;
+  return SKINPOSE_DEFAULT_MODEL;
+}
+
+/// A predicted rig as Python sees it: dense weights, rows summing to 1.
+struct PyRig {
+  Rig rig;
+  py::array_t<float> joints() const { return to_numpy(rig.joints); }
+  py::array_t<float> weights() const {
+    py::array_t<float> dense({static_cast<py::ssize_t>(rig.vertex_count()), static_cast<py::ssize_t>(rig.joint_count())});
+    float* out = dense.mutable_data();
+    std::fill(out, out + dense.size(), 0.0f);
+    for (int v = 0; v < rig.vertex_count(); ++v) {
+      for (int k = 0; k < rig.vertex_weights.cols(); ++k) out[v * rig.joint_count() + rig.vertex_joints(v, k)] += rig.vertex_weights(v, k);
+    }
+    return dense;
+  }
+};
+
+struct TransferKeywords {
+  std::optional<std::string> up, front, reference_up, reference_front;
+  std::optional<float> meters_per_unit, reference_meters_per_unit;
+  int fit_iterations = kDefaultFitIterations;
+  float weight_diffusion = kDefaultWeightDiffusion;
+  int residual_smoothing = kDefaultResidualSmoothing;
+};
+
+class PyModel {
+ public:
+  explicit PyModel(const std::optional<std::string>& path) : path_(path.value_or(default_model_path())) {
+    LoadedModel loaded = load_model(path_);
+    loaded.model->eval();
+    model_ = loaded.model;
+  }
+
+  PyRig rig(const FloatArray& vertices, const IndexArray& faces, const std::optional<std::string>& up, const std::optional<std::string>& front,
+            std::optional<float> meters_per_unit, float weight_diffusion) {
+    const Mesh mesh = mesh_of(vertices, faces, "mesh");
+    const FrameOptions frame = frame_of(up, front, meters_per_unit);
+    const py::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return {predict_rig(model_, mesh, "mesh", frame, weight_diffusion)};
+  }
+
+  PoseTransferOptions transfer_options(const TransferKeywords& keywords) const {
+    PoseTransferOptions options;
+    options.source_frame = frame_of(keywords.up, keywords.front, keywords.meters_per_unit);
+    options.reference_frame = frame_of(keywords.reference_up, keywords.reference_front, keywords.reference_meters_per_unit, &options.source_frame);
+    options.fit.iterations = keywords.fit_iterations;
+    options.weight_diffusion = keywords.weight_diffusion;
+    options.residual_smoothing = keywords.residual_smoothing;
+    return options;
+  }
+
+  /// The posed source; remembers the seconds transfer_pose itself took (no conversions, no GIL).
+  Mesh transfer_mesh(const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
+    const py::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto started = std::chrono::steady_clock::now();
+    PoseTransferResult result = transfer_pose(model_, source, reference, options);
+    last_transfer_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return std::move(result.posed);
+  }
+  double last_transfer_seconds() const { return last_transfer_seconds_; }
+
+  std::vector<Mesh> transfer_sequence(const Mesh& source, const std::vector<Mesh>& frames, const SequenceOptions& options) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < frames.size(); ++i) names.push_back(fmt::format("frame {}", i));
+    const py::gil_scoped_release unlocked;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return skinpose::transfer_sequence(model_, source, frames, names, options).frames;
+  }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  SkinposeModel model_{nullptr};
+  std::mutex mutex_;
+  double last_transfer_seconds_ = 0;
+};
+
+/// The model of the module-level functions, loaded on first use.
+PyModel& default_model() {
+  static std::unique_ptr<PyModel> model;
+  if (!model) model = std::make_unique<PyModel>(std::nullopt);
+  return *model;
+}
+
+TransferKeywords keywords_of(const py::kwargs& kwargs) {
+  TransferKeywords keywords;
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = py::str(key);
+    if (value.is_none()) continue;
+    if (name == "up") keywords.up = value.cast<std::string>();
+    else if (name == "front") keywords.front = value.cast<std::string>();
+    else if (name == "meters_per_unit") keywords.meters_per_unit = value.cast<float>();
+    else if (name == "reference_up") keywords.reference_up = value.cast<std::string>();
+    else if (name == "reference_front") keywords.reference_front = value.cast<std::string>();
+    else if (name == "reference_meters_per_unit") keywords.reference_meters_per_unit = value.cast<float>();
+    else if (name == "fit") keywords.fit_iterations = value.cast<bool>() ? kDefaultFitIterations : 0;
+    else if (name == "fit_iterations") keywords.fit_iterations = value.cast<int>();
+    else if (name == "weight_diffusion") keywords.weight_diffusion = value.cast<float>();
+    else if (name == "residual_smoothing") keywords.residual_smoothing = value.cast<int>();
+    else throw InvalidInputError(fmt::format("transfer: unknown option '{}'", name));
+  }
+  if (keywords.fit_iterations < 0) throw InvalidInputError("fit_iterations: expected >= 0");
+  return keywords;
+}
+
+py::array_t<float> transfer_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const FloatArray& reference_vertices,
+                            const IndexArray& reference_faces, const py::kwargs& kwargs) {
+  const Mesh source = mesh_of(source_vertices, source_faces, "source");
+  const Mesh reference = mesh_of(reference_vertices, reference_faces, "reference");
+  return to_numpy(model.transfer_mesh(source, reference, model.transfer_options(keywords_of(kwargs))).vertices);
+}
+
+/// Frames: a list of (vertices, faces) pairs, or of vertex arrays that share the source's faces.
+py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const py::list& frames,
+                                     double smoothing, const py::kwargs& kwargs) {
+  const Mesh source = mesh_of(source_vertices, source_faces, "source");
+  std::vector<Mesh> references;
+  for (const py::handle frame : frames) {
+    const std::string name = fmt::format("frame {}", references.size());
+    if (py::isinstance<py::tuple>(frame) || py::isinstance<py::list>(frame)) {
+      const py::sequence pair = py::reinterpret_borrow<py::sequence>(frame);
+      if (pair.size() != 2) throw InvalidInputError(fmt::format("{}: expected (vertices, faces)", name));
+      references.push_back(mesh_of(pair[0].cast<FloatArray>(), pair[1].cast<IndexArray>(), name.c_str()));
+    } else {
+      references.push_back(mesh_of(frame.cast<FloatArray>(), source_faces, name.c_str()));
+    }
+  }
+  if (references.empty()) throw InvalidInputError("transfer_sequence: no frames");
+  const PoseTransferOptions single = model.transfer_options(keywords_of(kwargs));
+  SequenceOptions options;
+  options.source_frame = single.source_frame;
+  options.reference_frame = single.reference_frame;
+  options.fit = single.fit;
+  options.weight_diffusion = single.weight_diffusion;
+  options.residual_smoothing = single.residual_smoothing;
+  options.smoothing_frames = smoothing;
+  options.show_progress = false;
+  const std::vector<Mesh> posed = model.transfer_sequence(source, references, options);
+  py::array_t<float> out({static_cast<py::ssize_t>(posed.size()), static_cast<py::ssize_t>(source.vertex_count()), py::ssize_t{3}});
+  for (std::size_t t = 0; t < posed.size(); ++t) {
+    std::copy(posed[t].vertices.data(), posed[t].vertices.data() + posed[t].vertices.size(), out.mutable_data() + t * posed[t].vertices.size());
+  }
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(skinpose, m) {
+  m.doc() = "skinpose: pose transfer between character meshes, and automatic rigging (24 joints, sparse skinning weights)";
+  set_thread_count(hardware_thread_count());
+
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const IoError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const Error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const c10::Error& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what_without_backtrace());
+    }
+  });
+
+  m.def("set_threads", &set_thread_count, py::arg("count"), "Compute threads (default: every core).");
+  m.def("threads", &thread_count);
+
+  py::class_<Mesh>(m, "Mesh", "A triangle mesh: .vertices [V,3] float32, .faces [F,3] int32, in the file's vertex order.")
+      .def(py::init([](const FloatArray& vertices, const IndexArray& faces) { return mesh_of(vertices, faces, "mesh"); }), py::arg("vertices"),
+           py::arg("faces"))
+      .def_property_readonly("vertices", [](const Mesh& mesh) { return to_numpy(mesh.vertices); })
+      .def_property_readonly("faces", [](const Mesh& mesh) { return to_numpy(mesh.triangles); })
+      .def("__repr__", [](const Mesh& mesh) { return fmt::format("<skinpose.Mesh {} vertices, {} faces>", mesh.vertex_count(), mesh.triangle_count()); });
+
+  py::class_<PyRig>(m, "Rig", "A predicted rig: 24 joints and skinning weights at every vertex.")
+      .def_property_readonly("joints", &PyRig::joints, "[24,3] float32 rest joint positions, in the mesh's coordinates")
+      .def_property_readonly("weights", &PyRig::weights, "[V,24] float32 dense weights, rows sum to 1 (at most 4 non-zero)")
+      .def_property_readonly("parents", [](const PyRig& r) { return r.rig.joint_parents; }, "[24] parent joint, -1 for the root")
+      .def_property_readonly("joint_names", [](const PyRig& r) { return r.rig.joint_names; })
+      .def("save", [](const PyRig& r, const std::string& path) { write_rig(path, r.rig); }, py::arg("path"), "Writes skinpose rig JSON.")
+      .def("__repr__", [](const PyRig& r) { return fmt::format("<skinpose.Rig {} joints, {} vertices>", r.rig.joint_count(), r.rig.vertex_count()); });
+
+  m.def("load_mesh", [](const std::string& path) { return read_mesh(path); }, py::arg("path"), "Reads .obj .ply .off .gltf .glb and, through assimp, .fbx .dae …");
+  m.def(
+      "save_mesh",
+      [](const std::string& path, const FloatArray& vertices, const IndexArray& faces, const PyRig* rig) {
+        Mesh mesh = mesh_of(vertices, faces, "mesh");
+        if (rig != nullptr) {
+          const std::string extension = lowercase_extension(path);
+          if (extension != ".glb" && extension != ".gltf") throw InvalidInputError(fmt::format("{}: a rig is written into .glb or .gltf only", path));
+          if (rig->rig.vertex_count() != mesh.vertex_count()) {
+            throw InvalidInputError(fmt::format("{}: the rig has {} vertices, the mesh {}", path, rig->rig.vertex_count(), mesh.vertex_count()));
+          }
+          mesh.skin = rig_skin(rig->rig);
+        }
+        write_mesh(path, mesh);
+      },
+      py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("rig") = nullptr,
+      "Writes .obj .ply .off .gltf .glb (atomically); with a rig, .glb/.gltf carry it as a skin.");
+
+  py::class_<PyModel>(m, "Model", "The networks, loaded once: the shipped model by default (or $SKINPOSE_MODEL).")
+      .def(py::init<const std::optional<std::string>&>(), py::arg("path") = py::none())
+      .def_property_readonly("path", &PyModel::path)
+      .def("rig", &PyModel::rig, py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("up") = py::none(), py::arg("front") = py::none(),
+           py::arg("meters_per_unit") = py::none(), py::arg("weight_diffusion") = 0.0f,
+           "Predicts 24 joints and skinning weights for a mesh; axes as the CLI's --up/--front (default y up, z front).")
+      .def("transfer", &transfer_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
+           "The source posed like the reference, [V,3] in the source's vertex order. Options: up, front, meters_per_unit, "
+           "reference_up, reference_front, reference_meters_per_unit (default: the source's), fit (bool) or fit_iterations, "
+           "weight_diffusion, residual_smoothing.")
+      .def("transfer_sequence", &transfer_sequence_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("frames"),
+           py::arg("smoothing") = 1.0,
+           "The source posed like every frame, [T,V,3]. frames: (vertices, faces) pairs, or vertex arrays sharing the source's faces. "
+           "smoothing: σ of the temporal smoothing in frames. Other options as transfer.")
+      .def_property_readonly("_last_transfer_seconds", &PyModel::last_transfer_seconds,
+                             "Seconds the C++ transfer of the last transfer() call took, without the conversions (for the overhead test).");
+
+  m.def(
+      "rig", [](const FloatArray& v, const IndexArray& f, const std::optional<std::string>& up, const std::optional<std::string>& front,
+                std::optional<float> meters_per_unit, float weight_diffusion) { return default_model().rig(v, f, up, front, meters_per_unit, weight_diffusion); },
+      py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("up") = py::none(), py::arg("front") = py::none(),
+      py::arg("meters_per_unit") = py::none(), py::arg("weight_diffusion") = 0.0f, "Model.rig with the shipped model.");
+  m.def(
+      "transfer",
+      [](const FloatArray& sv, const IndexArray& sf, const FloatArray& rv, const IndexArray& rf, const py::kwargs& kwargs) {
+        return transfer_arrays(default_model(), sv, sf, rv, rf, kwargs);
+      },
+      py::arg("source_vertices"), py::arg("source_faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
+      "Model.transfer with the shipped model.");
+}

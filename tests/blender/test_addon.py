@@ -1,0 +1,188 @@
+"""The Blender add-on in Debian's Blender, headless:
+  blender --background --factory-startup --python tests/blender/test_addon.py -- REPO CLI WORK [PICTURE.png]
+Enables the add-on from the repository, rigs a generated body (bones, groups, deformation),
+poses it like another body ("Pose like active", equal to the Python module's transfer) and
+like an animation ("Pose like animation"). Exit 0: passed, 1: failed, 77: skipped (no data).
+"""
+import math
+import os
+import subprocess
+import sys
+import traceback
+
+import numpy
+
+numpy.bool = bool  # Blender 3.4's glTF importer still uses it; Debian's numpy removed it
+import bpy  # noqa: E402
+from mathutils import Vector  # noqa: E402
+import numpy as np  # noqa: E402
+
+repo, cli, work = sys.argv[sys.argv.index("--") + 1:][:3]
+picture = (sys.argv[sys.argv.index("--") + 1:] + [None])[3]
+makehuman = os.environ.get("SKINPOSE_MAKEHUMAN", os.path.join(repo, "..", "shared", "data", "makehuman"))
+if not os.path.isdir(makehuman):
+    print(f"skipped: MakeHuman data not found at {makehuman} (set SKINPOSE_MAKEHUMAN)")
+    sys.exit(77)
+
+sys.path.insert(0, os.path.join(repo, "blender"))
+sys.path.insert(0, os.path.join(repo, "build", "python"))
+import skinpose  # noqa: E402
+import skinpose_addon  # noqa: E402
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def body(name, mesh):
+    """A Blender object of a Y-up file mesh, turned upright in Blender's Z-up world."""
+    data = bpy.data.meshes.new(name)
+    data.from_pydata(mesh.vertices.tolist(), [], mesh.faces.tolist())
+    obj = bpy.data.objects.new(name, data)
+    obj.rotation_euler = (math.pi / 2, 0, 0)  # file +Y up -> world +Z, file +Z front -> world -Y
+    bpy.context.scene.collection.objects.link(obj)
+    bpy.context.view_layer.update()
+    return obj
+
+
+def select(active, *others):
+    bpy.ops.object.select_all(action="DESELECT")
+    for obj in (active, *others):
+        obj.select_set(True)
+    bpy.context.view_layer.objects.active = active
+
+
+def evaluated_local(obj):
+    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    mesh = evaluated.to_mesh()
+    vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", vertices)
+    evaluated.to_mesh_clear()
+    return vertices.reshape(-1, 3)
+
+
+def main():
+    os.makedirs(work, exist_ok=True)
+    subprocess.run([cli, "generate", "--body", f"makehuman:{makehuman}", "--out", work, "--pairs", "1", "--seed", "21", "--vertices", "1500"],
+                   check=True, capture_output=True)
+    source_file, reference_file, target_file = (skinpose.load_mesh(os.path.join(work, f"00000_{r}.obj")) for r in ("source", "reference", "target"))
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    skinpose_addon.register()
+    source, reference = body("source", source_file), body("reference", reference_file)
+
+    # Rig selected mesh: 24 named bones, 24 groups, a modifier, and bones that move the right vertices.
+    select(source)
+    check(bpy.ops.skinpose.rig_selected() == {"FINISHED"}, "rig_selected failed")
+    rig_object = bpy.data.objects["source rig"]
+    names = [b.name for b in rig_object.data.bones]
+    check(len(names) == 24 and "left_knee" in names and "head" in names, f"bones: {names}")
+    check(sorted(g.name for g in source.vertex_groups) == sorted(names), "one vertex group per bone")
+    check(any(m.type == "ARMATURE" and m.object == rig_object for m in source.modifiers), "Armature modifier")
+    rest = evaluated_local(source)
+    check(np.abs(rest - source_file.vertices).max() < 1e-4, "the rig at rest leaves the mesh as it is")
+    knee = rig_object.pose.bones["left_knee"]
+    knee.rotation_mode = "XYZ"
+    knee.rotation_euler = (math.radians(60), 0, 0)
+    bpy.context.view_layer.update()
+    moved = np.linalg.norm(evaluated_local(source) - rest, axis=1)
+    groups = {g.name: g.index for g in source.vertex_groups}
+    def dominant(name):
+        best = np.zeros(len(source.data.vertices), dtype=bool)
+        for v in source.data.vertices:
+            weights = {g.group: g.weight for g in v.groups}
+            best[v.index] = bool(weights) and max(weights, key=weights.get) == groups[name]
+        return best
+    ankle, head = dominant("left_ankle"), dominant("head")
+    check(ankle.sum() > 5 and head.sum() > 5, "ankle and head vertices exist")
+    check(np.median(moved[ankle]) > 0.1, f"ankle vertices moved {np.median(moved[ankle]):.3f} m when the knee turned 60 degrees")
+    check(moved[head].max() < 1e-5, f"head vertices moved {moved[head].max():.6f} m")
+    knee.rotation_euler = (0, 0, 0)
+    bpy.context.view_layer.update()
+    print(f"rig: 24 bones, knee turn moves ankle vertices {np.median(moved[ankle]) * 100:.1f} cm, head {moved[head].max():.1e} m")
+
+    # Pose like active: a shape key equal to the module's transfer of the same meshes.
+    select(reference, source)
+    check(bpy.ops.skinpose.pose_like_active() == {"FINISHED"}, "pose_like_active failed")
+    key = source.data.shape_keys.key_blocks["skinpose: reference"]
+    posed = np.empty(len(key.data) * 3, dtype=np.float32)
+    key.data.foreach_get("co", posed)
+    posed = posed.reshape(-1, 3)
+    expected = skinpose.Model().transfer(source_file.vertices, source_file.faces, reference_file.vertices, reference_file.faces)
+    # Blender's world matrix perturbs the coordinates by ~1e-7 m, and the pipeline answers
+    # such noise with a few mm on average (measured: 4 mm mean, 2.5 cm max for 1e-7 m noise).
+    gap = np.linalg.norm(posed - expected, axis=1)
+    check(gap.mean() < 0.01 and gap.max() < 0.06, f"add-on vs module: mean {gap.mean():.4f} m, max {gap.max():.4f} m")
+    centred = lambda v: v - 0.5 * (v.max(axis=0) + v.min(axis=0))
+    identity = np.linalg.norm(centred(source_file.vertices) - centred(target_file.vertices), axis=1).mean()
+    error = np.linalg.norm(centred(posed) - centred(target_file.vertices), axis=1).mean()
+    check(error < 0.5 * identity, f"pose error {error:.4f} m vs unchanged {identity:.4f} m")
+    print(f"pose like active: {error * 1000:.1f} mm mean error (unchanged {identity * 1000:.1f} mm); add-on vs module mean {gap.mean() * 1000:.1f} mm")
+    bpy.context.scene.skinpose.output = "NEW_OBJECT"
+    check(bpy.ops.skinpose.pose_like_active() == {"FINISHED"}, "pose_like_active (new object) failed")
+    check("source posed like reference" in bpy.data.objects, "a posed copy")
+
+    # Pose like animation: the rigged source, its knee keyed over 3 frames, drives the reference body.
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = 1, 3
+    for frame, degrees in ((1, 0), (2, 45), (3, 90)):
+        knee.rotation_euler = (math.radians(degrees), 0, 0)
+        knee.keyframe_insert("rotation_euler", frame=frame)
+    select(source, reference)
+    check(bpy.ops.skinpose.pose_like_animation() == {"FINISHED"}, "pose_like_animation failed")
+    keys = [k.name for k in reference.data.shape_keys.key_blocks]
+    check(all(f"skinpose frame {f}" in keys for f in (1, 2, 3)), f"shape keys: {keys}")
+    check(reference.data.shape_keys.animation_data is not None, "the shape keys are animated")
+    shapes = []
+    for frame in (1, 3):
+        scene.frame_set(frame)
+        shapes.append(evaluated_local(reference))
+    change = np.linalg.norm(shapes[1] - shapes[0], axis=1)
+    check(np.percentile(change, 95) > 0.1 and np.median(change) < 0.05, f"frame 1 -> 3 change: median {np.median(change):.3f}, p95 {np.percentile(change, 95):.3f}")
+    print(f"pose like animation: 3 keyed shapes; frame 1 -> 3 moves the leg (p95 {np.percentile(change, 95) * 100:.1f} cm), median {np.median(change) * 100:.2f} cm")
+
+    # Errors are reports, not crashes.
+    select(source)
+    check(bpy.ops.skinpose.pose_like_active.poll(), "poll")
+    try:
+        bpy.ops.skinpose.pose_like_active()
+        raise AssertionError("pose_like_active with one mesh did not fail")
+    except RuntimeError as error:  # background mode raises an operator's ERROR report
+        check("select the meshes to pose" in str(error), str(error))
+
+    if picture:
+        render(scene, source, reference, picture)
+
+
+def render(scene, source, reference, path):
+    """Blender's own Workbench render: the rigged body, its knee bent by the rig, and the other body posed like it."""
+    scene.frame_set(3)
+    for obj in bpy.data.objects:
+        obj.hide_render = obj.type == "MESH" and obj not in (source, reference)
+    source.location.x -= 0.5
+    reference.location.x += 0.5
+    camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    scene.collection.objects.link(camera)
+    # A three-quarter view from the front right, so that a knee bending forward shows.
+    camera.location = (4.2, -5.2, 0.6)
+    camera.rotation_euler = (Vector((0, 0, 0)) - camera.location).to_track_quat("-Z", "Y").to_euler()
+    camera.data.lens = 80
+    scene.camera = camera
+    scene.world = bpy.data.worlds.new("world")
+    scene.world.color = (0.9, 0.9, 0.9)
+    scene.display.shading.light = "STUDIO"
+    scene.render.engine = "BLENDER_WORKBENCH"
+    scene.display.shading.color_type = "OBJECT"
+    source.color = (0.55, 0.7, 0.9, 1)
+    reference.color = (0.9, 0.7, 0.55, 1)
+    scene.render.resolution_x, scene.render.resolution_y = 640, 480
+    scene.render.filepath = path
+    bpy.ops.render.render(write_still=True)
+
+
+try:
+    main()
+except Exception:
+    traceback.print_exc()
+    sys.exit(1)
+sys.exit(0)
