@@ -13,6 +13,7 @@ find_package(ZLIB REQUIRED)           # zlib1g-dev (MakeHuman's .target.gz)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(meshoptimizer REQUIRED)  # libmeshoptimizer-dev
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # libcpp-httplib-dev (skinpose serve)
 if(SKINPOSE_BUILD_TESTS)
   find_package(GTest REQUIRED)        # libgtest-dev, libgmock-dev
 endif()

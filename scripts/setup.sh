@@ -10,6 +10,7 @@ packages=(
   libtorch-dev libopenblas0-pthread      # LibTorch 1.13 (CPU) with the threaded OpenBLAS
   libeigen3-dev libfmt-dev nlohmann-json3-dev libcli11-dev
   libtinygltf-dev libstb-dev libassimp-dev libmeshoptimizer-dev zlib1g-dev libzip-dev
+  libcpp-httplib-dev                     # skinpose serve
   libgloo-dev                            # headers of c10d's Gloo backend (data-parallel training)
   libgtest-dev libgmock-dev libbenchmark-dev
   assimp-testmodels                      # characters made elsewhere, read by tests in place

@@ -83,6 +83,10 @@ skinpose_enable_warnings(distributed_training_worker)
 target_compile_definitions(train_tests PRIVATE SKINPOSE_DISTRIBUTED_WORKER_PATH="$<TARGET_FILE:distributed_training_worker>")
 add_dependencies(train_tests distributed_training_worker)
 
+skinpose_add_tests(serve_tests serve/pose_server_test.cpp)
+target_link_libraries(serve_tests PRIVATE skinpose_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_compile_definitions(serve_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
+
 skinpose_add_tests(render_tests render/mesh_renderer_test.cpp)
 target_link_libraries(render_tests PRIVATE skinpose_render)
 

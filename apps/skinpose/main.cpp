@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   skinpose::cli::add_eval_command(app);
   skinpose::cli::add_bench_command(app);
   skinpose::cli::add_train_command(app);
+  skinpose::cli::add_serve_command(app);
 
   try {
     app.parse(argc, argv);

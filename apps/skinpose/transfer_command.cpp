@@ -22,17 +22,6 @@ namespace skinpose::cli {
 
 namespace {
 
-/// The posed joint frames A_j · translate(s_j): the result's rig is bound in its new pose.
-std::vector<Eigen::Matrix4f> posed_joint_frames(const Rig& rig, const Transforms& transforms) {
-  std::vector<Eigen::Matrix4f> frames;
-  for (int j = 0; j < rig.joint_count(); ++j) {
-    Eigen::Matrix4f at_joint = Eigen::Matrix4f::Identity();
-    at_joint.topRightCorner<3, 1>() = rig.joints.row(j).transpose();
-    frames.push_back(transforms[static_cast<std::size_t>(j)] * at_joint);
-  }
-  return frames;
-}
-
 template <typename Options>
 void run_sequence(const Options& options) {
   if (!options.render.empty()) throw InvalidInputError("--render: draws single transfers; render frames with `skinpose render`");
@@ -140,7 +129,7 @@ void add_transfer_command(CLI::App& app) {
     const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
-    if (extension == ".glb" || extension == ".gltf") out.skin = rig_skin(result.source_rig, posed_joint_frames(result.source_rig, result.transforms));
+    if (extension == ".glb" || extension == ".gltf") out.skin = posed_skin(result);
     write_mesh(options->out, out);
     if (!options->render.empty()) {
       // Drawn as the networks saw them: upright, in meters, so that sizes compare.

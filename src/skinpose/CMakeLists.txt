@@ -136,6 +136,11 @@ add_library(skinpose_eval
 target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_eval)
 
+# serve/: `skinpose serve`, the HTTP server that keeps the model loaded (cpp-httplib).
+add_library(skinpose_serve serve/pose_server.cpp)
+target_link_libraries(skinpose_serve PUBLIC skinpose_infer PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+skinpose_enable_warnings(skinpose_serve)
+
 # render/: PNG pictures of meshes.
 add_library(skinpose_render
   render/image.cpp

@@ -1,5 +1,7 @@
 // The commands that run a model: rig, transfer, eval, on a tiny untrained network (what is
 // checked is the plumbing: files, formats, vertex order, errors; quality is `eval`'s job).
+#include <sys/wait.h>
+
 #include <cstdlib>
 
 #include <assimp/Importer.hpp>
@@ -220,6 +222,34 @@ TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {
                         "no.obj");
   EXPECT_FALSE(std::filesystem::exists(f.dir.path("r.json")));
   EXPECT_FALSE(std::filesystem::exists(f.dir.path("o.obj")));
+}
+
+}  // namespace
+}  // namespace skinpose
+
+namespace skinpose {
+namespace {
+
+/// Runs a shell script in the fixture's folder; $SKINPOSE is the CLI. Returns its exit code.
+int run_script(const Fixture& f, const std::string& script) {
+  const std::string command = fmt::format("cd '{}' && SKINPOSE='{}' sh -c '{}' > out.txt 2> err.txt", f.dir.path("").string(), SKINPOSE_CLI_PATH, script);
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CliModel, ServeStopsCleanlyOnSigtermAndNamesAPortInUse) {
+  const Fixture f;
+  // SIGTERM once it serves: a clean stop exits 0.
+  const std::string serve = fmt::format("\"$SKINPOSE\" --threads 1 serve --port 0 --model {}", f.model);
+  EXPECT_EQ(run_script(f, serve + " > banner.txt & pid=$!; sleep 2; kill -TERM $pid; wait $pid"), 0) << read_file_bytes(f.dir.path("err.txt"));
+  EXPECT_NE(read_file_bytes(f.dir.path("banner.txt")).find("skinpose: serving on http://127.0.0.1:"), std::string::npos);
+  // A port that another server holds: one line naming it, non-zero.
+  const int busy = run_script(f, serve + " > banner.txt & pid=$!; sleep 2; port=$(sed -n \"s/.*:\\([0-9]*\\) .*/\\1/p\" banner.txt); " +
+                                     "\"$SKINPOSE\" serve --port $port --model " + f.model + "; status=$?; kill -TERM $pid; wait $pid; exit $status");
+  EXPECT_NE(busy, 0);
+  const std::string err = read_file_bytes(f.dir.path("err.txt"));
+  EXPECT_EQ(err.rfind("skinpose: error: serve: cannot listen on 127.0.0.1:", 0), 0u) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 }  // namespace

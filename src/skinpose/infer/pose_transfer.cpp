@@ -207,4 +207,15 @@ PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const
   return result;
 }
 
+Skin posed_skin(const PoseTransferResult& result) {
+  const Rig& rig = result.source_rig;
+  std::vector<Eigen::Matrix4f> frames;
+  for (int j = 0; j < rig.joint_count(); ++j) {
+    Eigen::Matrix4f at_joint = Eigen::Matrix4f::Identity();
+    at_joint.topRightCorner<3, 1>() = rig.joints.row(j).transpose();
+    frames.push_back(result.transforms[static_cast<std::size_t>(j)] * at_joint);
+  }
+  return rig_skin(rig, frames);
+}
+
 }  // namespace skinpose

@@ -57,6 +57,10 @@ struct PoseTransferResult {
 
 PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
 
+/// The source's rig as a skin bound in the result's pose (joint frames A_j · translate(s_j)):
+/// what a GLB of the posed source carries.
+Skin posed_skin(const PoseTransferResult& result);
+
 /// The source made ready once: frame, welded mesh, network mesh, rigs, interpolator.
 class PreparedSource {
  public:

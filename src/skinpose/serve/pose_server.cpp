@@ -1,0 +1,202 @@
+#include "skinpose/serve/pose_server.h"
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <functional>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/rig_prediction.h"
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/mesh/rig.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/file_extension.h"
+#include "skinpose/util/read_file.h"
+
+// Last: it brings <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
+#include <httplib.h>
+
+namespace skinpose {
+
+namespace {
+
+/// A private folder for one request's files, removed with it. The readers and writers work
+/// on paths, so uploads are written out under their own extension.
+class RequestFolder {
+ public:
+  RequestFolder() {
+    static std::atomic<unsigned long long> counter{0};
+    path_ = std::filesystem::temp_directory_path() / fmt::format("skinpose-serve-{}-{}", ::getpid(), counter++);
+    std::filesystem::create_directories(path_);
+  }
+  ~RequestFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  RequestFolder(const RequestFolder&) = delete;
+  RequestFolder& operator=(const RequestFolder&) = delete;
+  std::filesystem::path file(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// A 4xx answer: the message names the field or upload and the problem.
+class RequestError : public Error {
+ public:
+  RequestError(int http_status, const std::string& message) : Error(message), status(http_status) {}
+  int status;
+};
+
+void send_error(httplib::Response& response, int status, const std::string& message) {
+  response.status = status;
+  response.set_content(nlohmann::json{{"error", message}}.dump() + "\n", "application/json");
+}
+
+/// The upload of multipart field `field` read as a mesh; errors name the upload, not the temp file.
+Mesh read_upload(const httplib::Request& request, const std::string& field, const RequestFolder& folder) {
+  if (!request.is_multipart_form_data() || !request.has_file(field)) {
+    throw RequestError(400, fmt::format("missing multipart field '{}' (a mesh file)", field));
+  }
+  const httplib::MultipartFormData upload = request.get_file_value(field);
+  const std::string extension = lowercase_extension(upload.filename);
+  if (!is_readable_mesh_extension(extension)) {
+    throw RequestError(415, fmt::format("{} '{}': unknown mesh format '{}'", field, upload.filename, extension));
+  }
+  const std::filesystem::path path = folder.file(field + extension);
+  {
+    std::ofstream stream(path, std::ios::binary);
+    stream.write(upload.content.data(), static_cast<std::streamsize>(upload.content.size()));
+    if (!stream) throw IoError(fmt::format("{}: cannot write the upload", path.string()));
+  }
+  try {
+    return read_mesh(path);
+  } catch (const Error& error) {
+    std::string message = error.what();
+    const std::string temporary = path.string(), named = fmt::format("{} '{}'", field, upload.filename);
+    for (std::size_t at = message.find(temporary); at != std::string::npos; at = message.find(temporary, at + named.size())) {
+      message.replace(at, temporary.size(), named);
+    }
+    throw RequestError(400, message);
+  }
+}
+
+/// `mesh` in `extension`'s format, as bytes.
+std::string mesh_bytes(const Mesh& mesh, const std::string& extension, const RequestFolder& folder) {
+  const std::filesystem::path path = folder.file("out" + extension);
+  write_mesh(path, mesh);
+  return read_file_bytes(path);
+}
+
+}  // namespace
+
+struct PoseServer::State {
+  SkinposeModel model{nullptr};
+  ServerOptions options;
+  httplib::Server http;
+  std::mutex networks;  // one request at a time through the networks
+  bool bound = false;
+
+  /// Runs `handle`; skinpose errors become one-line JSON 4xx answers.
+  void guarded(httplib::Response& response, const std::function<void()>& handle) {
+    try {
+      handle();
+    } catch (const RequestError& error) {
+      send_error(response, error.status, error.what());
+    } catch (const Error& error) {
+      send_error(response, 400, error.what());
+    } catch (const std::exception& error) {
+      send_error(response, 500, fmt::format("internal: {}", error.what()));
+    }
+  }
+
+  void rig(const httplib::Request& request, httplib::Response& response) {
+    const RequestFolder folder;
+    Mesh mesh = read_upload(request, "mesh", folder);
+    Rig rig;
+    {
+      const std::lock_guard<std::mutex> lock(networks);
+      rig = predict_rig(model, mesh, "mesh", {});
+    }
+    mesh.skin = rig_skin(rig);
+    response.set_content(mesh_bytes(mesh, ".glb", folder), "model/gltf-binary");
+  }
+
+  void transfer(const httplib::Request& request, httplib::Response& response) {
+    const RequestFolder folder;
+    std::string format = "glb";
+    if (request.has_file("format")) format = request.get_file_value("format").content;
+    if (format != "glb" && format != "obj") throw RequestError(400, fmt::format("format '{}': expected glb or obj", format));
+    const Mesh source = read_upload(request, "source", folder);
+    const Mesh reference = read_upload(request, "reference", folder);
+    PoseTransferOptions transfer_options;
+    transfer_options.source_name = "source";
+    transfer_options.reference_name = "reference";
+    PoseTransferResult result;
+    {
+      const std::lock_guard<std::mutex> lock(networks);
+      result = transfer_pose(model, source, reference, transfer_options);
+    }
+    Mesh out = std::move(result.posed);
+    if (format == "glb") out.skin = posed_skin(result);
+    response.set_content(mesh_bytes(out, "." + format, folder), format == "glb" ? "model/gltf-binary" : "text/plain");
+  }
+};
+
+PoseServer::PoseServer(SkinposeModel model, ServerOptions options) : state_(std::make_unique<State>()) {
+  state_->model = std::move(model);
+  state_->options = std::move(options);
+  State& state = *state_;
+  httplib::Server& http = state.http;
+  // cpp-httplib's default SO_REUSEPORT would let a second server share the port unnoticed.
+  http.set_socket_options([](int socket) {
+    const int yes = 1;
+    ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
+  http.set_payload_max_length(state.options.max_request_bytes);
+  http.set_read_timeout(state.options.timeout.count());
+  http.set_write_timeout(state.options.timeout.count());
+  http.Get("/health", [](const httplib::Request&, httplib::Response& response) {
+    response.set_content(R"({"status":"ok"})", "application/json");
+  });
+  http.Post("/rig", [&state](const httplib::Request& request, httplib::Response& response) {
+    state.guarded(response, [&] { state.rig(request, response); });
+  });
+  http.Post("/transfer", [&state](const httplib::Request& request, httplib::Response& response) {
+    state.guarded(response, [&] { state.transfer(request, response); });
+  });
+  // Statuses cpp-httplib sets itself (404, 413 for a request over the limit, ...) get a JSON body too.
+  http.set_error_handler([&state](const httplib::Request& request, httplib::Response& response) {
+    if (!response.body.empty()) return;
+    const std::string message = response.status == 413 ? fmt::format("request larger than the limit of {} bytes", state.options.max_request_bytes)
+                                : response.status == 404 ? fmt::format("no such endpoint: {} {}", request.method, request.path)
+                                                         : fmt::format("HTTP {}", response.status);
+    send_error(response, response.status, message);
+  });
+}
+
+PoseServer::~PoseServer() = default;
+
+int PoseServer::bind() {
+  State& state = *state_;
+  const bool ok = state.options.port == 0 ? (state.options.port = state.http.bind_to_any_port(state.options.host)) > 0
+                                          : state.http.bind_to_port(state.options.host, state.options.port);
+  if (!ok) throw IoError(fmt::format("serve: cannot listen on {}:{} (address in use, or no such host)", state.options.host, state.options.port));
+  state.bound = true;
+  return state.options.port;
+}
+
+void PoseServer::run() {
+  if (!state_->bound) bind();
+  state_->http.listen_after_bind();
+}
+
+void PoseServer::stop() { state_->http.stop(); }
+
+}  // namespace skinpose

@@ -1,0 +1,47 @@
+#pragma once
+/// \file pose_server.h
+/// `skinpose serve`: a local HTTP server that keeps the model loaded (cpp-httplib).
+///   GET  /health     → {"status":"ok"}
+///   POST /rig        multipart `mesh` → the mesh with its predicted rig, GLB
+///   POST /transfer   multipart `source`, `reference` [, `format` = glb|obj] → the posed source
+/// Each upload's file name gives its format. Bad input is a 4xx with a one-line JSON error
+/// ({"error": "..."}) and the server keeps serving. Requests are read and written on a
+/// thread pool; the networks run one request at a time (on 2 cores that is also the fastest).
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "skinpose/nn/skinpose_model.h"
+
+namespace skinpose {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";  ///< nothing is served beyond this address
+  int port = 8080;                  ///< 0: any free port (bind() says which)
+  std::size_t max_request_bytes = std::size_t{200} << 20;
+  std::chrono::seconds timeout{60};  ///< read and write timeout of every connection
+};
+
+class PoseServer {
+ public:
+  PoseServer(SkinposeModel model, ServerOptions options);
+  ~PoseServer();
+  PoseServer(const PoseServer&) = delete;
+  PoseServer& operator=(const PoseServer&) = delete;
+
+  /// Binds the address; returns the port. Throws IoError when it cannot (in use, no such host).
+  int bind();
+  /// Serves until stop(); call bind() first.
+  void run();
+  /// Makes run() return (from any thread).
+  void stop();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace skinpose

@@ -1,0 +1,185 @@
+#include "skinpose/serve/pose_server.h"
+
+#include <future>
+#include <thread>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/util/error.h"
+#include "skinpose/util/read_file.h"
+#include "support/test_meshes.h"
+
+// Last: it brings <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
+#include <httplib.h>
+
+namespace skinpose {
+namespace {
+
+/// The shipped model behind a server on a free loopback port, for the whole suite.
+class PoseServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { start({}); }
+  static void TearDownTestSuite() { stop(); }
+
+  static void start(ServerOptions options) {
+    options.port = 0;
+    LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
+    loaded.model->eval();
+    server_ = std::make_unique<PoseServer>(loaded.model, options);
+    port_ = server_->bind();
+    thread_ = std::thread([] { server_->run(); });
+  }
+  static void stop() {
+    server_->stop();
+    thread_.join();
+    server_.reset();
+  }
+  static httplib::Client client() {
+    httplib::Client c("127.0.0.1", port_);
+    c.set_read_timeout(120);
+    return c;
+  }
+
+  test::ScratchDir dir;
+  /// `mesh` as the bytes of a file of that extension.
+  std::string file_bytes(const Mesh& mesh, const std::string& name) const {
+    write_mesh(dir.path(name), mesh);
+    return read_file_bytes(dir.path(name));
+  }
+  Mesh body() const { return test::icosphere(3); }
+  Mesh other_body() const {
+    Mesh mesh = test::icosphere(3);
+    mesh.vertices.col(1) *= 1.8f;  // stretched: another shape to take the pose of
+    return mesh;
+  }
+  static nlohmann::json error_of(const httplib::Result& result) { return nlohmann::json::parse(result->body); }
+
+  static inline std::unique_ptr<PoseServer> server_;
+  static inline std::thread thread_;
+  static inline int port_ = 0;
+};
+
+TEST_F(PoseServerTest, AnswersHealth) {
+  const auto result = client().Get("/health");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200);
+  EXPECT_EQ(result->body, R"({"status":"ok"})");
+}
+
+TEST_F(PoseServerTest, TransfersToGlbAndObjInTheSourcesVertexOrder) {
+  const httplib::MultipartFormDataItems items = {{"source", file_bytes(body(), "s.obj"), "s.obj", "text/plain"},
+                                                 {"reference", file_bytes(other_body(), "r.ply"), "r.ply", "application/octet-stream"}};
+  const auto glb = client().Post("/transfer", items);
+  ASSERT_TRUE(glb);
+  ASSERT_EQ(glb->status, 200) << glb->body;
+  EXPECT_EQ(glb->body.substr(0, 4), "glTF");
+  std::ofstream(dir.path("out.glb"), std::ios::binary) << glb->body;
+  const Mesh posed = read_mesh(dir.path("out.glb"));
+  EXPECT_EQ(posed.vertex_count(), body().vertex_count());
+  ASSERT_TRUE(posed.skin.has_value());
+  EXPECT_EQ(posed.skin->joint_count(), 24);
+
+  httplib::MultipartFormDataItems as_obj = items;
+  as_obj.push_back({"format", "obj", "", ""});
+  const auto obj = client().Post("/transfer", as_obj);
+  ASSERT_TRUE(obj);
+  ASSERT_EQ(obj->status, 200) << obj->body;
+  std::ofstream(dir.path("out.obj"), std::ios::binary) << obj->body;
+  const Mesh from_obj = read_mesh(dir.path("out.obj"));
+  ASSERT_EQ(from_obj.vertex_count(), posed.vertex_count());
+  EXPECT_LT((from_obj.vertices - posed.vertices).cwiseAbs().maxCoeff(), 1e-4f);
+}
+
+TEST_F(PoseServerTest, RigsToASkinnedGlb) {
+  const auto result = client().Post("/rig", httplib::MultipartFormDataItems{{"mesh", file_bytes(body(), "m.off"), "m.off", ""}});
+  ASSERT_TRUE(result);
+  ASSERT_EQ(result->status, 200) << result->body;
+  std::ofstream(dir.path("rig.glb"), std::ios::binary) << result->body;
+  const Mesh rigged = read_mesh(dir.path("rig.glb"));
+  ASSERT_TRUE(rigged.skin.has_value());
+  EXPECT_EQ(rigged.skin->joint_count(), 24);
+  EXPECT_EQ(rigged.skin->joint_names.front(), "pelvis");
+}
+
+TEST_F(PoseServerTest, BadInputIsAOneLineJsonErrorAndTheServerGoesOn) {
+  const std::string good = file_bytes(body(), "s.obj");
+  struct Case {
+    httplib::MultipartFormDataItems items;
+    int status;
+    std::string needle;
+  };
+  const std::vector<Case> cases = {
+      {{{"source", good, "s.obj", ""}}, 400, "missing multipart field 'reference'"},
+      {{{"source", "v 1 2\nf 1 2 3\n", "broken.obj", ""}, {"reference", good, "r.obj", ""}}, 400, "source 'broken.obj'"},
+      {{{"source", good, "s.xyz", ""}, {"reference", good, "r.obj", ""}}, 415, "unknown mesh format '.xyz'"},
+      {{{"source", good, "s.obj", ""}, {"reference", good, "r.obj", ""}, {"format", "fbx", "", ""}}, 400, "format 'fbx'"},
+  };
+  for (const Case& c : cases) {
+    const auto result = client().Post("/transfer", c.items);
+    ASSERT_TRUE(result);
+    EXPECT_EQ(result->status, c.status) << result->body;
+    EXPECT_NE(error_of(result).at("error").get<std::string>().find(c.needle), std::string::npos) << result->body;
+    EXPECT_EQ(std::count(result->body.begin(), result->body.end(), '\n'), 1) << result->body;
+  }
+  const auto missing = client().Get("/nothing");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
+  EXPECT_NE(error_of(missing).at("error").get<std::string>().find("no such endpoint: GET /nothing"), std::string::npos);
+  const auto health = client().Get("/health");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+}
+
+TEST_F(PoseServerTest, ServesRequestsAtOnce) {
+  const httplib::MultipartFormDataItems items = {{"source", file_bytes(body(), "s.obj"), "s.obj", ""},
+                                                 {"reference", file_bytes(other_body(), "r.obj"), "r.obj", ""}};
+  std::vector<std::future<int>> transfers;
+  for (int i = 0; i < 2; ++i) {
+    transfers.push_back(std::async(std::launch::async, [&items] {
+      const auto result = client().Post("/transfer", items);
+      return result ? result->status : -1;
+    }));
+  }
+  // While the networks are busy, the server still answers.
+  const auto health = client().Get("/health");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+  for (auto& transfer : transfers) EXPECT_EQ(transfer.get(), 200);
+}
+
+TEST_F(PoseServerTest, RefusesRequestsOverTheLimit) {
+  stop();
+  ServerOptions small;
+  small.max_request_bytes = 4096;
+  start(small);
+  const std::string big = file_bytes(body(), "s.obj");
+  ASSERT_GT(big.size(), small.max_request_bytes);
+  const auto result = client().Post("/rig", httplib::MultipartFormDataItems{{"mesh", big, "s.obj", ""}});
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 413);
+  EXPECT_NE(error_of(result).at("error").get<std::string>().find("larger than the limit of 4096 bytes"), std::string::npos) << result->body;
+  EXPECT_EQ(client().Get("/health")->status, 200);
+  stop();
+  start({});
+}
+
+TEST(PoseServer, AnAddressInUseIsAnError) {
+  LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
+  ServerOptions options;
+  options.port = 0;
+  PoseServer first(loaded.model, options);
+  options.port = first.bind();
+  PoseServer second(loaded.model, options);
+  try {
+    second.bind();
+    ADD_FAILURE() << "a second server bound the same port";
+  } catch (const IoError& error) {
+    EXPECT_NE(std::string(error.what()).find(fmt::format("cannot listen on 127.0.0.1:{}", options.port)), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace skinpose
