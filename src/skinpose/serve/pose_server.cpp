@@ -6,6 +6,7 @@
 #include <atomic>
 #include <fstream>
 #include <functional>
+#include <thread>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -102,6 +103,7 @@ struct PoseServer::State {
   httplib::Server http;
   std::mutex networks;  // one request at a time through the networks
   bool bound = false;
+  std::atomic<bool> running{false}, stop_requested{false};
 
   /// Runs `handle`; skinpose errors become one-line JSON 4xx answers.
   void guarded(httplib::Response& response, const std::function<void()>& handle) {
@@ -193,10 +195,20 @@ int PoseServer::bind() {
 }
 
 void PoseServer::run() {
-  if (!state_->bound) bind();
-  state_->http.listen_after_bind();
+  State& state = *state_;
+  if (!state.bound) bind();
+  state.running = true;
+  if (!state.stop_requested) state.http.listen_after_bind();
+  state.running = false;
 }
 
-void PoseServer::stop() { state_->http.stop(); }
+void PoseServer::stop() {
+  State& state = *state_;
+  state.stop_requested = true;
+  // cpp-httplib's stop() does nothing before its loop runs: a stop right after run() began
+  // waits for the loop (run() itself returns at once when the stop came first).
+  while (state.running && !state.http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  state.http.stop();
+}
 
 }  // namespace skinpose

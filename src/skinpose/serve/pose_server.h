@@ -36,7 +36,7 @@ class PoseServer {
   int bind();
   /// Serves until stop(); call bind() first.
   void run();
-  /// Makes run() return (from any thread).
+  /// Makes run() return (from any thread; before run() starts, run() then returns at once).
   void stop();
 
  private:
