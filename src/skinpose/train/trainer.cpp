@@ -29,8 +29,8 @@ namespace {
 
 /// Makes the batches of one stage in order on a background thread, a few steps ahead.
 /// Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
-/// data-parallel), so the data never depends on
-/// timing, and resuming at step s sees exactly what an uninterrupted run would.
+/// data-parallel), so the data never depends on timing, and resuming at step s sees exactly
+/// what an uninterrupted run would.
 class BatchPrefetcher {
  public:
   /// `shard` of `shards`: this rank's part of each step's pairs (TrainOptions::parallel).
