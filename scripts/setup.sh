@@ -16,9 +16,11 @@ packages=(
   assimp-testmodels                      # characters made elsewhere, read by tests in place
   assimp-utils                           # the assimp CLI: converts one of them to an animated GLB in a test
   pybind11-dev python3-dev python3-numpy python3-pytest  # `import skinpose` (build/python) and its tests
+  nodejs                                 # the serve page's three.js and its browser test come from the npm registry
 )
 # Debian's Blender runs the add-on's test (tests/blender/); without its recommends it installs in ~35 s.
-lean_packages=(blender)
+# Debian's Chromium runs the page's browser test (tests/web/).
+lean_packages=(blender chromium)
 
 # The packages among "$@" that are not installed, one per line.
 not_installed() {
@@ -28,14 +30,23 @@ not_installed() {
 }
 mapfile -t missing < <(not_installed "${packages[@]}")
 mapfile -t lean_missing < <(not_installed "${lean_packages[@]}")
+sudo=""
+[[ $(id -u) -eq 0 ]] || sudo="sudo"
 if ((${#missing[@]} + ${#lean_missing[@]})); then
   echo "setup: installing ${missing[*]} ${lean_missing[*]}"
-  sudo=""
-  [[ $(id -u) -eq 0 ]] || sudo="sudo"
   $sudo apt-get update -qq
   ((${#missing[@]} == 0)) || DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
   ((${#lean_missing[@]} == 0)) || DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${lean_missing[@]}"
 fi
+
+# npm ships with some builds of nodejs; Debian's own has it as a package of its own.
+if ! command -v npm > /dev/null; then
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
+fi
+# three.js for the page (web/, put beside the binary by the build) and playwright-core for its
+# test (no browser download: the test drives Debian's Chromium), pinned by their lock files.
+npm ci --prefix web --no-audit --no-fund --loglevel=error
+npm ci --prefix tests/web --no-audit --no-fund --loglevel=error
 
 jobs=$(nproc)
 # SKINPOSE_TORCH_PREFIX builds against another LibTorch than Debian's, e.g. a CUDA one from pip:
@@ -45,5 +56,7 @@ torch_prefix=()
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${torch_prefix[@]}"
 cmake --build build --parallel "$jobs"
 
+# The page's example bodies and poses (generated; needs MakeHuman's data).
+bash scripts/web_examples.sh
 # The main job on the shipped defaults: a transfer between two generated bodies, OBJ and PNG.
 bash scripts/main_job.sh

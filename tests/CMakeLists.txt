@@ -114,3 +114,12 @@ if(SKINPOSE_BUILD_PYTHON)
                                       ${CMAKE_CURRENT_BINARY_DIR}/blender_work)
   set_tests_properties(Blender.addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# The page of `skinpose serve` in Debian's headless Chromium (skips where Chromium,
+# playwright-core or MakeHuman's data is absent). Its test data is made by the test.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME Web.page COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/browser_test.mjs $<TARGET_FILE:skinpose_cli>
+                                 ${CMAKE_CURRENT_BINARY_DIR}/web_work)
+  set_tests_properties(Web.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -166,6 +166,37 @@ TEST_F(PoseServerTest, RefusesRequestsOverTheLimit) {
   start({});
 }
 
+TEST_F(PoseServerTest, ServesTheWebPageAtTheRootBesideTheApi) {
+  stop();
+  ServerOptions with_page;
+  with_page.web_root = dir.path("web");
+  dir.write("web/index.html", "<!doctype html><title>page</title>");
+  dir.write("web/examples/body.obj", "v 0 0 0\n");
+  start(with_page);
+  const auto page = client().Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_EQ(page->body, "<!doctype html><title>page</title>");
+  EXPECT_EQ(page->get_header_value("Content-Type"), "text/html");
+  EXPECT_EQ(client().Get("/examples/body.obj")->get_header_value("Content-Type"), "text/plain");
+  EXPECT_EQ(client().Get("/health")->body, R"({"status":"ok"})");
+  EXPECT_EQ(client().Get("/nothing.js")->status, 404);
+  stop();
+  start({});
+}
+
+TEST(PoseServer, AMissingWebPageFolderIsAnError) {
+  LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
+  ServerOptions options;
+  options.web_root = "/nonexistent/skinpose/web";
+  try {
+    PoseServer server(loaded.model, options);
+    ADD_FAILURE() << "a server started with no page folder";
+  } catch (const IoError& error) {
+    EXPECT_EQ(std::string(error.what()), "/nonexistent/skinpose/web: the web page's folder does not exist");
+  }
+}
+
 TEST(PoseServer, AnAddressInUseIsAnError) {
   LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
   ServerOptions options;

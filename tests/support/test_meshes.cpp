@@ -138,6 +138,7 @@ ScratchDir::~ScratchDir() {
 
 std::filesystem::path ScratchDir::write(std::string_view name, std::string_view content) const {
   const std::filesystem::path file = path(name);
+  std::filesystem::create_directories(file.parent_path());
   std::ofstream stream(file, std::ios::binary);
   stream.write(content.data(), static_cast<std::streamsize>(content.size()));
   return file;

@@ -46,7 +46,7 @@ class ScratchDir {
   ScratchDir(const ScratchDir&) = delete;
   ScratchDir& operator=(const ScratchDir&) = delete;
   std::filesystem::path path(std::string_view name) const { return root_ / std::string(name); }
-  /// Writes `content` to `name` inside the folder and returns its path.
+  /// Writes `content` to `name` inside the folder (making its folders) and returns its path.
   std::filesystem::path write(std::string_view name, std::string_view content) const;
 
  private:

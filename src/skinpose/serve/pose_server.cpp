@@ -164,6 +164,14 @@ PoseServer::PoseServer(SkinposeModel model, ServerOptions options) : state_(std:
   http.set_payload_max_length(state.options.max_request_bytes);
   http.set_read_timeout(state.options.timeout.count());
   http.set_write_timeout(state.options.timeout.count());
+  if (!state.options.web_root.empty()) {
+    if (!http.set_mount_point("/", state.options.web_root.string())) {
+      throw IoError(fmt::format("{}: the web page's folder does not exist", state.options.web_root.string()));
+    }
+    // Files the page fetches that cpp-httplib has no type for: bundled example meshes.
+    http.set_file_extension_and_mimetype_mapping("obj", "text/plain");
+    http.set_file_extension_and_mimetype_mapping("glb", "model/gltf-binary");
+  }
   http.Get("/health", [](const httplib::Request&, httplib::Response& response) {
     response.set_content(R"({"status":"ok"})", "application/json");
   });

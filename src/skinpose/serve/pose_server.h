@@ -4,6 +4,7 @@
 ///   GET  /health     → {"status":"ok"}
 ///   POST /rig        multipart `mesh` → the mesh with its predicted rig, GLB
 ///   POST /transfer   multipart `source`, `reference` [, `format` = glb|obj] → the posed source
+///   GET  /           the web page (web/, with three.js), when ServerOptions::web_root is set
 /// Each upload's file name gives its format. Bad input is a 4xx with a one-line JSON error
 /// ({"error": "..."}) and the server keeps serving. Requests are read and written on a
 /// thread pool; the networks run one request at a time (on 2 cores that is also the fastest).
@@ -23,10 +24,12 @@ struct ServerOptions {
   int port = 8080;                  ///< 0: any free port (bind() says which)
   std::size_t max_request_bytes = std::size_t{200} << 20;
   std::chrono::seconds timeout{60};  ///< read and write timeout of every connection
+  std::filesystem::path web_root;    ///< the page's folder, served at / (empty: no page)
 };
 
 class PoseServer {
  public:
+  /// Throws IoError when `options.web_root` is set but is not a folder.
   PoseServer(SkinposeModel model, ServerOptions options);
   ~PoseServer();
   PoseServer(const PoseServer&) = delete;
