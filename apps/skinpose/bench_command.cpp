@@ -5,12 +5,17 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "network_commands.h"
 #include "model_option.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/data/pair_generator.h"
@@ -45,6 +50,39 @@ double median_ms(int repeat, const std::function<void()>& work) {
   return ms[ms.size() / 2];
 }
 
+/// A regular octahedron 1 m across: the smallest closed mesh, for the start-up row.
+Mesh octahedron() {
+  Mesh mesh;
+  mesh.vertices.resize(6, 3);
+  mesh.vertices << 0.5f, 0, 0, -0.5f, 0, 0, 0, 0.5f, 0, 0, -0.5f, 0, 0, 0, 0.5f, 0, 0, -0.5f;
+  mesh.triangles.resize(8, 3);
+  mesh.triangles << 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5;
+  return mesh;
+}
+
+/// `skinpose` (the binary beside this one) run with `arguments` as a whole new process,
+/// its output discarded; throws IoError when it fails.
+void run_skinpose_process(const std::vector<std::string>& arguments) {
+  std::error_code error;
+  const std::filesystem::path binary = std::filesystem::read_symlink("/proc/self/exe", error).parent_path() / "skinpose";
+  std::vector<std::string> words = {binary.string()};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t quiet;
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  const int spawned = posix_spawn(&child, binary.c_str(), &quiet, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&quiet);
+  int status = 0;
+  if (spawned != 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw IoError(fmt::format("bench: `{} {}` failed", binary.string(), fmt::join(arguments, " ")));
+  }
+}
+
 /// The fit is timed at this many steps (or the default, when that is on).
 constexpr int kBenchFitIterations = kDefaultFitIterations > 0 ? kDefaultFitIterations : 10;
 
@@ -56,7 +94,7 @@ void add_bench_command(CLI::App& app) {
     int repeat = 5;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("bench", "Time what a user runs: generation, file reading, rig, transfer, sequences (median wall times)");
+  CLI::App* command = app.add_subcommand("bench", std::string(network_command_description("bench")));
   add_model_option(command, options->model);
   command->add_option("--body", options->body, "body model the test meshes come from");
   command->add_option("--repeat", options->repeat, "timed runs per measurement (after one warm-up)")->check(CLI::Range(1, 1000));
@@ -71,6 +109,8 @@ void add_bench_command(CLI::App& app) {
     const std::filesystem::path scratch = std::filesystem::temp_directory_path() / fmt::format("skinpose-bench-{}", ::getpid());
     std::filesystem::create_directories(scratch);
     write_mesh(scratch / "body.obj", big.source);
+    write_mesh(scratch / "reference.obj", big.reference);
+    write_mesh(scratch / "octahedron.obj", octahedron());
     write_mesh(scratch / "body.ply", big.source);
     const Motion motion = network.generate_motion(7, 16);
     std::vector<std::string> names(motion.frames.size(), "frame");
@@ -79,6 +119,14 @@ void add_bench_command(CLI::App& app) {
 
     std::vector<Timing> timings;
     const int r = options->repeat;
+    // Whole processes, as a user's script runs them: start-up, reading, work, writing, exit.
+    const std::string threads = std::to_string(thread_count());
+    timings.push_back({"process: skinpose info, 8 triangles",
+                       median_ms(r, [&] { run_skinpose_process({"--threads", threads, "info", (scratch / "octahedron.obj").string()}); }), 0, ""});
+    timings.push_back({fmt::format("process: skinpose transfer, {} vertices", big.source.vertex_count()), median_ms(r, [&] {
+                         run_skinpose_process({"--threads", threads, "transfer", "--source", (scratch / "body.obj").string(), "--reference",
+                                               (scratch / "reference.obj").string(), "-o", (scratch / "posed.obj").string(), "--model", options->model});
+                       }), 0, ""});
     timings.push_back({"generate one pair, full resolution", median_ms(r, [&] { (void)full.generate(7, 1); }), 0, ""});
     timings.push_back({fmt::format("read OBJ, {} vertices", big.source.vertex_count()), median_ms(r, [&] { (void)read_mesh(scratch / "body.obj"); }), 0, ""});
     timings.push_back({"read binary PLY, same mesh", median_ms(r, [&] { (void)read_mesh(scratch / "body.ply"); }), 0, ""});

@@ -1,12 +1,15 @@
 #pragma once
 /// \file commands.h
-/// Each `skinpose` subcommand registers its flags on the app and the action to run.
+/// Each `skinpose` subcommand registers its flags on the app and the action to run. The
+/// first four need no network and run in `skinpose`; the rest run in `skinpose-networks`
+/// (network_commands.h).
 
 #include <CLI/CLI.hpp>
 
 namespace skinpose::cli {
 
 void add_info_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);

@@ -7,7 +7,7 @@
 #include "skinpose/body/body_model.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/data/pair_generator.h"
-#include "skinpose/runtime/threads.h"
+#include "skinpose/util/thread_count.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/random.h"
 
@@ -68,7 +68,7 @@ void add_generate_command(CLI::App& app) {
     PairDatasetOptions dataset;
     dataset.pairs = options->pairs;
     dataset.seed = options->seed;
-    dataset.threads = thread_count();
+    dataset.threads = requested_thread_count();
     dataset.subdivisions = options->subdivisions;
     dataset.protocol = options->protocol;
     write_pair_dataset(options->out, generator, dataset);

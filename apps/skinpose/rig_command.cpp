@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "network_commands.h"
 #include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/rig_prediction.h"
@@ -20,7 +21,7 @@ void add_rig_command(CLI::App& app) {
     float weight_diffusion = 0.0f;  // the rig as predicted; transfer diffuses before skinning
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
+  CLI::App* command = app.add_subcommand("rig", std::string(network_command_description("rig")));
   command->add_option("mesh", options->mesh, "mesh file")->required();
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);

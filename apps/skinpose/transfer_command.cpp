@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "network_commands.h"
 #include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/pose_transfer.h"
@@ -79,7 +80,7 @@ void add_transfer_command(CLI::App& app) {
     int fit_iterations = kDefaultFitIterations;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
+  CLI::App* command = app.add_subcommand("transfer", std::string(network_command_description("transfer")));
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
   auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,

@@ -9,7 +9,8 @@ add_library(skinpose_util
   util/npz.cpp
   util/parallel_for.cpp
   util/progress_bar.cpp
-  util/read_file.cpp)
+  util/read_file.cpp
+  util/thread_count.cpp)
 target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
@@ -84,12 +85,14 @@ add_library(skinpose_nn
   nn/skinning_pool.cpp
   nn/skinpose_model.cpp
   nn/sparse_softmax.cpp
+  nn/tensor_fingerprint.cpp
   nn/transfer_net.cpp)
 target_link_libraries(skinpose_nn PUBLIC skinpose_mesh torch nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_nn)
 
 # train/: losses, the three stages, checkpoints, data-parallel training.
 add_library(skinpose_train
+  train/checkpoint.cpp
   train/cosine_schedule.cpp
   train/data_parallel.cpp
   train/losses.cpp

@@ -65,6 +65,42 @@ TEST(Cli, EveryBadInputIsOneLineError) {
   }
 }
 
+TEST(Cli, TheCommandsThatNeedNoNetworkNeverLoadLibTorch) {
+  // What the dynamic loader maps for `skinpose`: LibTorch's libraries must not be among them.
+  test::ScratchDir dir;
+  const std::string command = fmt::format("LD_TRACE_LOADED_OBJECTS=1 '{}' > '{}'", SKINPOSE_CLI_PATH, dir.path("libraries").string());
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string libraries = read_file_bytes(dir.path("libraries"));
+  EXPECT_NE(libraries.find("libc.so"), std::string::npos) << libraries;
+  EXPECT_EQ(libraries.find("libtorch"), std::string::npos) << libraries;
+  EXPECT_EQ(libraries.find("libc10"), std::string::npos) << libraries;
+}
+
+TEST(Cli, NetworkCommandsAreHandedOverWithTheirOwnHelp) {
+  test::ScratchDir dir;
+  const CliRun all = run_cli(dir, "--help");
+  EXPECT_EQ(all.exit_code, 0);
+  for (const char* command : {"info", "convert", "generate", "render", "rig", "transfer", "eval", "bench", "train", "serve"}) {
+    EXPECT_NE(all.out.find(command), std::string::npos) << command << " missing from\n" << all.out;
+  }
+  const CliRun transfer = run_cli(dir, "--threads 1 transfer --help");
+  EXPECT_EQ(transfer.exit_code, 0) << transfer.err;
+  EXPECT_NE(transfer.out.find("--reference"), std::string::npos) << transfer.out;
+  expect_one_line_error(run_cli(dir, "transfer --source"), "--source");
+}
+
+TEST(Cli, ConvertRewritesAMeshInAnotherFormat) {
+  test::ScratchDir dir;
+  write_mesh(dir.path("in.obj"), test::icosphere(2));
+  const CliRun run = run_cli(dir, fmt::format("convert '{}' '{}'", dir.path("in.obj").string(), dir.path("out.ply").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Mesh original = read_mesh(dir.path("in.obj")), converted = read_mesh(dir.path("out.ply"));
+  EXPECT_EQ(converted.vertex_count(), original.vertex_count());
+  EXPECT_TRUE(converted.triangles == original.triangles);
+  EXPECT_LT((converted.vertices - original.vertices).cwiseAbs().maxCoeff(), 1e-6f);
+  expect_one_line_error(run_cli(dir, fmt::format("convert '{}' '{}'", dir.path("in.obj").string(), dir.path("out.xyz").string())), "out.xyz");
+}
+
 TEST(Cli, BadArgumentsAreOneLineErrors) {
   test::ScratchDir dir;
   const auto mesh = dir.path("ok.obj");

@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/body/skeleton.h"
+#include <fmt/format.h>
+#include <torch/serialize/output-archive.h>
+
 #include "skinpose/nn/mesh_topology.h"
+#include "skinpose/nn/tensor_fingerprint.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 #include "support/test_meshes.h"
@@ -77,6 +81,76 @@ TEST(SkinposeModel, SaveLoadGivesIdenticalOutputs) {
   const Sphere s;
   const torch::NoGradGuard no_grad;
   EXPECT_TRUE(torch::equal(model->rigging->forward(s.vertices, s.rings).joints, loaded.model->rigging->forward(s.vertices, s.rings).joints));
+}
+
+/// A model file written by hand: `version`, `config` as the config, the model's weights, and
+/// (when `fingerprint`) their fingerprint.
+std::filesystem::path write_model_by_hand(const test::ScratchDir& dir, const std::string& name, SkinposeModel& model, int64_t version,
+                                          const NetworkConfig& config, bool fingerprint) {
+  torch::serialize::OutputArchive archive;
+  archive.write("skinpose_format_version", torch::tensor(version));
+  const std::string text = config_to_json(config).dump();
+  archive.write("skinpose_config", torch::from_blob(const_cast<char*>(text.data()), {static_cast<int64_t>(text.size())}, torch::kUInt8).clone());
+  if (fingerprint) archive.write("skinpose_weights_fingerprint", torch::tensor(static_cast<int64_t>(weights_fingerprint(*model))));
+  torch::serialize::OutputArchive weights;
+  model->save(weights);
+  archive.write("weights", weights);
+  archive.save_to(dir.path(name).string());
+  return dir.path(name);
+}
+
+/// The message of what `load_model(path)` throws as `Expected`.
+template <typename Expected>
+std::string load_error(const std::filesystem::path& path) {
+  try {
+    load_model(path);
+  } catch (const Expected& error) {
+    return error.what();
+  }
+  return "(loaded)";
+}
+
+TEST(SkinposeModel, ABitFlippedInTheWeightsIsAnError) {
+  torch::manual_seed(0);
+  test::ScratchDir dir;
+  SkinposeModel model(test::tiny_network());
+  save_model(dir.path("m.pt"), model);
+  std::string bytes = read_file_bytes(dir.path("m.pt"));
+  // The archive stores tensors uncompressed: find one weight matrix's bytes and flip one bit.
+  const torch::Tensor weight = model->parameters().front().detach().contiguous();
+  const std::string pattern(static_cast<const char*>(weight.data_ptr()), 16);
+  const std::size_t at = bytes.find(pattern);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 9] = static_cast<char>(bytes[at + 9] ^ 0x04);
+  const std::string message = load_error<ParseError>(dir.write("flipped.pt", bytes));
+  EXPECT_EQ(message, dir.path("flipped.pt").string() + ": damaged model file: its weights do not match their checksum");
+}
+
+TEST(SkinposeModel, AnotherVersionOrConfigIsAOneLineErrorAndVersionOneStillLoads) {
+  torch::manual_seed(0);
+  test::ScratchDir dir;
+  SkinposeModel model(test::tiny_network());
+  const std::string future = load_error<InvalidInputError>(write_model_by_hand(dir, "v99.pt", model, 99, model->config(), true));
+  EXPECT_EQ(future, fmt::format("{}: model format version 99, this skinpose reads version {}", dir.path("v99.pt").string(), kModelFormatVersion));
+  NetworkConfig wider = test::tiny_network();
+  wider.rig_head_width *= 2;
+  const std::string other = load_error<InvalidInputError>(write_model_by_hand(dir, "other.pt", model, kModelFormatVersion, wider, true));
+  EXPECT_EQ(other.rfind(dir.path("other.pt").string() + ": weights do not match the config", 0), 0u) << other;
+  EXPECT_EQ(other.find('\n'), std::string::npos) << other;
+  const std::string unchecked = load_error<ParseError>(write_model_by_hand(dir, "nofp.pt", model, kModelFormatVersion, model->config(), false));
+  EXPECT_NE(unchecked.find("damaged model file"), std::string::npos) << unchecked;
+  // Files from before fingerprints load as they did.
+  const LoadedModel old = load_model(write_model_by_hand(dir, "v1.pt", model, kUnfingerprintedModelFormatVersion, model->config(), false));
+  EXPECT_EQ(weights_fingerprint(*old.model), weights_fingerprint(*model));
+}
+
+TEST(TensorFingerprint, ChangesWithOneBit) {
+  const torch::Tensor a = torch::arange(1000, torch::kFloat);
+  torch::Tensor b = a.clone();
+  EXPECT_EQ(tensor_fingerprint({a}), tensor_fingerprint({b}));
+  b[517] = std::nextafter(b[517].item<float>(), 1e9f);
+  EXPECT_NE(tensor_fingerprint({a}), tensor_fingerprint({b}));
+  EXPECT_NE(tensor_fingerprint({a, b}), tensor_fingerprint({b, a}));
 }
 
 TEST(SkinposeModel, BadModelFilesAreOneLineErrors) {

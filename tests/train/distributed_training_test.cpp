@@ -204,14 +204,5 @@ TEST(DataParallel, RefusesBadRanksAndInitMethods) {
   EXPECT_THROW(DataParallel{options}, InvalidInputError);
 }
 
-TEST(TensorFingerprint, ChangesWithOneBit) {
-  const torch::Tensor a = torch::arange(1000, torch::kFloat);
-  torch::Tensor b = a.clone();
-  EXPECT_EQ(tensor_fingerprint({a}), tensor_fingerprint({b}));
-  b[517] = std::nextafter(b[517].item<float>(), 1e9f);
-  EXPECT_NE(tensor_fingerprint({a}), tensor_fingerprint({b}));
-  EXPECT_NE(tensor_fingerprint({a, b}), tensor_fingerprint({b, a}));
-}
-
 }  // namespace
 }  // namespace skinpose

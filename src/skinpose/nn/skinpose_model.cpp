@@ -1,9 +1,15 @@
 #include "skinpose/nn/skinpose_model.h"
 
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
+#include "skinpose/nn/tensor_fingerprint.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
@@ -30,11 +36,31 @@ SkinposeModelImpl::SkinposeModelImpl(NetworkConfig config) : config_(std::move(c
   transfer = register_module("transfer", TransferNet(config_));
 }
 
+void load_weights(SkinposeModel& model, torch::serialize::InputArchive& weights, const std::string& file) {
+  // LibTorch's load replaces each tensor with the file's, whatever its shape: compare after.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+  for (const auto& item : model->named_parameters()) expected.emplace_back(item.key(), item.value().sizes().vec());
+  for (const auto& item : model->named_buffers()) expected.emplace_back(item.key(), item.value().sizes().vec());
+  model->load(weights);
+  std::size_t index = 0;
+  const auto check = [&](const std::string& name, const torch::Tensor& tensor) {
+    const auto& [expected_name, expected_shape] = expected[index++];
+    if (tensor.sizes().vec() != expected_shape) {
+      throw InvalidInputError(fmt::format("{}: weights do not match the config ({} is {} in the file, {} in the config)", file, name,
+                                          fmt::join(tensor.sizes().vec(), "x"), fmt::join(expected_shape, "x")));
+    }
+  };
+  for (const auto& item : model->named_parameters()) check(item.key(), item.value());
+  for (const auto& item : model->named_buffers()) check(item.key(), item.value());
+}
+
 void save_model(const std::filesystem::path& path, SkinposeModel& model, const nlohmann::json& metadata) {
   torch::serialize::OutputArchive archive;
   archive.write("skinpose_format_version", torch::tensor(static_cast<int64_t>(kModelFormatVersion)));
   archive.write("skinpose_config", text_tensor(config_to_json(model->config()).dump()));
   archive.write("skinpose_metadata", text_tensor(metadata.dump()));
+  // Bit-cast: the archive stores signed integers.
+  archive.write("skinpose_weights_fingerprint", torch::tensor(static_cast<int64_t>(weights_fingerprint(*model))));
   torch::serialize::OutputArchive weights;
   model->save(weights);
   archive.write("weights", weights);
@@ -56,8 +82,9 @@ LoadedModel load_model(const std::filesystem::path& path) {
   if (!archive.try_read("skinpose_format_version", version) || !archive.try_read("skinpose_config", config_text)) {
     throw ParseError(fmt::format("{}: not a skinpose model file (no format version or config)", source));
   }
-  if (version.item<int64_t>() != kModelFormatVersion) {
-    throw InvalidInputError(fmt::format("{}: model format version {}, this skinpose reads version {}", source, version.item<int64_t>(), kModelFormatVersion));
+  const int64_t format = version.item<int64_t>();
+  if (format != kModelFormatVersion && format != kUnfingerprintedModelFormatVersion) {
+    throw InvalidInputError(fmt::format("{}: model format version {}, this skinpose reads version {}", source, format, kModelFormatVersion));
   }
   LoadedModel loaded;
   NetworkConfig config;
@@ -73,9 +100,16 @@ LoadedModel load_model(const std::filesystem::path& path) {
   try {
     torch::serialize::InputArchive weights;
     archive.read("weights", weights);
-    loaded.model->load(weights);
+    load_weights(loaded.model, weights, source);
   } catch (const c10::Error& error) {
     throw InvalidInputError(fmt::format("{}: weights do not match the config ({})", source, first_line(error.what())));
+  }
+  torch::Tensor fingerprint;
+  if (format == kModelFormatVersion) {
+    if (!archive.try_read("skinpose_weights_fingerprint", fingerprint) ||
+        static_cast<std::uint64_t>(fingerprint.item<int64_t>()) != weights_fingerprint(*loaded.model)) {
+      throw ParseError(fmt::format("{}: damaged model file: its weights do not match their checksum", source));
+    }
   }
   return loaded;
 }

@@ -1,26 +1,14 @@
 #include "skinpose/runtime/threads.h"
 
-#include <thread>
-
 #include <ATen/Parallel.h>
-#include <fmt/format.h>
-
-#include "skinpose/util/error.h"
 
 // OpenBLAS's own thread pool, where OpenBLAS is the BLAS loaded (weak: null elsewhere).
 extern "C" void openblas_set_num_threads(int count) __attribute__((weak));
 
 namespace skinpose {
 
-int hardware_thread_count() {
-  const unsigned count = std::thread::hardware_concurrency();
-  return count == 0 ? 1 : static_cast<int>(count);
-}
-
 void set_thread_count(int count) {
-  if (count < 1) {
-    throw InvalidInputError(fmt::format("--threads: expected a count of at least 1, got {}", count));
-  }
+  set_requested_thread_count(count);  // throws for a count < 1
   at::set_num_threads(count);
   // The networks' matmuls are small ([4000×64]·[64×128]); OpenBLAS waking its own pool for
   // each while ATen's threads also run made a rigging forward 6× slower on 2 cores

@@ -15,6 +15,7 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
 #endif
 
+#include "skinpose/nn/tensor_fingerprint.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -244,19 +245,6 @@ void DataParallel::check_replicas(const std::vector<torch::Tensor>& tensors, con
     throw IoError(fmt::format("distributed training, rank {} of {}: the replicas' weights differ {} (were the ranks started with other options?)",
                               rank(), world_size(), when));
   }
-}
-
-std::uint64_t tensor_fingerprint(const std::vector<torch::Tensor>& tensors) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const torch::Tensor& tensor : tensors) {
-    const torch::Tensor bytes = tensor.detach().cpu().contiguous();
-    const auto* data = static_cast<const unsigned char*>(bytes.data_ptr());
-    for (std::size_t i = 0; i < bytes.nbytes(); ++i) {
-      hash ^= data[i];
-      hash *= 1099511628211ull;
-    }
-  }
-  return hash;
 }
 
 }  // namespace skinpose

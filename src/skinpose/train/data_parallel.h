@@ -75,8 +75,4 @@ class DataParallel {
   std::unique_ptr<Group> group_;
 };
 
-/// FNV-1a over the bytes of every tensor, in order (on the CPU). Equal tensors hash equal;
-/// one flipped bit changes the hash.
-std::uint64_t tensor_fingerprint(const std::vector<torch::Tensor>& tensors);
-
 }  // namespace skinpose

@@ -11,15 +11,13 @@
 #include <torch/cuda.h>
 #include <torch/types.h>
 #include <torch/optim/adam.h>
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
 
 #include "skinpose/nn/mesh_topology.h"
 #include "skinpose/nn/skinpose_model.h"
+#include "skinpose/train/checkpoint.h"
 #include "skinpose/train/cosine_schedule.h"
 #include "skinpose/train/training_batch.h"
 #include "skinpose/train/training_step.h"
-#include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
 
@@ -142,60 +140,6 @@ std::filesystem::path beside(const std::filesystem::path& out, const char* suffi
   std::filesystem::path path = out;
   path += suffix;
   return path;
-}
-
-struct Checkpoint {
-  long long stage_index = 0;
-  long long step = 0;
-  double best = 1e30;
-};
-
-void save_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam& optimizer, const Checkpoint& checkpoint) {
-  torch::serialize::OutputArchive archive;
-  archive.write("stage_index", torch::tensor(static_cast<int64_t>(checkpoint.stage_index)));
-  archive.write("step", torch::tensor(static_cast<int64_t>(checkpoint.step)));
-  archive.write("best", torch::tensor(checkpoint.best, torch::kDouble));
-  const std::string config = config_to_json(model->config()).dump();
-  archive.write("config", torch::from_blob(const_cast<char*>(config.data()), {static_cast<int64_t>(config.size())}, torch::kUInt8).clone());
-  torch::serialize::OutputArchive weights, state;
-  model->save(weights);
-  optimizer.save(state);
-  archive.write("weights", weights);
-  archive.write("optimizer", state);
-  write_file_atomically(path, [&](std::ostream& stream) { archive.save_to(stream); });
-}
-
-/// Onto `device`, whichever device wrote it.
-Checkpoint load_checkpoint(const std::filesystem::path& path, SkinposeModel& model, torch::optim::Adam* optimizer, const torch::Device& device) {
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path.string(), device);
-  } catch (const c10::Error&) {
-    throw ParseError(fmt::format("{}: not a skinpose checkpoint (truncated or another format)", path.string()));
-  }
-  Checkpoint checkpoint;
-  torch::Tensor value, config;
-  archive.read("config", config);
-  const torch::Tensor bytes = config.contiguous();
-  const std::string text(reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()), static_cast<std::size_t>(bytes.numel()));
-  if (nlohmann::json::parse(text) != config_to_json(model->config())) {
-    throw InvalidInputError(fmt::format("{}: checkpoint was made with another network config or ablation", path.string()));
-  }
-  archive.read("stage_index", value);
-  checkpoint.stage_index = value.item<int64_t>();
-  archive.read("step", value);
-  checkpoint.step = value.item<int64_t>();
-  archive.read("best", value);
-  checkpoint.best = value.item<double>();
-  torch::serialize::InputArchive weights;
-  archive.read("weights", weights);
-  model->load(weights);
-  if (optimizer != nullptr) {
-    torch::serialize::InputArchive state;
-    archive.read("optimizer", state);
-    optimizer->load(state);
-  }
-  return checkpoint;
 }
 
 /// Copies every parameter of `from` into `to`, which must have each by name and shape.
