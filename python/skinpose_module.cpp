@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include <c10/util/Exception.h>
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -21,8 +20,8 @@
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/validate.h"
-#include "skinpose/nn/skinpose_model.h"
-#include "skinpose/runtime/threads.h"
+#include "skinpose/forward/forward_networks.h"
+#include "skinpose/util/thread_count.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
 
@@ -110,9 +109,7 @@ struct TransferKeywords {
 class PyModel {
  public:
   explicit PyModel(const std::optional<std::string>& path) : path_(path.value_or(default_model_path())) {
-    LoadedModel loaded = load_model(path_);
-    loaded.model->eval();
-    model_ = loaded.model;
+    networks_ = open_forward_networks(path_);
   }
 
   PyRig rig(const FloatArray& vertices, const IndexArray& faces, const std::optional<std::string>& up, const std::optional<std::string>& front,
@@ -121,7 +118,7 @@ class PyModel {
     const FrameOptions frame = frame_of(up, front, meters_per_unit);
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(mutex_);
-    return {predict_rig(model_, mesh, "mesh", frame, weight_diffusion)};
+    return {predict_rig(*networks_, mesh, "mesh", frame, weight_diffusion)};
   }
 
   PoseTransferOptions transfer_options(const TransferKeywords& keywords) const {
@@ -139,7 +136,7 @@ class PyModel {
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto started = std::chrono::steady_clock::now();
-    PoseTransferResult result = transfer_pose(model_, source, reference, options);
+    PoseTransferResult result = transfer_pose(*networks_, source, reference, options);
     last_transfer_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return std::move(result.posed);
   }
@@ -150,14 +147,14 @@ class PyModel {
     for (std::size_t i = 0; i < frames.size(); ++i) names.push_back(fmt::format("frame {}", i));
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(mutex_);
-    return skinpose::transfer_sequence(model_, source, frames, names, options).frames;
+    return skinpose::transfer_sequence(*networks_, source, frames, names, options).frames;
   }
 
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
-  SkinposeModel model_{nullptr};
+  std::unique_ptr<ForwardNetworks> networks_;
   std::mutex mutex_;
   double last_transfer_seconds_ = 0;
 };
@@ -234,7 +231,6 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
 
 PYBIND11_MODULE(skinpose, m) {
   m.doc() = "skinpose: pose transfer between character meshes, and automatic rigging (24 joints, sparse skinning weights)";
-  set_thread_count(hardware_thread_count());
 
   py::register_exception_translator([](std::exception_ptr error) {
     try {
@@ -243,13 +239,11 @@ PYBIND11_MODULE(skinpose, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     } catch (const Error& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const c10::Error& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what_without_backtrace());
     }
   });
 
-  m.def("set_threads", &set_thread_count, py::arg("count"), "Compute threads (default: every core).");
-  m.def("threads", &thread_count);
+  m.def("set_threads", &set_requested_thread_count, py::arg("count"), "Compute threads (default: every core).");
+  m.def("threads", &requested_thread_count);
 
   py::class_<Mesh>(m, "Mesh", "A triangle mesh: .vertices [V,3] float32, .faces [F,3] int32, in the file's vertex order.")
       .def(py::init([](const FloatArray& vertices, const IndexArray& faces) { return mesh_of(vertices, faces, "mesh"); }), py::arg("vertices"),

@@ -1,21 +1,22 @@
-# Two binaries, so that the commands that need no network never load LibTorch (its ~280
-# shared libraries' initialisers cost about a second before main): `skinpose` runs info,
-# convert, generate and render itself and hands the rest to `skinpose-networks` beside it.
+# Two binaries, so that only the commands that need LibTorch load it (its ~280 shared
+# libraries' initialisers cost about a second before main): `skinpose` runs everything but
+# eval, train and upgrade-model, inference included, and hands those to `skinpose-networks`.
 add_library(skinpose_cli_common STATIC cli_main.cpp)
 target_link_libraries(skinpose_cli_common PUBLIC skinpose_util CLI11::CLI11)
 skinpose_enable_warnings(skinpose_cli_common)
 
-add_executable(skinpose_cli main.cpp convert_command.cpp forward_command.cpp generate_command.cpp info_command.cpp render_command.cpp)
+add_executable(skinpose_cli main.cpp bench_command.cpp convert_command.cpp forward_command.cpp frame_options.cpp generate_command.cpp info_command.cpp
+                            model_option.cpp render_command.cpp rig_command.cpp serve_command.cpp transfer_command.cpp)
 set_target_properties(skinpose_cli PROPERTIES OUTPUT_NAME skinpose)
-target_link_libraries(skinpose_cli PRIVATE skinpose_cli_common skinpose_data skinpose_render)
+target_link_libraries(skinpose_cli PRIVATE skinpose_cli_common skinpose_data skinpose_infer skinpose_render skinpose_serve)
 skinpose_enable_warnings(skinpose_cli)
 
-add_executable(skinpose_networks networks_main.cpp bench_command.cpp eval_command.cpp frame_options.cpp model_option.cpp rig_command.cpp
-                                 serve_command.cpp train_command.cpp transfer_command.cpp)
+add_executable(skinpose_networks networks_main.cpp eval_command.cpp model_option.cpp train_command.cpp upgrade_model_command.cpp)
 set_target_properties(skinpose_networks PROPERTIES OUTPUT_NAME skinpose-networks)
 target_link_libraries(skinpose_networks PRIVATE skinpose_cli_common skinpose skinpose_serve)
 skinpose_enable_warnings(skinpose_networks)
 # The shipped model, found wherever the binary runs from (SKINPOSE_MODEL overrides it).
+target_compile_definitions(skinpose_cli PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 target_compile_definitions(skinpose_networks PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 # Building `skinpose` builds what it hands over to.
 add_dependencies(skinpose_cli skinpose_networks)

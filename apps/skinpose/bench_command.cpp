@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "network_commands.h"
 #include "model_option.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/data/pair_generator.h"
@@ -23,7 +22,7 @@
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/mesh/mesh_io.h"
-#include "skinpose/runtime/threads.h"
+#include "skinpose/util/thread_count.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose::cli {
@@ -94,14 +93,15 @@ void add_bench_command(CLI::App& app) {
     int repeat = 5;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("bench", std::string(network_command_description("bench")));
+  CLI::App* command = app.add_subcommand("bench", "Time what a user runs: start-up, generation, file reading, rig, transfer, sequences (median wall times)");
   add_model_option(command, options->model);
   command->add_option("--body", options->body, "body model the test meshes come from");
   command->add_option("--repeat", options->repeat, "timed runs per measurement (after one warm-up)")->check(CLI::Range(1, 1000));
   command->add_flag("--json", [options](std::int64_t) { options->json = "-"; }, "print JSON instead of a table");
   command->callback([options] {
-    SkinposeModel model = load_inference_model(options->model);
-    const int network_vertices = model->config().network_vertices;
+    const std::unique_ptr<PoseNetworks> networks = load_inference_model(options->model);
+    PoseNetworks& model = *networks;
+    const int network_vertices = model.config().network_vertices;
     auto full_body = std::shared_ptr<const BodyModel>(open_body_model(options->body, 0));
     auto network_body = std::shared_ptr<const BodyModel>(open_body_model(options->body, network_vertices));
     const PairGenerator full(full_body), network(network_body);
@@ -120,7 +120,7 @@ void add_bench_command(CLI::App& app) {
     std::vector<Timing> timings;
     const int r = options->repeat;
     // Whole processes, as a user's script runs them: start-up, reading, work, writing, exit.
-    const std::string threads = std::to_string(thread_count());
+    const std::string threads = std::to_string(requested_thread_count());
     timings.push_back({"process: skinpose info, 8 triangles",
                        median_ms(r, [&] { run_skinpose_process({"--threads", threads, "info", (scratch / "octahedron.obj").string()}); }), 0, ""});
     timings.push_back({fmt::format("process: skinpose transfer, {} vertices", big.source.vertex_count()), median_ms(r, [&] {
@@ -152,10 +152,10 @@ void add_bench_command(CLI::App& app) {
         if (t.per_second > 0) row[t.item + "_per_second"] = t.per_second;
         rows.push_back(row);
       }
-      fmt::print("{}\n", nlohmann::json({{"threads", thread_count()}, {"repeat", r}, {"rows", rows}}).dump(1));
+      fmt::print("{}\n", nlohmann::json({{"threads", requested_thread_count()}, {"repeat", r}, {"rows", rows}}).dump(1));
       return;
     }
-    fmt::print("{} threads, median of {} runs\n", thread_count(), r);
+    fmt::print("{} threads, median of {} runs\n", requested_thread_count(), r);
     for (const Timing& t : timings) {
       const std::string rate = t.per_second > 0 ? fmt::format("  ({:.1f} {}/s)", t.per_second, t.item) : "";
       fmt::print("{:<44} {:>10.1f} ms{}\n", t.what, t.median_ms, rate);

@@ -1,8 +1,8 @@
 #pragma once
 /// \file commands.h
-/// Each `skinpose` subcommand registers its flags on the app and the action to run. The
-/// first four need no network and run in `skinpose`; the rest run in `skinpose-networks`
-/// (network_commands.h).
+/// Each `skinpose` subcommand registers its flags on the app and the action to run. Eval,
+/// train and upgrade-model need LibTorch and run in `skinpose-networks`
+/// (libtorch_commands.h); the rest run in `skinpose`.
 
 #include <CLI/CLI.hpp>
 
@@ -18,5 +18,6 @@ void add_rig_command(CLI::App& app);
 void add_transfer_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_upgrade_model_command(CLI::App& app);
 
 }  // namespace skinpose::cli

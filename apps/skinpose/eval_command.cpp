@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "network_commands.h"
+#include "libtorch_commands.h"
 #include "model_option.h"
 #include "skinpose/eval/evaluation.h"
 #include "skinpose/infer/pose_transfer.h"
@@ -23,7 +23,7 @@ void add_eval_command(CLI::App& app) {
     PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("eval", std::string(network_command_description("eval")));
+  CLI::App* command = app.add_subcommand("eval", std::string(libtorch_command_description("eval")));
   command->add_option("--pairs", options->pairs, "folder written by `skinpose generate`")->required();
   command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));

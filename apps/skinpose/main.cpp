@@ -1,6 +1,7 @@
 // skinpose: moves the pose of one character mesh onto another. This binary parses the
-// command line and runs the commands that need no network (it never loads LibTorch, so they
-// start in milliseconds); it hands the network commands to skinpose-networks beside it.
+// command line and runs every command but training's: inference runs without LibTorch
+// (src/skinpose/forward/), so commands start in milliseconds. It hands the commands that
+// need LibTorch (eval, train, upgrade-model) to skinpose-networks beside it.
 // All work happens in the library.
 #include <CLI/CLI.hpp>
 
@@ -17,6 +18,10 @@ int main(int argc, char** argv) {
   skinpose::cli::add_convert_command(app);
   skinpose::cli::add_generate_command(app);
   skinpose::cli::add_render_command(app);
-  skinpose::cli::add_network_command_forwards(app, argv);
+  skinpose::cli::add_rig_command(app);
+  skinpose::cli::add_transfer_command(app);
+  skinpose::cli::add_bench_command(app);
+  skinpose::cli::add_serve_command(app);
+  skinpose::cli::add_libtorch_command_forwards(app, argv);
   return skinpose::cli::run_cli(app, argc, argv);
 }

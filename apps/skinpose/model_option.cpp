@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "skinpose/forward/forward_networks.h"
+
 namespace skinpose::cli {
 
 std::string default_model_path() {
@@ -14,10 +16,6 @@ void add_model_option(CLI::App* command, std::string& path) {
   command->add_option("--model", path, "model file (default: the shipped model, or $SKINPOSE_MODEL)");
 }
 
-SkinposeModel load_inference_model(const std::string& path) {
-  LoadedModel loaded = load_model(path);
-  loaded.model->eval();
-  return loaded.model;
-}
+std::unique_ptr<PoseNetworks> load_inference_model(const std::string& path) { return open_forward_networks(path); }
 
 }  // namespace skinpose::cli

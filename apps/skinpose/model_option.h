@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "skinpose/nn/skinpose_model.h"
+#include <memory>
+
+#include "skinpose/forward/pose_networks.h"
 
 namespace skinpose::cli {
 
@@ -16,7 +18,7 @@ std::string default_model_path();
 /// Registers `--model` on `command`, writing into `path` (preset to the default).
 void add_model_option(CLI::App* command, std::string& path);
 
-/// Loads a model for inference (eval mode); errors name the file.
-SkinposeModel load_inference_model(const std::string& path);
+/// Loads a model file (format 3) for inference, without LibTorch; errors name the file.
+std::unique_ptr<PoseNetworks> load_inference_model(const std::string& path);
 
 }  // namespace skinpose::cli

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "network_commands.h"
 #include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/rig_prediction.h"
@@ -21,7 +20,7 @@ void add_rig_command(CLI::App& app) {
     float weight_diffusion = 0.0f;  // the rig as predicted; transfer diffuses before skinning
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("rig", std::string(network_command_description("rig")));
+  CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
   command->add_option("mesh", options->mesh, "mesh file")->required();
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);
@@ -34,8 +33,8 @@ void add_rig_command(CLI::App& app) {
       throw InvalidInputError(fmt::format("{}: rig output must be .json, .glb or .gltf", options->out));
     }
     const Mesh mesh = read_mesh(options->mesh);
-    SkinposeModel model = load_inference_model(options->model);
-    const Rig rig = predict_rig(model, mesh, options->mesh, options->frame.options(), options->weight_diffusion);
+    const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
+    const Rig rig = predict_rig(*model, mesh, options->mesh, options->frame.options(), options->weight_diffusion);
     if (extension == ".json") {
       write_rig(options->out, rig);
     } else {

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "network_commands.h"
 #include "model_option.h"
 #include "skinpose/serve/pose_server.h"
 
@@ -42,7 +41,7 @@ void add_serve_command(CLI::App& app) {
     int timeout = 60;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("serve", std::string(network_command_description("serve")));
+  CLI::App* command = app.add_subcommand("serve", "A local HTTP server that keeps the model loaded, with a web page: GET /, GET /health, POST /rig, POST /transfer");
   command->add_option("--host", options->host, "address to listen on (default 127.0.0.1: this machine only)");
   command->add_option("--port", options->port, "port (0: any free one)")->check(CLI::Range(0, 65535));
   command->add_option("--max-request-mb", options->max_request_mb, "largest request accepted, in MB")->check(CLI::Range(0.001, 1e5));

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "network_commands.h"
+#include "libtorch_commands.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
@@ -62,7 +62,7 @@ void add_train_command(CLI::App& app) {
     long long replica_check_every = 0;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("train", std::string(network_command_description("train")));
+  CLI::App* command = app.add_subcommand("train", std::string(libtorch_command_description("train")));
   command->add_option("--out", options->out, "model file to write (checkpoints and a JSONL log go beside it)")->required();
   command->add_option("--stage", options->stage, "1, 2, 3 or all")->check(CLI::IsMember({"1", "2", "3", "all"}));
   command->add_option("--steps", options->steps, "steps of the stage; with --stage all, split 30/50/20 over the three")->check(CLI::Range(1LL, 100'000'000LL));

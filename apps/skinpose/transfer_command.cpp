@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "network_commands.h"
 #include "frame_options.h"
 #include "model_option.h"
 #include "skinpose/infer/pose_transfer.h"
@@ -49,7 +48,7 @@ void run_sequence(const Options& options) {
     for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string()), stems.push_back(path.stem().string());
   }
   const Mesh source = read_mesh(options.source);
-  SkinposeModel model = load_inference_model(options.model);
+  const std::unique_ptr<PoseNetworks> model = load_inference_model(options.model);
   SequenceOptions sequence;
   sequence.source_frame = options.frame.options();
   sequence.reference_frame = options.reference_frame.options(options.frame);
@@ -59,7 +58,7 @@ void run_sequence(const Options& options) {
   sequence.residual_smoothing = options.residual_smoothing;
   sequence.weight_diffusion = options.weight_diffusion;
   sequence.fit.iterations = options.fit_iterations;
-  const SequenceResult result = transfer_sequence(model, source, references, names, sequence);
+  const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
   fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", stems.size(), result.seconds,
@@ -80,7 +79,7 @@ void add_transfer_command(CLI::App& app) {
     int fit_iterations = kDefaultFitIterations;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("transfer", std::string(network_command_description("transfer")));
+  CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
   auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
@@ -118,7 +117,7 @@ void add_transfer_command(CLI::App& app) {
     }
     const Mesh source = read_mesh(options->source);
     const Mesh reference = read_mesh(options->reference);
-    SkinposeModel model = load_inference_model(options->model);
+    const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
     PoseTransferOptions transfer;
     transfer.source_frame = options->frame.options();
     transfer.reference_frame = options->reference_frame.options(options->frame);
@@ -127,7 +126,7 @@ void add_transfer_command(CLI::App& app) {
     transfer.residual_smoothing = options->residual_smoothing;
     transfer.weight_diffusion = options->weight_diffusion;
     transfer.fit.iterations = options->fit_iterations;
-    const PoseTransferResult result = transfer_pose(model, source, reference, transfer);
+    const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
     if (extension == ".glb" || extension == ".gltf") out.skin = posed_skin(result);

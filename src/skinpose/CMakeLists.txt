@@ -7,6 +7,7 @@ add_library(skinpose_util
   util/file_extension.cpp
   util/gzip_file.cpp
   util/npz.cpp
+  util/zip_archive.cpp
   util/parallel_for.cpp
   util/progress_bar.cpp
   util/read_file.cpp
@@ -71,6 +72,24 @@ add_library(skinpose_data
 target_link_libraries(skinpose_data PUBLIC skinpose_body)
 skinpose_enable_warnings(skinpose_data)
 
+# forward/: the networks' forward pass without LibTorch (Eigen) and the model file: what
+# inference runs. Uses body/ for the skeleton-LBS prior (bone alignment).
+add_library(skinpose_forward
+  forward/blas_gemm.cpp
+  forward/dense_layer.cpp
+  forward/edge_conv_layer.cpp
+  forward/feature_knn.cpp
+  forward/forward_networks.cpp
+  forward/model_file.cpp
+  forward/network_config.cpp
+  forward/network_input.cpp
+  forward/skinning_layers.cpp)
+# The system BLAS by its runtime name (Debian: libblas.so.3, OpenBLAS through alternatives),
+# the one LibTorch calls, so that no BLAS -dev package is needed.
+find_library(SKINPOSE_BLAS_LIBRARY NAMES libblas.so.3 blas REQUIRED)
+target_link_libraries(skinpose_forward PUBLIC skinpose_body nlohmann_json::nlohmann_json PRIVATE ${SKINPOSE_BLAS_LIBRARY})
+skinpose_enable_warnings(skinpose_forward)
+
 # nn/: the networks (LibTorch). Uses mesh/ only for topology as tensors.
 add_library(skinpose_nn
   nn/edge_conv.cpp
@@ -78,7 +97,6 @@ add_library(skinpose_nn
   nn/gk_edge_conv.cpp
   nn/knn.cpp
   nn/mesh_topology.cpp
-  nn/network_config.cpp
   nn/rigging_net.cpp
   nn/skeleton_edge_conv.cpp
   nn/skeleton_prior.cpp
@@ -86,8 +104,9 @@ add_library(skinpose_nn
   nn/skinpose_model.cpp
   nn/sparse_softmax.cpp
   nn/tensor_fingerprint.cpp
+  nn/torch_networks.cpp
   nn/transfer_net.cpp)
-target_link_libraries(skinpose_nn PUBLIC skinpose_mesh torch nlohmann_json::nlohmann_json)
+target_link_libraries(skinpose_nn PUBLIC skinpose_forward torch nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_nn)
 
 # train/: losses, the three stages, checkpoints, data-parallel training.
@@ -122,6 +141,7 @@ target_compile_definitions(skinpose_train PRIVATE SKINPOSE_GIT_REVISION="${SKINP
 skinpose_enable_warnings(skinpose_train)
 
 # infer/: the networks on a user's meshes: network resolution and back, rigs, pose transfer.
+# Through forward/pose_networks.h, so it runs without LibTorch.
 add_library(skinpose_infer
   infer/network_mesh.cpp
   infer/pose_fitting.cpp
@@ -129,14 +149,14 @@ add_library(skinpose_infer
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp
   infer/user_frame.cpp)
-target_link_libraries(skinpose_infer PUBLIC skinpose_nn skinpose_body)
+target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
 skinpose_enable_warnings(skinpose_infer)
 
 # eval/: DESIGN §6 metrics and the report of every method on generated pairs.
 add_library(skinpose_eval
   eval/evaluation.cpp
   eval/metrics.cpp)
-target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data nlohmann_json::nlohmann_json)
+target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data skinpose_nn nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_eval)
 
 # serve/: `skinpose serve`, the HTTP server that keeps the model loaded (cpp-httplib).

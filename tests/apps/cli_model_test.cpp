@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <torch/serialize/output-archive.h>
 #include <torch/torch.h>
 
 #include "apps/cli_run.h"
@@ -16,6 +17,7 @@
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
+#include "skinpose/nn/tensor_fingerprint.h"
 #include "support/synthetic_smpl.h"
 #include "support/tiny_network.h"
 
@@ -224,6 +226,32 @@ TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {
                         "no.obj");
   EXPECT_FALSE(std::filesystem::exists(f.dir.path("r.json")));
   EXPECT_FALSE(std::filesystem::exists(f.dir.path("o.obj")));
+}
+
+TEST(CliModel, AFormatTwoModelIsNamedAndUpgradeModelMakesItRun) {
+  const Fixture f;
+  const std::string mesh = f.body("body.obj", 3, 2.0f);
+  // A format-2 file, as `skinpose train` wrote them before format 3.
+  torch::manual_seed(2);
+  NetworkConfig config = test::tiny_network();
+  config.network_vertices = 300;
+  SkinposeModel network(config);
+  torch::serialize::OutputArchive archive, weights;
+  archive.write("skinpose_format_version", torch::tensor(static_cast<int64_t>(kFingerprintedLibTorchFormatVersion)));
+  const std::string text = config_to_json(config).dump();
+  archive.write("skinpose_config", torch::from_blob(const_cast<char*>(text.data()), {static_cast<int64_t>(text.size())}, torch::kUInt8).clone());
+  archive.write("skinpose_weights_fingerprint", torch::tensor(static_cast<int64_t>(weights_fingerprint(*network))));
+  network->save(weights);
+  archive.write("weights", weights);
+  const std::string old = f.dir.path("old.pt").string(), upgraded = f.dir.path("new.pt").string();
+  archive.save_to(old);
+  const std::string rig = fmt::format("rig '{}' -o '{}' --model ", mesh, f.dir.path("r.json").string());
+  expect_one_line_error(run_cli(f.dir, rig + "'" + old + "'"), "skinpose upgrade-model");
+  const CliRun upgrade = run_cli(f.dir, fmt::format("upgrade-model '{}' -o '{}'", old, upgraded));
+  ASSERT_EQ(upgrade.exit_code, 0) << upgrade.err;
+  const CliRun run = run_cli(f.dir, rig + "'" + upgraded + "'");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(weights_fingerprint(*load_model(upgraded).model), weights_fingerprint(*network));
 }
 
 }  // namespace

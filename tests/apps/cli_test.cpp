@@ -65,8 +65,9 @@ TEST(Cli, EveryBadInputIsOneLineError) {
   }
 }
 
-TEST(Cli, TheCommandsThatNeedNoNetworkNeverLoadLibTorch) {
-  // What the dynamic loader maps for `skinpose`: LibTorch's libraries must not be among them.
+TEST(Cli, SkinposeNeverLoadsLibTorchNotEvenForRigOrTransfer) {
+  // What the dynamic loader maps for `skinpose`, which runs inference: LibTorch's libraries
+  // must not be among them.
   test::ScratchDir dir;
   const std::string command = fmt::format("LD_TRACE_LOADED_OBJECTS=1 '{}' > '{}'", SKINPOSE_CLI_PATH, dir.path("libraries").string());
   ASSERT_EQ(std::system(command.c_str()), 0);
@@ -76,13 +77,17 @@ TEST(Cli, TheCommandsThatNeedNoNetworkNeverLoadLibTorch) {
   EXPECT_EQ(libraries.find("libc10"), std::string::npos) << libraries;
 }
 
-TEST(Cli, NetworkCommandsAreHandedOverWithTheirOwnHelp) {
+TEST(Cli, LibTorchCommandsAreHandedOverWithTheirOwnHelp) {
   test::ScratchDir dir;
   const CliRun all = run_cli(dir, "--help");
   EXPECT_EQ(all.exit_code, 0);
-  for (const char* command : {"info", "convert", "generate", "render", "rig", "transfer", "eval", "bench", "train", "serve"}) {
+  for (const char* command : {"info", "convert", "generate", "render", "rig", "transfer", "eval", "bench", "train", "serve", "upgrade-model"}) {
     EXPECT_NE(all.out.find(command), std::string::npos) << command << " missing from\n" << all.out;
   }
+  const CliRun train = run_cli(dir, "--threads 1 train --help");  // answered by skinpose-networks
+  EXPECT_EQ(train.exit_code, 0) << train.err;
+  EXPECT_NE(train.out.find("--stage"), std::string::npos) << train.out;
+  expect_one_line_error(run_cli(dir, "upgrade-model"), "model");
   const CliRun transfer = run_cli(dir, "--threads 1 transfer --help");
   EXPECT_EQ(transfer.exit_code, 0) << transfer.err;
   EXPECT_NE(transfer.out.find("--reference"), std::string::npos) << transfer.out;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/data/pair_generator.h"
+#include "skinpose/forward/forward_networks.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "support/makehuman_suite.h"
 
@@ -21,8 +22,8 @@ double rms_per_metre(const Vertices& result, const Vertices& source) {
 TEST(SelfPairs, ReferenceEqualToTheSourceReturnsTheSource) {
   SKINPOSE_SKIP_WITHOUT_MAKEHUMAN();
   ASSERT_TRUE(std::filesystem::exists(SKINPOSE_DEFAULT_MODEL)) << "the shipped model is missing: " << SKINPOSE_DEFAULT_MODEL;
-  SkinposeModel model = load_model(SKINPOSE_DEFAULT_MODEL).model;
-  model->eval();
+  const std::unique_ptr<ForwardNetworks> networks = open_forward_networks(SKINPOSE_DEFAULT_MODEL);
+  ForwardNetworks& model = *networks;
   PoseTransferOptions options;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;  // generated bodies are in meters
   for (const int vertices : {1000, 0}) {

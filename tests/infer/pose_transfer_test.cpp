@@ -1,26 +1,18 @@
 #include "skinpose/infer/pose_transfer.h"
 
 #include <gtest/gtest.h>
-#include <torch/torch.h>
 
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/util/error.h"
 #include "support/test_meshes.h"
-#include "support/tiny_network.h"
+#include "support/tiny_forward_networks.h"
 
 namespace skinpose {
 namespace {
 
-SkinposeModel tiny_model(int network_vertices) {
-  torch::manual_seed(3);
-  NetworkConfig config = test::tiny_network();
-  config.network_vertices = network_vertices;
-  SkinposeModel model(config);
-  model->eval();
-  return model;
-}
+ForwardNetworks tiny_model(int network_vertices) { return *test::tiny_forward_networks(network_vertices, 3); }
 
 /// An elongated sphere about a person's surface area, in meters (so its unit is told as such).
 Mesh stretched_sphere(int subdivisions, float height) {
@@ -37,7 +29,7 @@ void expect_valid_rig(const Rig& rig, int vertices) {
 }
 
 TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
-  SkinposeModel model = tiny_model(1000);
+  ForwardNetworks model = tiny_model(1000);
   const Mesh source = stretched_sphere(3, 2.0f);  // 642 vertices: nothing to simplify
   const Mesh reference = stretched_sphere(2, 1.5f);
   PoseTransferOptions exact;
@@ -51,22 +43,20 @@ TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   EXPECT_GT((smooth.posed.vertices - result.posed.vertices).norm(), 0.0f);
   EXPECT_LT((smooth.posed.vertices - result.posed.vertices).norm(), (result.posed.vertices - source.vertices).norm());
 
-  const NetworkMesh s = prepare_network_mesh(source, model->config(), "s");
-  const NetworkMesh r = prepare_network_mesh(reference, model->config(), "r");
+  const NetworkMesh s = prepare_network_mesh(source, model.config(), "s");
+  const NetworkMesh r = prepare_network_mesh(reference, model.config(), "r");
   ASSERT_EQ(s.vertex_count(), source.vertex_count());
   const NetworkRig source_rig = run_rigging_net(model, s), reference_rig = run_rigging_net(model, r);
-  const torch::NoGradGuard no_grad;
-  const torch::Tensor direct = model->transfer->forward({s.vertices, s.rings, source_rig.weights, source_rig.joints, r.vertices, r.rings,
-                                                         reference_rig.weights, reference_rig.joints, s.knn, r.knn})[0];
+  const Vertices direct = model.transfer_one(s.input, source_rig, r.input, reference_rig);
   for (int v = 0; v < source.vertex_count(); ++v) {
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(result.posed.vertices(v, c), direct[v][c].item<float>() + s.centre[c], 1e-5f);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(result.posed.vertices(v, c), direct(v, c) + s.centre[c], 1e-5f);
   }
   expect_valid_rig(result.source_rig, source.vertex_count());
   expect_valid_rig(result.reference_rig, reference.vertex_count());
 }
 
 TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   const Mesh source = stretched_sphere(4, 2.0f);  // 2562 vertices → about 300
   const Mesh reference = stretched_sphere(3, 1.0f);
   const PoseTransferResult result = transfer_pose(model, source, reference);
@@ -76,9 +66,9 @@ TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
   expect_valid_rig(result.source_rig, source.vertex_count());
 
   // The full-resolution rig is the network's (diffused) rig wherever a vertex was kept.
-  const NetworkMesh s = prepare_network_mesh(source, model->config(), "s");
+  const NetworkMesh s = prepare_network_mesh(source, model.config(), "s");
   EXPECT_LT(std::abs(s.vertex_count() - 300), 30);
-  const Rig kept = network_resolution_rig(model->config(), s, diffused(run_rigging_net(model, s), s, kDefaultWeightDiffusion));
+  const Rig kept = network_resolution_rig(model.config(), s, diffused(run_rigging_net(model, s), s, kDefaultWeightDiffusion));
   for (int k = 0; k < s.vertex_count(); k += 17) {
     const int v = s.simplified.kept_vertices[static_cast<std::size_t>(k)];
     EXPECT_EQ(result.source_rig.vertex_joints.row(v), kept.vertex_joints.row(k));
@@ -87,7 +77,7 @@ TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
 }
 
 TEST(PoseTransfer, PredictRigMatchesTheTransfersSourceRig) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   const Mesh source = stretched_sphere(4, 2.0f);
   const Rig rig = predict_rig(model, source, "s", {}, kDefaultWeightDiffusion);  // transfer skins with diffused weights
   const PoseTransferResult result = transfer_pose(model, source, stretched_sphere(2, 1.0f));
@@ -96,7 +86,7 @@ TEST(PoseTransfer, PredictRigMatchesTheTransfersSourceRig) {
 }
 
 TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   const Mesh source = stretched_sphere(4, 2.0f), reference = stretched_sphere(3, 1.2f);
   PoseTransferOptions options;
   options.residual_smoothing = 0;  // an untrained network's raw residual: the strictest comparison of the frames alone
@@ -123,7 +113,7 @@ TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
 }
 
 TEST(PoseTransfer, SeamSplitCopiesOfAVertexMoveTogether) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   Mesh source = stretched_sphere(4, 2.0f);
   // Split the mesh along a seam, as glTF exporters do at UV borders: the triangles in front
   // (z > 0) get their own copies of the vertices they use.
@@ -157,7 +147,7 @@ TEST(PoseTransfer, SeamSplitCopiesOfAVertexMoveTogether) {
 }
 
 TEST(PoseTransfer, APointCloudIsRiggedAndPosedThroughItsXyzNeighbours) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   Mesh cloud = stretched_sphere(4, 2.0f);
   cloud.triangles.resize(0, 3);
   const Rig rig = predict_rig(model, cloud, "cloud.ply");
@@ -167,13 +157,13 @@ TEST(PoseTransfer, APointCloudIsRiggedAndPosedThroughItsXyzNeighbours) {
   EXPECT_EQ(result.posed.triangle_count(), 0);
   EXPECT_TRUE(result.posed.vertices.allFinite());
   // The network sees about its resolution of the cloud's points.
-  EXPECT_EQ(prepare_network_mesh(cloud, model->config(), "cloud").vertex_count(), 300);
+  EXPECT_EQ(prepare_network_mesh(cloud, model.config(), "cloud").vertex_count(), 300);
 }
 
 TEST(PoseTransfer, SeveralComponentsAndNonManifoldEdgesArePosedTogether) {
   // A body with a separate "eye" (another closed component) and a fin of three triangles on
   // one edge (a non-manifold edge), as characters with eyes, hair cards and clothes have.
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   Mesh body = stretched_sphere(4, 2.0f);
   Mesh eye = test::icosphere(1);
   eye.vertices *= 0.02f;
@@ -193,7 +183,7 @@ TEST(PoseTransfer, SeveralComponentsAndNonManifoldEdgesArePosedTogether) {
 }
 
 TEST(PoseTransfer, TooSmallInputIsAnError) {
-  SkinposeModel model = tiny_model(300);
+  ForwardNetworks model = tiny_model(300);
   Mesh tiny;  // one triangle: fewer points than the network's k neighbours
   tiny.vertices = (Vertices(3, 3) << 0, 0, 0, 1, 0, 0, 0, 1, 0).finished();
   tiny.triangles = (Triangles(1, 3) << 0, 1, 2).finished();

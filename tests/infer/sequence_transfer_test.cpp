@@ -3,12 +3,11 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <torch/torch.h>
 
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/util/error.h"
 #include "support/test_meshes.h"
-#include "support/tiny_network.h"
+#include "support/tiny_forward_networks.h"
 
 namespace skinpose {
 namespace {
@@ -22,17 +21,12 @@ Mesh body(int subdivisions, float height, float lean) {
 }
 
 struct Sequence {
-  SkinposeModel model{nullptr};
+  std::unique_ptr<ForwardNetworks> model = test::tiny_forward_networks(300, 4);
   Mesh source = body(4, 2.0f, 0.0f);
   std::vector<Mesh> frames;
   std::vector<std::string> names;
 
   Sequence() {
-    torch::manual_seed(4);
-    NetworkConfig config = test::tiny_network();
-    config.network_vertices = 300;
-    model = SkinposeModel(config);
-    model->eval();
     for (int t = 0; t < 7; ++t) {
       frames.push_back(body(3, 1.6f, 0.05f * static_cast<float>(t)));  // a slow lean
       names.push_back(fmt::format("frame{}", t));
@@ -46,11 +40,11 @@ TEST(SequenceTransfer, WithoutSmoothingEachFrameIsItsOwnTransferWhateverTheBatch
   options.smoothing_frames = 0;
   options.batch = 3;  // batches of 3, 3 and 1
   options.show_progress = false;
-  const SequenceResult result = transfer_sequence(s.model, s.source, s.frames, s.names, options);
+  const SequenceResult result = transfer_sequence(*s.model, s.source, s.frames, s.names, options);
   ASSERT_EQ(result.frames.size(), 7u);
   EXPECT_EQ(result.raw_jitter_mm, result.jitter_mm);
   for (int t : {0, 4, 6}) {
-    const PoseTransferResult single = transfer_pose(s.model, s.source, s.frames[static_cast<std::size_t>(t)]);
+    const PoseTransferResult single = transfer_pose(*s.model, s.source, s.frames[static_cast<std::size_t>(t)]);
     EXPECT_EQ(result.frames[static_cast<std::size_t>(t)].triangles, s.source.triangles);
     EXPECT_LT((result.frames[static_cast<std::size_t>(t)].vertices - single.posed.vertices).cwiseAbs().maxCoeff(), 1e-4f) << t;
   }
@@ -61,7 +55,7 @@ TEST(SequenceTransfer, SmoothingLowersJitter) {
   SequenceOptions options;
   options.smoothing_frames = 1.5;
   options.show_progress = false;
-  const SequenceResult result = transfer_sequence(s.model, s.source, s.frames, s.names, options);
+  const SequenceResult result = transfer_sequence(*s.model, s.source, s.frames, s.names, options);
   ASSERT_EQ(result.frames.size(), 7u);
   EXPECT_GT(result.raw_jitter_mm, 0.0);
   EXPECT_LT(result.jitter_mm, result.raw_jitter_mm);
@@ -78,7 +72,7 @@ TEST(SequenceTransfer, JitterOfAConstantVelocityIsZero) {
 
 TEST(SequenceTransfer, AnEmptySequenceIsAnError) {
   Sequence s;
-  EXPECT_THROW(transfer_sequence(s.model, s.source, {}, {}, SequenceOptions{}), InvalidInputError);
+  EXPECT_THROW(transfer_sequence(*s.model, s.source, {}, {}, SequenceOptions{}), InvalidInputError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "skinpose/nn/gk_edge_conv.h"
 #include "skinpose/nn/knn.h"
 #include "skinpose/nn/mesh_topology.h"
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 #include "skinpose/nn/skeleton_edge_conv.h"
 #include "skinpose/nn/skinning_pool.h"
 #include "skinpose/nn/sparse_softmax.h"

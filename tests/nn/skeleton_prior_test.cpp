@@ -4,7 +4,7 @@
 #include <torch/torch.h>
 
 #include "skinpose/body/bone_alignment.h"
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 #include "skinpose/nn/transfer_net.h"
 #include "support/tiny_network.h"
 

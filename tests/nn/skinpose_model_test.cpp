@@ -110,23 +110,17 @@ std::string load_error(const std::filesystem::path& path) {
   return "(loaded)";
 }
 
-TEST(SkinposeModel, ABitFlippedInTheWeightsIsAnError) {
+TEST(SkinposeModel, SavesFormatThreeThatReadsWithoutLibTorch) {
   torch::manual_seed(0);
   test::ScratchDir dir;
   SkinposeModel model(test::tiny_network());
-  save_model(dir.path("m.pt"), model);
-  std::string bytes = read_file_bytes(dir.path("m.pt"));
-  // The archive stores tensors uncompressed: find one weight matrix's bytes and flip one bit.
-  const torch::Tensor weight = model->parameters().front().detach().contiguous();
-  const std::string pattern(static_cast<const char*>(weight.data_ptr()), 16);
-  const std::size_t at = bytes.find(pattern);
-  ASSERT_NE(at, std::string::npos);
-  bytes[at + 9] = static_cast<char>(bytes[at + 9] ^ 0x04);
-  const std::string message = load_error<ParseError>(dir.write("flipped.pt", bytes));
-  EXPECT_EQ(message, dir.path("flipped.pt").string() + ": damaged model file: its weights do not match their checksum");
+  save_model(dir.path("m.pt"), model, {{"note", "test"}});
+  const ModelFile file = read_model_file(dir.path("m.pt"));
+  EXPECT_EQ(file.parameters.size(), model->parameters().size());
+  EXPECT_EQ(weights_fingerprint(*model_from_file(file, "m.pt")), weights_fingerprint(*model));
 }
 
-TEST(SkinposeModel, AnotherVersionOrConfigIsAOneLineErrorAndVersionOneStillLoads) {
+TEST(SkinposeModel, LibTorchArchivesOfAnotherVersionOrConfigAreOneLineErrorsAndVersionsOneAndTwoStillLoad) {
   torch::manual_seed(0);
   test::ScratchDir dir;
   SkinposeModel model(test::tiny_network());
@@ -134,14 +128,20 @@ TEST(SkinposeModel, AnotherVersionOrConfigIsAOneLineErrorAndVersionOneStillLoads
   EXPECT_EQ(future, fmt::format("{}: model format version 99, this skinpose reads version {}", dir.path("v99.pt").string(), kModelFormatVersion));
   NetworkConfig wider = test::tiny_network();
   wider.rig_head_width *= 2;
-  const std::string other = load_error<InvalidInputError>(write_model_by_hand(dir, "other.pt", model, kModelFormatVersion, wider, true));
+  const std::string other = load_error<InvalidInputError>(write_model_by_hand(dir, "other.pt", model, kFingerprintedLibTorchFormatVersion, wider, true));
   EXPECT_EQ(other.rfind(dir.path("other.pt").string() + ": weights do not match the config", 0), 0u) << other;
   EXPECT_EQ(other.find('\n'), std::string::npos) << other;
-  const std::string unchecked = load_error<ParseError>(write_model_by_hand(dir, "nofp.pt", model, kModelFormatVersion, model->config(), false));
+  const std::string unchecked = load_error<ParseError>(write_model_by_hand(dir, "nofp.pt", model, kFingerprintedLibTorchFormatVersion, model->config(), false));
   EXPECT_NE(unchecked.find("damaged model file"), std::string::npos) << unchecked;
   // Files from before fingerprints load as they did.
   const LoadedModel old = load_model(write_model_by_hand(dir, "v1.pt", model, kUnfingerprintedModelFormatVersion, model->config(), false));
   EXPECT_EQ(weights_fingerprint(*old.model), weights_fingerprint(*model));
+  // Format 2 loads, and saving it again writes format 3 (what `skinpose upgrade-model` does).
+  LoadedModel two = load_model(write_model_by_hand(dir, "v2.pt", model, kFingerprintedLibTorchFormatVersion, model->config(), true));
+  EXPECT_EQ(weights_fingerprint(*two.model), weights_fingerprint(*model));
+  EXPECT_THROW(read_model_file(dir.path("v2.pt")), LibTorchModelFileError);
+  save_model(dir.path("v3.pt"), two.model);
+  EXPECT_EQ(weights_fingerprint(*load_model(dir.path("v3.pt")).model), weights_fingerprint(*model));
 }
 
 TEST(TensorFingerprint, ChangesWithOneBit) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "skinpose/forward/forward_networks.h"
 #include "skinpose/mesh/mesh_io.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
@@ -26,9 +27,7 @@ class PoseServerTest : public ::testing::Test {
 
   static void start(ServerOptions options) {
     options.port = 0;
-    LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
-    loaded.model->eval();
-    server_ = std::make_unique<PoseServer>(loaded.model, options);
+    server_ = std::make_unique<PoseServer>(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
     port_ = server_->bind();
     thread_ = std::thread([] { server_->run(); });
   }
@@ -186,11 +185,10 @@ TEST_F(PoseServerTest, ServesTheWebPageAtTheRootBesideTheApi) {
 }
 
 TEST(PoseServer, AMissingWebPageFolderIsAnError) {
-  LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
   ServerOptions options;
   options.web_root = "/nonexistent/skinpose/web";
   try {
-    PoseServer server(loaded.model, options);
+    PoseServer server(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
     ADD_FAILURE() << "a server started with no page folder";
   } catch (const IoError& error) {
     EXPECT_EQ(std::string(error.what()), "/nonexistent/skinpose/web: the web page's folder does not exist");
@@ -198,12 +196,11 @@ TEST(PoseServer, AMissingWebPageFolderIsAnError) {
 }
 
 TEST(PoseServer, AnAddressInUseIsAnError) {
-  LoadedModel loaded = load_model(SKINPOSE_DEFAULT_MODEL);
   ServerOptions options;
   options.port = 0;
-  PoseServer first(loaded.model, options);
+  PoseServer first(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
   options.port = first.bind();
-  PoseServer second(loaded.model, options);
+  PoseServer second(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
   try {
     second.bind();
     ADD_FAILURE() << "a second server bound the same port";

@@ -2,7 +2,7 @@
 /// \file tiny_network.h
 /// A network small enough for unit tests: the structure is what they check.
 
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 
 namespace skinpose::test {
 

@@ -10,6 +10,7 @@
 #include "skinpose/eval/metrics.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/mesh/mesh_io.h"
+#include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
 
@@ -97,13 +98,11 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   if (options.max_pairs >= 0 && static_cast<int>(files.size()) > options.max_pairs) files.resize(static_cast<std::size_t>(options.max_pairs));
   if (files.empty()) throw InvalidInputError(fmt::format("{}: the data set has no pairs", options.pairs.string()));
 
-  std::vector<SkinposeModel> models;
+  std::vector<std::unique_ptr<PoseNetworks>> models;
   std::vector<std::string> names;
   for (const auto& path : options.models) {
-    LoadedModel loaded = load_model(path);
-    loaded.model->eval();
-    names.push_back(method_name(path, loaded.model->config()));
-    models.push_back(loaded.model);
+    models.push_back(open_networks(path));
+    names.push_back(method_name(path, models.back()->config()));
   }
   std::vector<Accumulator> model_rows(models.size());
   Accumulator skeleton, oracle, identity;
@@ -117,7 +116,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     }
     for (std::size_t m = 0; m < models.size(); ++m) {
       const auto start = Clock::now();
-      const PoseTransferResult result = transfer_pose(models[m], pair.source, pair.reference, transfer_options(files[i], options));
+      const PoseTransferResult result = transfer_pose(*models[m], pair.source, pair.reference, transfer_options(files[i], options));
       model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
       if (m == 0) {
         const auto skeleton_start = Clock::now();

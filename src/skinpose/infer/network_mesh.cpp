@@ -3,8 +3,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/mesh/geometry.h"
-#include "skinpose/nn/knn.h"
-#include "skinpose/nn/mesh_topology.h"
+#include "skinpose/forward/network_input.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -24,9 +23,7 @@ NetworkMesh prepare_network_mesh(const Mesh& mesh, const NetworkConfig& config, 
   }
   out.centre = bounding_box(small.vertices).center();
   const Vertices centred = small.vertices.rowwise() - out.centre.transpose();
-  out.vertices = vertex_tensor(centred).unsqueeze(0);
-  out.rings = ring_neighbors(centred, small.triangles).unsqueeze(0);
-  out.knn = knn_indices(out.vertices, config.knn);
+  out.input = network_input(centred, small.triangles, config.knn);
   return out;
 }
 

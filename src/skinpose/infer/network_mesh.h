@@ -3,22 +3,19 @@
 /// A user's mesh made ready for the networks: simplified to the model's network resolution
 /// (a subset of its own vertices, so results carry back exactly where vertices were kept),
 /// moved into the frame the networks were trained in (bounding-box centred, meters, +Y up),
-/// and turned into tensors with its static 1-ring and first kNN built once.
+/// with its static 1-ring and first kNN built once.
 
 #include <Eigen/Core>
-#include <torch/types.h>
 
+#include "skinpose/forward/pose_networks.h"
 #include "skinpose/mesh/simplify.h"
-#include "skinpose/nn/network_config.h"
 
 namespace skinpose {
 
 struct NetworkMesh {
   SimplifiedMesh simplified;  ///< kept_vertices index the user's mesh; mesh is in the user's frame
   Eigen::Vector3f centre;     ///< bounding-box centre of the kept vertices: the network frame's origin
-  torch::Tensor vertices;     ///< [1,V',3] network frame
-  torch::Tensor rings;        ///< [1,V',R] int64
-  torch::Tensor knn;          ///< [1,V',k] int64
+  NetworkInput input;         ///< network frame
 
   int vertex_count() const { return simplified.mesh.vertex_count(); }
 };

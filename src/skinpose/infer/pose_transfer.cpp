@@ -1,14 +1,9 @@
 #include "skinpose/infer/pose_transfer.h"
 
-#include <torch/nn/module.h>
-#include <torch/types.h>
-#include <torch/utils.h>
-
 #include "skinpose/body/skinning_fit.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
-#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weld.h"
 
@@ -36,8 +31,6 @@ struct PreparedReference {
   NetworkMesh network;
   NetworkRig rig;
 };
-
-torch::Tensor repeat(const torch::Tensor& t, long long times) { return t.expand({times, -1, -1}).contiguous(); }
 
 /// `sweeps` Jacobi steps of r ← ½ r + ½ mean(1-ring of r).
 Vertices smoothed(const Vertices& values, const VertexRings& rings, int sweeps) {
@@ -67,28 +60,28 @@ PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& re
   problem.source_weights = s.kept_rig.vertex_weights;
   problem.source_rest = s.kept_rig.joints;
   problem.parents = s.config.joint_parents;
-  problem.reference = Vertices(tensor_values(reference.vertices[0]));
-  const VertexValues weights = tensor_values(reference_rig.weights[0]);
+  problem.reference = reference.input.vertices;
+  const VertexValues& weights = reference_rig.weights;
   problem.reference_parts.resize(static_cast<std::size_t>(weights.rows()));
   for (Eigen::Index v = 0; v < weights.rows(); ++v) weights.row(v).maxCoeff(&problem.reference_parts[static_cast<std::size_t>(v)]);
-  problem.reference_joints = JointPositions(tensor_values(reference_rig.joints[0]));
+  problem.reference_joints = reference_rig.joints;
   return problem;
 }
 
 }  // namespace
 
-PreparedSource::PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name,
+PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name,
                                float weight_diffusion)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
-  s.config = model->config();
+  s.config = networks.config();
   s.frame = canonical_frame(source_file, frame, name);
   s.file_mesh = source_file;
   s.file_mesh.skin.reset();
   // Seam-split copies of a vertex (glTF, FBX) are one point of the surface for the networks.
   s.welded = weld_vertices(to_canonical(s.frame, source_file));
   s.network = prepare_network_mesh(s.welded.mesh, s.config, name);
-  s.network_rig = run_rigging_net(model, s.network);
+  s.network_rig = run_rigging_net(networks, s.network);
   // The transfer network reads the raw prediction; skinning uses the diffused weights.
   const NetworkRig skinning_rig = diffused(s.network_rig, s.network, weight_diffusion);
   s.kept_rig = network_resolution_rig(s.config, s.network, skinning_rig);
@@ -117,12 +110,11 @@ Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vert
   return out;
 }
 
-std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
+std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
                                    int residual_smoothing, const PoseFitOptions& fit) {
   const PreparedSource::State& s = source.state();
   std::vector<FramePose> frames(references.size());
-  const torch::Device device = model->parameters().front().device();
   std::size_t first = 0;
   while (first < references.size()) {
     std::vector<PreparedReference> group;
@@ -135,35 +127,15 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
       group.push_back(std::move(r));
     }
     const auto b = static_cast<long long>(group.size());
-    std::vector<torch::Tensor> vertices, rings, knn;
-    for (const PreparedReference& r : group) {
-      vertices.push_back(r.network.vertices), rings.push_back(r.network.rings[0]), knn.push_back(r.network.knn);
-    }
-    torch::Tensor predicted;
-    std::vector<NetworkRig> reference_rigs;
-    {
-      const torch::NoGradGuard no_grad;
-      const torch::Tensor reference_rings = stack_rings(rings);  // 1-rings of different widths, padded
-      const RigPrediction rig = model->rigging->forward(torch::cat(vertices).to(device), reference_rings.to(device), torch::cat(knn).to(device));
-      TransferInput input;
-      input.source_vertices = repeat(s.network.vertices, b).to(device);
-      input.source_rings = repeat(s.network.rings, b).to(device);
-      input.source_knn = repeat(s.network.knn, b).to(device);
-      input.source_weights = repeat(s.network_rig.weights, b).to(device);
-      input.source_joints = repeat(s.network_rig.joints, b).to(device);
-      input.reference_vertices = torch::cat(vertices).to(device);
-      input.reference_rings = reference_rings.to(device);
-      input.reference_knn = torch::cat(knn).to(device);
-      input.reference_weights = rig.weights;
-      input.reference_joints = rig.joints;
-      predicted = model->transfer->forward(input).cpu();  // [b,V',3], network frame
-      for (long long i = 0; i < b; ++i) reference_rigs.push_back({rig.weights.narrow(0, i, 1).cpu(), rig.joints.narrow(0, i, 1).cpu()});
-    }
+    std::vector<const NetworkInput*> inputs;
+    for (const PreparedReference& r : group) inputs.push_back(&r.network.input);
+    const std::vector<NetworkRig> reference_rigs = networks.rig(inputs);
+    const std::vector<Vertices> predicted = networks.transfer(s.network.input, s.network_rig, inputs, reference_rigs);  // network frame
     for (long long i = 0; i < b; ++i) {
       const PreparedReference& r = group[static_cast<std::size_t>(i)];
       FramePose& frame = frames[first + static_cast<std::size_t>(i)];
       // In the source's canonical frame; the network frame differs by the kept vertices' centre.
-      const Vertices kept_posed = (Vertices(tensor_values(predicted[i])).rowwise() + s.network.centre.transpose()).eval();
+      const Vertices kept_posed = (predicted[static_cast<std::size_t>(i)].rowwise() + s.network.centre.transpose()).eval();
       frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
                                               s.config.joint_parents);
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
@@ -192,10 +164,10 @@ std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& s
   return frames;
 }
 
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
-  const PreparedSource prepared(model, source, options.source_frame, options.source_name, options.weight_diffusion);
+PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
+  const PreparedSource prepared(networks, source, options.source_frame, options.source_name, options.weight_diffusion);
   FramePose frame =
-      std::move(pose_frames(model, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit)
+      std::move(pose_frames(networks, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit)
                     .front());
   PoseTransferResult result;
   result.posed = prepared.assemble(frame.transforms, frame.kept_residual);

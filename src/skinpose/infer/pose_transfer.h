@@ -20,7 +20,7 @@
 #include "skinpose/infer/pose_fitting.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
-#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/forward/pose_networks.h"
 
 namespace skinpose {
 
@@ -55,7 +55,7 @@ struct PoseTransferResult {
   CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
 };
 
-PoseTransferResult transfer_pose(SkinposeModel& model, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
+PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
 
 /// The source's rig as a skin bound in the result's pose (joint frames A_j · translate(s_j)):
 /// what a GLB of the posed source carries.
@@ -65,7 +65,7 @@ Skin posed_skin(const PoseTransferResult& result);
 class PreparedSource {
  public:
   /// `weight_diffusion`: λ for the weights that skin the source (kDefaultWeightDiffusion).
-  PreparedSource(SkinposeModel& model, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion);
+  PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion);
   ~PreparedSource();
   PreparedSource(PreparedSource&&) noexcept;
 
@@ -97,7 +97,7 @@ struct FramePose {
 
 /// The references through the networks; those with equal network vertex counts are run
 /// `batch` at a time.
-std::vector<FramePose> pose_frames(SkinposeModel& model, const PreparedSource& source, const std::vector<const Mesh*>& references,
+std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1,
                                    int residual_smoothing = kDefaultResidualSmoothing, const PoseFitOptions& fit = {});
 

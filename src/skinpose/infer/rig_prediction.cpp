@@ -3,12 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include <torch/nn/module.h>
-#include <torch/types.h>
-#include <torch/utils.h>
-
 #include "skinpose/infer/user_frame.h"
-#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/mesh/weight_diffusion.h"
 #include "skinpose/mesh/weld.h"
 
@@ -20,19 +15,13 @@ Rig empty_rig(const NetworkConfig& config, const NetworkRig& rig, const Eigen::V
   Rig out;
   out.joint_names = config.joint_names;
   out.joint_parents = config.joint_parents;
-  const VertexValues joints = tensor_values(rig.joints[0]);
-  out.joints = (joints.rowwise() + centre.transpose()).eval();
+  out.joints = (rig.joints.rowwise() + centre.transpose()).eval();
   return out;
 }
 
 }  // namespace
 
-NetworkRig run_rigging_net(SkinposeModel& model, const NetworkMesh& mesh) {
-  const torch::NoGradGuard no_grad;
-  const torch::Device device = model->parameters().front().device();
-  const RigPrediction prediction = model->rigging->forward(mesh.vertices.to(device), mesh.rings.to(device), mesh.knn.to(device));
-  return {prediction.weights.cpu(), prediction.joints.cpu()};
-}
+NetworkRig run_rigging_net(PoseNetworks& networks, const NetworkMesh& mesh) { return std::move(networks.rig({&mesh.input}).front()); }
 
 void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
   const auto vertices = dense.rows();
@@ -58,30 +47,28 @@ void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
 
 NetworkRig diffused(const NetworkRig& rig, const NetworkMesh& mesh, float lambda) {
   if (lambda == 0.0f) return rig;
-  VertexValues weights = diffuse_vertex_values(tensor_values(rig.weights[0]), mesh.simplified.mesh.triangles, lambda);
-  const torch::Tensor tensor = torch::from_blob(weights.data(), {1, weights.rows(), weights.cols()}, torch::kFloat32).clone();
-  return {tensor, rig.joints};
+  return {diffuse_vertex_values(rig.weights, mesh.simplified.mesh.triangles, lambda), rig.joints};
 }
 
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig) {
   Rig out = empty_rig(config, rig, mesh.centre);
-  set_sparse_weights(out, tensor_values(rig.weights[0]), config.sparse_top_k);
+  set_sparse_weights(out, rig.weights, config.sparse_top_k);
   return out;
 }
 
 Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
                         const SubsetInterpolator& interpolator) {
   Rig out = empty_rig(config, rig, prepared.centre);
-  set_sparse_weights(out, interpolator.interpolate(tensor_values(rig.weights[0])), config.sparse_top_k);
+  set_sparse_weights(out, interpolator.interpolate(rig.weights), config.sparse_top_k);
   return out;
 }
 
-Rig predict_rig(SkinposeModel& model, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options, float weight_diffusion) {
+Rig predict_rig(PoseNetworks& networks, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options, float weight_diffusion) {
   const CanonicalFrame frame = canonical_frame(file_mesh, frame_options, name);
   const WeldedMesh welded = weld_vertices(to_canonical(frame, file_mesh));  // seams are one surface point
-  const NetworkMesh prepared = prepare_network_mesh(welded.mesh, model->config(), name);
+  const NetworkMesh prepared = prepare_network_mesh(welded.mesh, networks.config(), name);
   const SubsetInterpolator interpolator(welded.mesh, prepared.simplified.kept_vertices);
-  const Rig rig = full_resolution_rig(model->config(), prepared, diffused(run_rigging_net(model, prepared), prepared, weight_diffusion), interpolator);
+  const Rig rig = full_resolution_rig(networks.config(), prepared, diffused(run_rigging_net(networks, prepared), prepared, weight_diffusion), interpolator);
   return from_canonical(frame, unweld(rig, welded.original_to_welded));
 }
 

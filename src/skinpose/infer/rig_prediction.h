@@ -5,22 +5,16 @@
 /// resolution; weights reach the other vertices by SubsetInterpolator (geodesic nearest,
 /// then harmonic smoothing), are cut back to the network's top-k and renormalised.
 
-#include <torch/types.h>
-
+#include "skinpose/forward/pose_networks.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/subset_interpolation.h"
-#include "skinpose/nn/skinpose_model.h"
 
 namespace skinpose {
 
 /// The rigging network's output for one prepared mesh, in the network frame.
-struct NetworkRig {
-  torch::Tensor weights;  ///< [1,V',J] (Sparse-Softmax: at most k non-zero per row)
-  torch::Tensor joints;   ///< [1,J,3]
-};
-NetworkRig run_rigging_net(SkinposeModel& model, const NetworkMesh& mesh);
+NetworkRig run_rigging_net(PoseNetworks& networks, const NetworkMesh& mesh);
 
 /// Dense weights [V,J] → a Rig's k largest per vertex, renormalised (rows of zeros, which
 /// interpolation never makes, fall back to the root joint).
@@ -40,6 +34,6 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
 /// All of it for one mesh: into the networks' frame (user_frame.h), prepare, run, carry
 /// back, and the joints back into the file's frame. `name` prefixes errors.
 /// `weight_diffusion`: λ of the weights' diffusion before they are carried back.
-Rig predict_rig(SkinposeModel& model, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {}, float weight_diffusion = 0.0f);
+Rig predict_rig(PoseNetworks& networks, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {}, float weight_diffusion = 0.0f);
 
 }  // namespace skinpose

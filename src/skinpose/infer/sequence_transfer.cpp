@@ -84,12 +84,12 @@ double joint_jitter_mm(const std::vector<JointPositions>& joints) {
   return 1000.0 * sum / static_cast<double>(terms);
 }
 
-SequenceResult transfer_sequence(SkinposeModel& model, const Mesh& source, const std::vector<Mesh>& references,
+SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, const std::vector<Mesh>& references,
                                  const std::vector<std::string>& names, const SequenceOptions& options) {
   if (references.empty()) throw InvalidInputError("transfer: the reference sequence has no frames");
   if (names.size() != references.size()) throw InvalidInputError("transfer: one name per reference frame");
   const auto start = std::chrono::steady_clock::now();
-  const PreparedSource prepared(model, source, options.source_frame, options.source_name, options.weight_diffusion);
+  const PreparedSource prepared(networks, source, options.source_frame, options.source_name, options.weight_diffusion);
   const JointPositions rest = prepared.canonical_joints();  // meters
 
   std::vector<FramePose> frames;
@@ -99,7 +99,7 @@ SequenceResult transfer_sequence(SkinposeModel& model, const Mesh& source, const
     std::vector<const Mesh*> group;
     std::vector<std::string> group_names;
     for (std::size_t i = first; i < std::min(references.size(), first + chunk); ++i) group.push_back(&references[i]), group_names.push_back(names[i]);
-    for (FramePose& f : pose_frames(model, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing, options.fit)) frames.push_back(std::move(f));
+    for (FramePose& f : pose_frames(networks, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing, options.fit)) frames.push_back(std::move(f));
     progress.update(static_cast<long long>(frames.size()));
   }
   const std::vector<FramePose> smooth = smoothed(frames, rest, options.smoothing_frames);

@@ -35,7 +35,7 @@ struct SequenceResult {
 };
 
 /// `references` and `names` (for errors) in frame order; at least one frame.
-SequenceResult transfer_sequence(SkinposeModel& model, const Mesh& source, const std::vector<Mesh>& references,
+SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, const std::vector<Mesh>& references,
                                  const std::vector<std::string>& names, const SequenceOptions& options);
 
 /// Joint jitter (mm per frame²) of posed joint positions [T][J,3] in meters.

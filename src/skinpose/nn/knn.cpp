@@ -1,11 +1,12 @@
 #include "skinpose/nn/knn.h"
 
+#include "skinpose/forward/feature_knn.h"
+
 #include <ATen/ATen.h>
 #include <ATen/Parallel.h>
 #include <c10/core/GradMode.h>
 
 #include <algorithm>
-#include <vector>
 
 namespace skinpose {
 namespace {
@@ -20,30 +21,6 @@ at::Tensor closeness_block(const at::Tensor& points, const at::Tensor& transpose
   return at::addmm(minus_squared, points.narrow(0, start, rows), transposed, /*beta=*/1.0, /*alpha=*/2.0);
 }
 
-/// The indices of the k largest entries of each row, largest first, earlier index first
-/// among equals. An insertion buffer of k: almost every entry fails the first comparison,
-/// which is why this is ~4× faster than at::topk's general selection at k = 16, V = 1000.
-void largest_per_row(const float* rows_data, int64_t rows, int64_t columns, int64_t k, int64_t* out) {
-  std::vector<float> values(static_cast<size_t>(k));
-  std::vector<int64_t> indices(static_cast<size_t>(k));
-  for (int64_t r = 0; r < rows; ++r) {
-    const float* row = rows_data + r * columns;
-    int64_t filled = 0;
-    for (int64_t j = 0; j < columns; ++j) {
-      const float value = row[j];
-      if (filled == k && !(value > values[k - 1])) continue;
-      int64_t slot = filled < k ? filled++ : k - 1;
-      for (; slot > 0 && values[slot - 1] < value; --slot) {
-        values[slot] = values[slot - 1];
-        indices[slot] = indices[slot - 1];
-      }
-      values[slot] = value;
-      indices[slot] = j;
-    }
-    std::copy(indices.begin(), indices.end(), out + r * k);
-  }
-}
-
 }  // namespace
 
 at::Tensor knn_indices(const at::Tensor& features, int k) {
@@ -56,7 +33,8 @@ at::Tensor knn_indices(const at::Tensor& features, int k) {
   for (int64_t b = 0; b < batch; ++b) {
     const at::Tensor points = features[b].contiguous();
     const at::Tensor transposed = points.t().contiguous();
-    const at::Tensor minus_squared = -points.pow(2).sum(-1).unsqueeze(0);  // [1,V]
+    at::Tensor minus_squared = at::empty({1, count}, points.options());  // [1,V], summed as forward/feature_knn.cpp sums it
+    minus_squared_norms(points.data_ptr<float>(), count, points.size(1), minus_squared.data_ptr<float>());
     int64_t* out = result[b].data_ptr<int64_t>();
     // Each task makes its own blocks (single-threaded BLAS, runtime/threads.cpp) and selects in them.
     const int64_t blocks = (count + kBlock - 1) / kBlock;

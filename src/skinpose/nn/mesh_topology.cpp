@@ -4,8 +4,8 @@
 
 #include <ATen/ATen.h>
 
+#include "skinpose/forward/network_input.h"
 #include "skinpose/mesh/topology.h"
-#include "skinpose/nn/knn.h"
 
 namespace skinpose {
 
@@ -21,33 +21,11 @@ VertexValues tensor_values(const at::Tensor& tensor) {
 }
 
 at::Tensor ring_neighbors(const Vertices& vertices, const Triangles& triangles, int fallback_k) {
-  const auto count = static_cast<int>(vertices.rows());
-  const VertexRings rings = vertex_rings(count, triangles);
-  int width = 1;
-  bool needs_fallback = false;
-  for (int v = 0; v < count; ++v) {
-    width = std::max(width, rings.degree(v));
-    needs_fallback = needs_fallback || rings.degree(v) == 0;
-  }
-  at::Tensor nearest;
-  if (needs_fallback) {
-    nearest = knn_indices(vertex_tensor(vertices).unsqueeze(0), fallback_k + 1)[0];  // includes the point itself
-    width = std::max<int>(width, static_cast<int>(nearest.size(1)) - 1);
-  }
-  at::Tensor result = at::empty({count, width}, at::kLong);
-  auto out = result.accessor<int64_t, 2>();
-  for (int v = 0; v < count; ++v) {
-    const int degree = rings.degree(v);
-    for (int k = 0; k < width; ++k) {
-      if (degree > 0) {
-        out[v][k] = rings.neighbors[rings.offsets[v] + (k < degree ? k : 0)];
-      } else {
-        const int64_t available = nearest.size(1) - 1;
-        out[v][k] = available > 0 ? nearest[v][1 + std::min<int64_t>(k, available - 1)].item<int64_t>() : v;
-      }
-    }
-  }
-  return result;
+  return neighbour_tensor(padded_rings(vertices, triangles, fallback_k));
+}
+
+at::Tensor neighbour_tensor(const NeighbourLists& lists) {
+  return at::from_blob(const_cast<std::int32_t*>(lists.data()), {lists.rows(), lists.cols()}, at::kInt).to(at::kLong);
 }
 
 at::Tensor edge_tensor(const Triangles& triangles) {

@@ -4,16 +4,17 @@
 
 #include <ATen/Tensor.h>
 
+#include "skinpose/forward/feature_matrix.h"
 #include "skinpose/mesh/mesh.h"
 #include "skinpose/mesh/subset_interpolation.h"
 
 namespace skinpose {
 
-/// The 1-ring of every vertex [V,R] int64, R = the largest degree, padded by repeating a
-/// vertex's first neighbour (a repeat leaves a max unchanged). For a point cloud (no
-/// triangles) and for isolated vertices, the ring is the `fallback_k` nearest points in
-/// xyz instead (DESIGN §5).
+/// forward/network_input.h's padded_rings as a tensor [V,R] int64.
 at::Tensor ring_neighbors(const Vertices& vertices, const Triangles& triangles, int fallback_k = 8);
+
+/// Neighbour lists [N,K] → int64 tensor [N,K] (a copy).
+at::Tensor neighbour_tensor(const NeighbourLists& lists);
 
 /// Unique edges [E,2] int64 (for the edge-length loss).
 at::Tensor edge_tensor(const Triangles& triangles);

@@ -11,7 +11,7 @@
 #include <torch/nn/modules/linear.h>
 
 #include "skinpose/nn/gk_edge_conv.h"
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 #include "skinpose/nn/skeleton_edge_conv.h"
 
 namespace skinpose {

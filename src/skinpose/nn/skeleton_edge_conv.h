@@ -11,8 +11,7 @@
 
 namespace skinpose {
 
-/// neighbours [J,K] int64: each joint's parent and children, padded by repeating the first
-/// (a repeat leaves the max unchanged). parents [J], -1 for the root.
+/// forward/edge_conv_layer.h's skeleton_neighbour_lists as a tensor [J,K] int64.
 torch::Tensor skeleton_neighbors(const std::vector<int>& parents);
 
 class SkeletonEdgeConvImpl : public torch::nn::Module {

@@ -7,20 +7,15 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
+#include <torch/utils.h>
 
 #include "skinpose/nn/tensor_fingerprint.h"
-#include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 
 namespace skinpose {
 
 namespace {
-
-torch::Tensor text_tensor(const std::string& text) {
-  return torch::from_blob(const_cast<char*>(text.data()), {static_cast<int64_t>(text.size())}, torch::kUInt8).clone();
-}
 
 std::string tensor_text(const torch::Tensor& tensor) {
   const torch::Tensor bytes = tensor.to(torch::kUInt8).contiguous();
@@ -54,22 +49,49 @@ void load_weights(SkinposeModel& model, torch::serialize::InputArchive& weights,
   for (const auto& item : model->named_buffers()) check(item.key(), item.value());
 }
 
-void save_model(const std::filesystem::path& path, SkinposeModel& model, const nlohmann::json& metadata) {
-  torch::serialize::OutputArchive archive;
-  archive.write("skinpose_format_version", torch::tensor(static_cast<int64_t>(kModelFormatVersion)));
-  archive.write("skinpose_config", text_tensor(config_to_json(model->config()).dump()));
-  archive.write("skinpose_metadata", text_tensor(metadata.dump()));
-  // Bit-cast: the archive stores signed integers.
-  archive.write("skinpose_weights_fingerprint", torch::tensor(static_cast<int64_t>(weights_fingerprint(*model))));
-  torch::serialize::OutputArchive weights;
-  model->save(weights);
-  archive.write("weights", weights);
-  write_file_atomically(path, [&](std::ostream& stream) { archive.save_to(stream); });
+ModelFile model_file(SkinposeModel& model, const nlohmann::json& metadata) {
+  ModelFile file;
+  file.config = model->config();
+  file.metadata = metadata;
+  // Buffers (the skeleton's neighbour lists) follow from the config: only parameters are stored.
+  for (const auto& item : model->named_parameters()) {
+    const torch::Tensor values = item.value().detach().to(torch::kCPU, torch::kFloat32).contiguous();
+    WeightArray array;
+    array.shape = values.sizes().vec();
+    array.values.assign(values.data_ptr<float>(), values.data_ptr<float>() + values.numel());
+    file.parameters.emplace_back(item.key(), std::move(array));
+  }
+  return file;
 }
 
-LoadedModel load_model(const std::filesystem::path& path) {
+void save_model(const std::filesystem::path& path, SkinposeModel& model, const nlohmann::json& metadata) {
+  write_model_file(path, model_file(model, metadata));
+}
+
+SkinposeModel model_from_file(const ModelFile& file, const std::string& source) {
+  SkinposeModel model(file.config);
+  const torch::NoGradGuard no_grad;
+  const auto parameters = model->named_parameters();
+  if (parameters.size() != file.parameters.size()) {
+    throw InvalidInputError(fmt::format("{}: {} parameters, the config has {}", source, file.parameters.size(), parameters.size()));
+  }
+  for (const auto& item : parameters) {
+    const WeightArray& array = file.parameter(item.key(), source);
+    if (array.shape != item.value().sizes().vec()) {
+      throw InvalidInputError(fmt::format("{}: weights do not match the config ({} is {} in the file, {} in the config)", source, item.key(),
+                                          fmt::join(array.shape, "x"), fmt::join(item.value().sizes().vec(), "x")));
+    }
+    item.value().copy_(torch::from_blob(const_cast<float*>(array.values.data()), item.value().sizes(), torch::kFloat32));
+  }
+  return model;
+}
+
+namespace {
+
+/// Formats 1 and 2: a LibTorch archive with the version, config, metadata and (2) the
+/// weights' fingerprint beside the weights.
+LoadedModel load_libtorch_model(const std::filesystem::path& path) {
   const std::string source = path.string();
-  require_readable_file(path);
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(source, torch::Device(torch::kCPU));  // a model trained on a GPU loads here too
@@ -83,7 +105,7 @@ LoadedModel load_model(const std::filesystem::path& path) {
     throw ParseError(fmt::format("{}: not a skinpose model file (no format version or config)", source));
   }
   const int64_t format = version.item<int64_t>();
-  if (format != kModelFormatVersion && format != kUnfingerprintedModelFormatVersion) {
+  if (format != kFingerprintedLibTorchFormatVersion && format != kUnfingerprintedModelFormatVersion) {
     throw InvalidInputError(fmt::format("{}: model format version {}, this skinpose reads version {}", source, format, kModelFormatVersion));
   }
   LoadedModel loaded;
@@ -105,13 +127,24 @@ LoadedModel load_model(const std::filesystem::path& path) {
     throw InvalidInputError(fmt::format("{}: weights do not match the config ({})", source, first_line(error.what())));
   }
   torch::Tensor fingerprint;
-  if (format == kModelFormatVersion) {
+  if (format == kFingerprintedLibTorchFormatVersion) {
     if (!archive.try_read("skinpose_weights_fingerprint", fingerprint) ||
         static_cast<std::uint64_t>(fingerprint.item<int64_t>()) != weights_fingerprint(*loaded.model)) {
       throw ParseError(fmt::format("{}: damaged model file: its weights do not match their checksum", source));
     }
   }
   return loaded;
+}
+
+}  // namespace
+
+LoadedModel load_model(const std::filesystem::path& path) {
+  try {
+    const ModelFile file = read_model_file(path);
+    return {model_from_file(file, path.string()), file.metadata};
+  } catch (const LibTorchModelFileError&) {
+    return load_libtorch_model(path);
+  }
 }
 
 }  // namespace skinpose

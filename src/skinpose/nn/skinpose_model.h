@@ -1,9 +1,9 @@
 #pragma once
 /// \file skinpose_model.h
-/// The whole network (rigging + transfer) with its config, and the model file: a LibTorch
-/// archive holding a format version, the config and free-form metadata as JSON, the weights
-/// and their fingerprint. Loading checks the version, every parameter's shape and the
-/// fingerprint, so a damaged file is an error rather than a silently different model.
+/// The whole network (rigging + transfer) with its config, and the model file
+/// (forward/model_file.h, written as format 3; formats 1 and 2, LibTorch archives, still
+/// load). Loading checks the version, every parameter's shape and the fingerprint, so a
+/// damaged file is an error rather than a silently different model.
 
 #include <filesystem>
 #include <string>
@@ -12,15 +12,16 @@
 #include <torch/nn/module.h>
 #include <torch/serialize/input-archive.h>
 
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/model_file.h"
+#include "skinpose/forward/network_config.h"
 #include "skinpose/nn/rigging_net.h"
 #include "skinpose/nn/transfer_net.h"
 
 namespace skinpose {
 
-/// Bumped whenever the file layout or the meaning of a parameter changes.
-inline constexpr int kModelFormatVersion = 2;
-/// Version 1 is version 2 without the weights' fingerprint; it still loads, unchecked.
+/// Format 2: a LibTorch archive with the weights' fingerprint.
+inline constexpr int kFingerprintedLibTorchFormatVersion = 2;
+/// Format 1 is format 2 without the weights' fingerprint; it still loads, unchecked.
 inline constexpr int kUnfingerprintedModelFormatVersion = 1;
 
 class SkinposeModelImpl : public torch::nn::Module {
@@ -36,7 +37,13 @@ class SkinposeModelImpl : public torch::nn::Module {
 };
 TORCH_MODULE(SkinposeModel);
 
-/// Writes atomically. `metadata`: training data, steps, revision — anything JSON.
+/// The model's parameters as a model file's.
+ModelFile model_file(SkinposeModel& model, const nlohmann::json& metadata = nlohmann::json::object());
+/// A model with a file's parameters. Throws InvalidInputError naming `source` when one is
+/// missing or has another shape.
+SkinposeModel model_from_file(const ModelFile& file, const std::string& source);
+
+/// Writes format 3, atomically. `metadata`: training data, steps, revision — anything JSON.
 void save_model(const std::filesystem::path& path, SkinposeModel& model, const nlohmann::json& metadata = nlohmann::json::object());
 
 /// Loads `weights` (a model file's or a checkpoint's) into `model`, checking that every
@@ -48,8 +55,9 @@ struct LoadedModel {
   SkinposeModel model{nullptr};
   nlohmann::json metadata;
 };
-/// Throws IoError (missing), ParseError (not a model file, truncated, damaged weights) or
-/// InvalidInputError (another format version, mismatched parameters), naming the file.
+/// Any format (1–3). Throws IoError (missing), ParseError (not a model file, truncated,
+/// damaged weights) or InvalidInputError (another format version, mismatched parameters),
+/// naming the file.
 LoadedModel load_model(const std::filesystem::path& path);
 
 }  // namespace skinpose

@@ -11,7 +11,7 @@
 #include <torch/nn/modules/container/modulelist.h>
 #include <torch/nn/modules/linear.h>
 
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 
 namespace skinpose {
 

@@ -98,10 +98,10 @@ std::string mesh_bytes(const Mesh& mesh, const std::string& extension, const Req
 }  // namespace
 
 struct PoseServer::State {
-  SkinposeModel model{nullptr};
+  std::unique_ptr<PoseNetworks> networks;
   ServerOptions options;
   httplib::Server http;
-  std::mutex networks;  // one request at a time through the networks
+  std::mutex networks_busy;  // one request at a time through the networks
   bool bound = false;
   std::atomic<bool> running{false}, stop_requested{false};
 
@@ -123,8 +123,8 @@ struct PoseServer::State {
     Mesh mesh = read_upload(request, "mesh", folder);
     Rig rig;
     {
-      const std::lock_guard<std::mutex> lock(networks);
-      rig = predict_rig(model, mesh, "mesh", {});
+      const std::lock_guard<std::mutex> lock(networks_busy);
+      rig = predict_rig(*networks, mesh, "mesh", {});
     }
     mesh.skin = rig_skin(rig);
     response.set_content(mesh_bytes(mesh, ".glb", folder), "model/gltf-binary");
@@ -142,8 +142,8 @@ struct PoseServer::State {
     transfer_options.reference_name = "reference";
     PoseTransferResult result;
     {
-      const std::lock_guard<std::mutex> lock(networks);
-      result = transfer_pose(model, source, reference, transfer_options);
+      const std::lock_guard<std::mutex> lock(networks_busy);
+      result = transfer_pose(*networks, source, reference, transfer_options);
     }
     Mesh out = std::move(result.posed);
     if (format == "glb") out.skin = posed_skin(result);
@@ -151,8 +151,8 @@ struct PoseServer::State {
   }
 };
 
-PoseServer::PoseServer(SkinposeModel model, ServerOptions options) : state_(std::make_unique<State>()) {
-  state_->model = std::move(model);
+PoseServer::PoseServer(std::unique_ptr<PoseNetworks> networks, ServerOptions options) : state_(std::make_unique<State>()) {
+  state_->networks = std::move(networks);
   state_->options = std::move(options);
   State& state = *state_;
   httplib::Server& http = state.http;

@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "skinpose/nn/skinpose_model.h"
+#include "skinpose/forward/pose_networks.h"
 
 namespace skinpose {
 
@@ -30,7 +30,7 @@ struct ServerOptions {
 class PoseServer {
  public:
   /// Throws IoError when `options.web_root` is set but is not a folder.
-  PoseServer(SkinposeModel model, ServerOptions options);
+  PoseServer(std::unique_ptr<PoseNetworks> networks, ServerOptions options);
   ~PoseServer();
   PoseServer(const PoseServer&) = delete;
   PoseServer& operator=(const PoseServer&) = delete;

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/data/pair_generator.h"
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 #include "skinpose/train/training_step.h"
 
 namespace skinpose {

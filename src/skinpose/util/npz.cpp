@@ -1,7 +1,6 @@
 #include "skinpose/util/npz.h"
 
-#include <zip.h>
-
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <memory>
@@ -9,9 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
-#include "skinpose/util/read_file.h"
+#include "skinpose/util/zip_archive.h"
 
 namespace skinpose {
 
@@ -73,16 +71,26 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
     if (i >= shape_text.size() || shape_text[i] == ')') break;
     std::size_t end = i;
     while (end < shape_text.size() && std::isdigit(static_cast<unsigned char>(shape_text[end]))) ++end;
-    if (end == i) throw ParseError(fmt::format("{}: bad npy shape {}", source, shape_text));
+    // A dimension can never exceed the bytes that hold it: longer digit strings are damage.
+    if (end == i || end - i > 12) throw ParseError(fmt::format("{}: bad npy shape {}", source, shape_text));
     array.shape.push_back(std::stoll(shape_text.substr(i, end - i)));
     i = end;
   }
   if (descr.size() < 5) throw ParseError(fmt::format("{}: bad npy dtype {}", source, descr));
   const char order = descr[1];
   const char kind = descr[2];
-  const int width = std::stoi(descr.substr(3, descr.size() - 4));
+  const std::string width_text = descr.substr(3, descr.size() - 4);
+  const int width = width_text.size() == 1 && std::isdigit(static_cast<unsigned char>(width_text[0])) ? width_text[0] - '0' : 0;
   const bool swap = (order == '>') != (std::endian::native == std::endian::big) && order != '|';
-  const std::int64_t count = array.size();
+  if (width < 1 || width > 8) throw ParseError(fmt::format("{}: unsupported npy dtype {}", source, descr));
+  // The product of the dimensions, bounded by the data so that it cannot overflow.
+  std::int64_t count = 1;
+  for (const std::int64_t extent : array.shape) {
+    if (extent != 0 && count > static_cast<std::int64_t>(bytes.size()) / extent) {
+      throw ParseError(fmt::format("{}: truncated: npy data shorter than shape {} of {}", source, shape_text, descr));
+    }
+    count *= extent;
+  }
   const std::size_t data_start = header_start + header_length;
   if (data_start + static_cast<std::size_t>(count * width) > bytes.size()) {
     throw ParseError(fmt::format("{}: truncated: npy data shorter than shape {} of {}", source, shape_text, descr));
@@ -122,12 +130,13 @@ NpyArray parse_npy(std::string_view bytes, const std::string& source) {
   return array;
 }
 
-std::string encode_npy(const NpyArray& array) {
+std::string encode_npy(const NpyArray& array, NpyType type) {
   // NumPy's tuple syntax: "()", "(5,)", "(3, 4)".
   std::string shape = "(";
   for (std::size_t d = 0; d < array.shape.size(); ++d) shape += (d == 0 ? "" : ", ") + std::to_string(array.shape[d]);
   shape += array.shape.size() == 1 ? ",)" : ")";
-  std::string header = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': {}, }}", shape);
+  const bool single = type == NpyType::float32;
+  std::string header = fmt::format("{{'descr': '{}', 'fortran_order': False, 'shape': {}, }}", single ? "<f4" : "<f8", shape);
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
   std::string out(kMagic);
@@ -136,62 +145,33 @@ std::string encode_npy(const NpyArray& array) {
   out += static_cast<char>(header.size() & 0xff);
   out += static_cast<char>(header.size() >> 8);
   out += header;
+  out.reserve(out.size() + array.values.size() * (single ? 4 : 8));
   for (const double value : array.values) {
     unsigned char raw[8];
-    std::memcpy(raw, &value, 8);
-    if (std::endian::native == std::endian::big) std::reverse(raw, raw + 8);
-    out.append(reinterpret_cast<const char*>(raw), 8);
+    const float narrow = static_cast<float>(value);
+    if (single) std::memcpy(raw, &narrow, 4);
+    else std::memcpy(raw, &value, 8);
+    const int width = single ? 4 : 8;
+    if (std::endian::native == std::endian::big) std::reverse(raw, raw + width);
+    out.append(reinterpret_cast<const char*>(raw), static_cast<std::size_t>(width));
   }
   return out;
 }
 
 std::map<std::string, NpyArray> read_npz(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  require_readable_file(path);
-  int error_code = 0;
-  std::unique_ptr<zip_t, decltype(&zip_close)> archive(zip_open(source.c_str(), ZIP_RDONLY, &error_code), &zip_close);
-  if (!archive) throw ParseError(fmt::format("{}: not an npz (zip) archive", source));
   std::map<std::string, NpyArray> arrays;
-  const zip_int64_t entries = zip_get_num_entries(archive.get(), 0);
-  for (zip_int64_t e = 0; e < entries; ++e) {
-    zip_stat_t stat;
-    if (zip_stat_index(archive.get(), static_cast<zip_uint64_t>(e), 0, &stat) != 0) throw ParseError(fmt::format("{}: unreadable zip entry {}", source, e));
-    std::string name = stat.name;
-    std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(zip_fopen_index(archive.get(), static_cast<zip_uint64_t>(e), 0), &zip_fclose);
-    if (!file) throw ParseError(fmt::format("{}: cannot open entry {}", source, name));
-    std::string bytes(static_cast<std::size_t>(stat.size), '\0');
-    if (zip_fread(file.get(), bytes.data(), stat.size) != static_cast<zip_int64_t>(stat.size)) {
-      throw ParseError(fmt::format("{}: truncated entry {}", source, name));
-    }
+  for (const auto& [entry, bytes] : read_zip_entries(path)) {
+    std::string name = entry;
     if (name.ends_with(".npy")) name.resize(name.size() - 4);
-    arrays[name] = parse_npy(bytes, source + ":" + name);
+    arrays[name] = parse_npy(bytes, path.string() + ":" + name);
   }
   return arrays;
 }
 
-void write_npz(const std::filesystem::path& path, const std::map<std::string, NpyArray>& arrays) {
-  // libzip writes to a path of its own choosing; build beside the target, then move it in.
-  std::filesystem::path temporary = path;
-  temporary += ".building.tmp";
-  std::filesystem::remove(temporary);
-  int error_code = 0;
-  zip_t* archive = zip_open(temporary.string().c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error_code);
-  if (archive == nullptr) throw IoError(fmt::format("{}: cannot create", path.string()));
-  std::vector<std::string> buffers;
-  buffers.reserve(arrays.size());
-  for (const auto& [name, array] : arrays) {
-    buffers.push_back(encode_npy(array));
-    zip_source_t* source = zip_source_buffer(archive, buffers.back().data(), buffers.back().size(), 0);
-    if (source == nullptr || zip_file_add(archive, (name + ".npy").c_str(), source, ZIP_FL_OVERWRITE) < 0) {
-      zip_discard(archive);
-      throw IoError(fmt::format("{}: cannot add {}", path.string(), name));
-    }
-  }
-  if (zip_close(archive) != 0) {
-    zip_discard(archive);
-    throw IoError(fmt::format("{}: write failed", path.string()));
-  }
-  std::filesystem::rename(temporary, path);
+void write_npz(const std::filesystem::path& path, const std::map<std::string, NpyArray>& arrays, NpyType type) {
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (const auto& [name, array] : arrays) entries.emplace_back(name + ".npy", encode_npy(array, type));
+  write_zip_entries(path, entries);
 }
 
 }  // namespace skinpose

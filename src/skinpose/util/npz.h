@@ -21,13 +21,16 @@ struct NpyArray {
 
 /// Parses one .npy file's bytes; `source` names it in errors (ParseError).
 NpyArray parse_npy(std::string_view bytes, const std::string& source);
-/// Little-endian float64 .npy bytes of a C-order array.
-std::string encode_npy(const NpyArray& array);
+/// How values are stored when written.
+enum class NpyType { float64, float32 };
+
+/// Little-endian .npy bytes of a C-order array.
+std::string encode_npy(const NpyArray& array, NpyType type = NpyType::float64);
 
 /// Every array of an .npz archive by name (without ".npy"). IoError for a missing file,
 /// ParseError for something that is not an npz.
 std::map<std::string, NpyArray> read_npz(const std::filesystem::path& path);
-/// Writes an uncompressed .npz of float64 arrays. Atomic.
-void write_npz(const std::filesystem::path& path, const std::map<std::string, NpyArray>& arrays);
+/// Writes an uncompressed .npz. Atomic.
+void write_npz(const std::filesystem::path& path, const std::map<std::string, NpyArray>& arrays, NpyType type = NpyType::float64);
 
 }  // namespace skinpose

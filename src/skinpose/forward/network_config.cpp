@@ -1,4 +1,4 @@
-#include "skinpose/nn/network_config.h"
+#include "skinpose/forward/network_config.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
