@@ -8,9 +8,11 @@
 #include "cli_main.h"
 #include "commands.h"
 #include "forward_command.h"
+#include "skinpose/util/allocator.h"
 #include "skinpose/util/thread_count.h"
 
 int main(int argc, char** argv) {
+  skinpose::keep_freed_memory_for_reuse();
   CLI::App app("skinpose: pose transfer between character meshes, and automatic rigging");
   app.require_subcommand(1);
   skinpose::cli::add_threads_option(app, skinpose::set_requested_thread_count);

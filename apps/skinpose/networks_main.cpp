@@ -4,7 +4,7 @@
 
 #include "cli_main.h"
 #include "commands.h"
-#include "skinpose/runtime/allocator.h"
+#include "skinpose/util/allocator.h"
 #include "skinpose/runtime/threads.h"
 
 int main(int argc, char** argv) {

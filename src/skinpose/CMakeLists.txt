@@ -3,6 +3,7 @@
 
 # util/: errors, file helpers. Uses nothing of ours.
 add_library(skinpose_util
+  util/allocator.cpp
   util/atomic_file.cpp
   util/file_extension.cpp
   util/gzip_file.cpp
@@ -84,10 +85,8 @@ add_library(skinpose_forward
   forward/network_config.cpp
   forward/network_input.cpp
   forward/skinning_layers.cpp)
-# The system BLAS by its runtime name (Debian: libblas.so.3, OpenBLAS through alternatives),
-# the one LibTorch calls, so that no BLAS -dev package is needed.
-find_library(SKINPOSE_BLAS_LIBRARY NAMES libblas.so.3 blas REQUIRED)
-target_link_libraries(skinpose_forward PUBLIC skinpose_body nlohmann_json::nlohmann_json PRIVATE ${SKINPOSE_BLAS_LIBRARY})
+# The system BLAS is opened when the networks first run (forward/blas_gemm.cpp), not linked.
+target_link_libraries(skinpose_forward PUBLIC skinpose_body nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 skinpose_enable_warnings(skinpose_forward)
 
 # nn/: the networks (LibTorch). Uses mesh/ only for topology as tensors.
@@ -172,7 +171,7 @@ target_link_libraries(skinpose_render PUBLIC skinpose_mesh)
 skinpose_enable_warnings(skinpose_render)
 
 # runtime/: process-wide compute settings (threads) for LibTorch.
-add_library(skinpose_runtime runtime/allocator.cpp runtime/threads.cpp)
+add_library(skinpose_runtime runtime/threads.cpp)
 target_link_libraries(skinpose_runtime PUBLIC skinpose_util torch)
 skinpose_enable_warnings(skinpose_runtime)
 

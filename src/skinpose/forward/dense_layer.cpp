@@ -36,8 +36,8 @@ FeatureMatrix DenseLayer::apply(const FeatureMatrix& x) const {
 }
 
 void leaky_in_place(FeatureMatrix& x) {
-  float* data = x.data();
-  for (Eigen::Index i = 0; i < x.size(); ++i) data[i] = data[i] > 0.0f ? data[i] : 0.2f * data[i];
+  // max(x, 0.2x) is x above 0 and 0.2x below: LeakyReLU, in packed instructions.
+  x.array() = x.array().max(0.2f * x.array());
 }
 
 FeatureMatrix side_by_side(const FeatureMatrix& a, const FeatureMatrix& b) {

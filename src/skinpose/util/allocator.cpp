@@ -1,4 +1,4 @@
-#include "skinpose/runtime/allocator.h"
+#include "skinpose/util/allocator.h"
 
 #include <malloc.h>
 
