@@ -101,8 +101,8 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>" SKINPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests skinpose_cli)
 
-skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp)
-target_link_libraries(cli_model_tests PRIVATE skinpose_nn assimp::assimp nlohmann_json::nlohmann_json)
+skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp apps/cli_kill_test.cpp)
+target_link_libraries(cli_model_tests PRIVATE skinpose_nn skinpose_train assimp::assimp nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_model_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
 add_dependencies(cli_model_tests skinpose_cli)
 

@@ -116,6 +116,7 @@ add_library(skinpose_train
   train/losses.cpp
   train/trainer.cpp
   train/training_batch.cpp
+  train/training_log.cpp
   train/training_step.cpp)
 target_link_libraries(skinpose_train PUBLIC skinpose_nn skinpose_data)
 # c10d's backends are compiled into libtorch; their headers need gloo's (libgloo-dev) and the

@@ -16,6 +16,7 @@
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/train/checkpoint.h"
 #include "skinpose/train/cosine_schedule.h"
+#include "skinpose/train/training_log.h"
 #include "skinpose/train/training_batch.h"
 #include "skinpose/train/training_step.h"
 #include "skinpose/util/error.h"
@@ -166,6 +167,8 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     throw InvalidInputError("--device cuda: this LibTorch build has no CUDA, or no GPU is visible");
   }
   const auto started = std::chrono::steady_clock::now();
+  // The initial weights follow --seed: a run started again from scratch is the same run.
+  torch::manual_seed(options.seed);
   SkinposeModel model(options.network);
   if (!options.init.empty() && !options.resume) {  // a checkpoint already holds every weight
     const LoadedModel initial = load_model(options.init);
@@ -214,7 +217,11 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
   // Every rank reads the same files; rank 0's weights win (a random start differs per process).
   if (parallel != nullptr) parallel->broadcast_from_leader(model->parameters());
   std::ofstream log;
-  if (leader) log.open(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
+  if (leader) {
+    // A resumed run repeats the steps after its checkpoint: their lines go first.
+    if (options.resume) trim_training_log(beside(options.out, ".log.jsonl"), options.stages, position);
+    log.open(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
+  }
   Validation last;
   long long steps_this_run = 0;
   bool stopped = false;
