@@ -38,7 +38,7 @@ void add_serve_command(CLI::App& app) {
     std::string host = "127.0.0.1", model, web;
     int port = 8080;
     double max_request_mb = 200;
-    int timeout = 60;
+    int timeout = 10;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("serve", "A local HTTP server that keeps the model loaded, with a web page: GET /, GET /health, POST /rig, POST /transfer");

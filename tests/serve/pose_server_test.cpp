@@ -1,5 +1,12 @@
 #include "skinpose/serve/pose_server.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
 #include <future>
 #include <thread>
 
@@ -207,6 +214,101 @@ TEST(PoseServer, AnAddressInUseIsAnError) {
   } catch (const IoError& error) {
     EXPECT_NE(std::string(error.what()).find(fmt::format("cannot listen on 127.0.0.1:{}", options.port)), std::string::npos) << error.what();
   }
+}
+
+}  // namespace
+}  // namespace skinpose
+
+namespace skinpose {
+namespace {
+
+/// A raw TCP connection to the server, for traffic no HTTP client sends.
+class RawConnection {
+ public:
+  explicit RawConnection(int port) : socket_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(socket_, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
+    const timeval wait{5, 0};
+    ::setsockopt(socket_, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof(wait));
+  }
+  ~RawConnection() { ::close(socket_); }
+  RawConnection(const RawConnection&) = delete;
+  RawConnection& operator=(const RawConnection&) = delete;
+  bool connected() const { return connected_; }
+  void send(const std::string& bytes) const { (void)::send(socket_, bytes.data(), bytes.size(), MSG_NOSIGNAL); }
+  /// What the server answers first (empty when it closes without a word).
+  std::string answer() const {
+    char buffer[4096];
+    const ssize_t got = ::recv(socket_, buffer, sizeof(buffer), 0);
+    return got > 0 ? std::string(buffer, static_cast<std::size_t>(got)) : std::string();
+  }
+
+ private:
+  int socket_;
+  bool connected_ = false;
+};
+
+long resident_kilobytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+TEST(PoseServer, BadTrafficNeitherCrashesItNorKeepsOtherClientsOut) {
+  ServerOptions options;
+  options.port = 0;
+  options.timeout = std::chrono::seconds(3);
+  PoseServer server(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
+  const int port = server.bind();
+  std::thread serving([&server] { server.run(); });
+  const long before = resident_kilobytes();
+
+  // Stalled clients: a request line and half a header, then nothing.
+  std::vector<std::unique_ptr<RawConnection>> stalled;
+  for (int i = 0; i < 12; ++i) {
+    stalled.push_back(std::make_unique<RawConnection>(port));
+    ASSERT_TRUE(stalled.back()->connected());
+    stalled.back()->send("POST /transfer HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Le");
+  }
+  // 100 clients at once while the stalled ones still hold their connections: all served.
+  std::atomic<int> served{0};
+  std::vector<std::thread> clients;
+  const auto started = std::chrono::steady_clock::now();
+  for (int i = 0; i < 100; ++i) {
+    clients.emplace_back([&served, port] {
+      httplib::Client client("127.0.0.1", port);
+      client.set_read_timeout(20);
+      const auto result = client.Get("/health");
+      if (result && result->status == 200) ++served;
+    });
+  }
+  for (std::thread& client : clients) client.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(served.load(), 100);
+  EXPECT_LT(seconds, static_cast<double>(options.timeout.count())) << "clients waited behind the stalled connections";
+  // Malformed HTTP and a declared 1 TB upload get an answer (or a close), never a crash.
+  for (int i = 0; i < 10; ++i) {
+    const RawConnection garbage(port);
+    std::string bytes(200, '\0');
+    for (std::size_t b = 0; b < bytes.size(); ++b) bytes[b] = static_cast<char>((b * 37 + static_cast<std::size_t>(i) * 11) % 256);
+    garbage.send(bytes + "\r\n\r\n");
+    const std::string answer = garbage.answer();
+    EXPECT_TRUE(answer.empty() || answer.rfind("HTTP/1.1 4", 0) == 0) << answer.substr(0, 80);
+  }
+  {
+    const RawConnection huge(port);
+    huge.send("POST /transfer HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: multipart/form-data; boundary=x\r\nContent-Length: 1099511627776\r\n\r\n--x\r\n");
+    EXPECT_EQ(huge.answer().substr(0, 12), "HTTP/1.1 413");
+  }
+  stalled.clear();
+  EXPECT_LT(resident_kilobytes() - before, 100 * 1024) << "KB grown";
+  server.stop();
+  serving.join();
 }
 
 }  // namespace

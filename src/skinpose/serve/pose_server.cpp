@@ -161,6 +161,7 @@ PoseServer::PoseServer(std::unique_ptr<PoseNetworks> networks, ServerOptions opt
     const int yes = 1;
     ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
   });
+  http.new_task_queue = [threads = state.options.connection_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   http.set_payload_max_length(state.options.max_request_bytes);
   http.set_read_timeout(state.options.timeout.count());
   http.set_write_timeout(state.options.timeout.count());

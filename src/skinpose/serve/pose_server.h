@@ -23,7 +23,10 @@ struct ServerOptions {
   std::string host = "127.0.0.1";  ///< nothing is served beyond this address
   int port = 8080;                  ///< 0: any free port (bind() says which)
   std::size_t max_request_bytes = std::size_t{200} << 20;
-  std::chrono::seconds timeout{60};  ///< read and write timeout of every connection
+  std::chrono::seconds timeout{10};  ///< read and write timeout of every connection (each read, not the whole upload)
+  /// Connections served at once. A client that stalls holds one until its timeout, so there
+  /// are many more than the 2 requests the networks run at a time (one after the other).
+  int connection_threads = 32;
   std::filesystem::path web_root;    ///< the page's folder, served at / (empty: no page)
 };
 
