@@ -9,7 +9,7 @@
 #include "skinpose/nn/knn.h"
 #include "skinpose/nn/mesh_topology.h"
 #include "skinpose/nn/skinpose_model.h"
-#include "skinpose/runtime/allocator.h"
+#include "skinpose/util/allocator.h"
 #include "skinpose/runtime/threads.h"
 #include "skinpose/train/training_step.h"
 #include "skinpose/mesh/simplify.h"

@@ -17,6 +17,7 @@ packages=(
   assimp-utils                           # the assimp CLI: converts one of them to an animated GLB in a test
   pybind11-dev python3-dev python3-numpy python3-pytest  # `import skinpose` (build/python) and its tests
   nodejs                                 # the serve page's three.js and its browser test come from the npm registry
+  clang libfuzzer-14-dev                 # the fuzz targets (scripts/fuzz.sh; CI runs their smoke)
 )
 # Debian's Blender runs the add-on's test (tests/blender/); without its recommends it installs in ~35 s.
 # Debian's Chromium runs the page's browser test (tests/web/).

@@ -7,6 +7,7 @@ add_library(skinpose_util
   util/atomic_file.cpp
   util/file_extension.cpp
   util/gzip_file.cpp
+  util/json_file.cpp
   util/npz.cpp
   util/zip_archive.cpp
   util/parallel_for.cpp
@@ -14,7 +15,7 @@ add_library(skinpose_util
   util/read_file.cpp
   util/thread_count.cpp)
 target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
+target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
 
 # mesh/: the Mesh type, file formats, topology, canonical frame.

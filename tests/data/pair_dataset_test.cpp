@@ -51,6 +51,14 @@ TEST(PairDataset, ManifestErrorsNameTheFile) {
   EXPECT_THROW(read_pair_manifest(dir.path("")), IoError);
   dir.write("manifest.json", "{\"format\": \"something-else\"}");
   EXPECT_THROW(read_pair_manifest(dir.path("")), ParseError);
+  // Fuzzing found these escaping as the JSON library's own exceptions (docs/reliability.md).
+  dir.write("manifest.json", "{\"format\": [\"skinpose-pairs\"], \"protocol\": 7}");
+  EXPECT_THROW(read_pair_manifest(dir.path("")), ParseError);
+  EXPECT_THROW(read_pair_protocol(dir.path("")), ParseError);
+  dir.write("manifest.json", "{\"format\": \"skinpose-pairs\", \"version\": 9999E9999999999}");
+  EXPECT_THROW(read_pair_manifest(dir.path("")), ParseError);
+  dir.write("manifest.json", "{\"format\": \"skinpose-pairs\", \"version\": \"1\"}");
+  EXPECT_THROW(read_pair_manifest(dir.path("")), InvalidInputError);
 }
 
 }  // namespace

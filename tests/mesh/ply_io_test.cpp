@@ -57,6 +57,17 @@ TEST(PlyIo, SkipsUnknownPropertiesAndElementsAndTriangulatesPolygons) {
   EXPECT_EQ(mesh.triangles.row(2), Eigen::RowVector3i(2, 3, 4));
 }
 
+TEST(PlyIo, AnElementWithoutPropertiesIsSkippedHoweverManyItDeclares) {
+  // Fuzzing found a header declaring 10^15 instances of an element with no properties: the
+  // reader looped over them, reading nothing (docs/reliability.md).
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement nothing 1000000000000000\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const Mesh mesh = parse_ply(text, "empty_element.ply");
+  EXPECT_EQ(mesh.vertex_count(), 3);
+  EXPECT_EQ(mesh.triangle_count(), 1);
+}
+
 TEST(PlyIo, TruncatedBinaryNamesTheElement) {
   test::ScratchDir dir;
   write_ply(dir.path("full.ply"), test::icosphere(1), PlyFormat::binary_little_endian);

@@ -32,6 +32,14 @@ TEST(Rig, JsonRoundTripIsExact) {
   EXPECT_EQ(dominant_joints(back), (std::vector<int>{1, 2}));
 }
 
+TEST(Rig, JsonOfTheWrongShapeIsAParseErrorNeverTheJsonLibrarys) {
+  // Inputs fuzzing found escaping as nlohmann's exceptions (docs/reliability.md).
+  test::ScratchDir dir;
+  EXPECT_THROW(read_rig(dir.write("overflow.json", "{\"format\": 9999E9999999999999999999999999999999}")), ParseError);
+  EXPECT_THROW(read_rig(dir.write("array.json", "{\"format\": [1, 2], \"version\": {}}")), ParseError);
+  EXPECT_THROW(read_rig(dir.write("list.json", "[1, 2, 3]")), ParseError);
+}
+
 TEST(Rig, ValidationNamesTheProblem) {
   Rig rig = three_joint_rig();
   rig.vertex_weights(1, 1) = 0.2f;

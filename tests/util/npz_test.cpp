@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
+#include "skinpose/util/read_file.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -53,6 +54,29 @@ TEST(Npz, RoundTripsArrays) {
   EXPECT_EQ(back.at("vector").values, arrays.at("vector").values);
   EXPECT_THROW(read_npz(dir.path("missing.npz")), IoError);
   EXPECT_THROW(read_npz(dir.write("bad.npz", "PK but not really")), ParseError);
+}
+
+}  // namespace
+}  // namespace skinpose
+
+namespace skinpose {
+namespace {
+
+TEST(Npz, AnEntryClaimingMoreBytesThanTheFileHoldsIsRefusedBeforeItIsRead) {
+  // Fuzzing found a 540-byte npz whose stored entry claimed 721 MB: it was allocated and
+  // zero-filled (seconds) before the read failed. Claims are now checked against the file.
+  test::ScratchDir dir;
+  write_npz(dir.path("a.npz"), {{"a", {{2}, {1.0, 2.0}}}});
+  std::string bytes = read_file_bytes(dir.path("a.npz"));
+  const std::size_t central = bytes.find("PK\x01\x02");
+  ASSERT_NE(central, std::string::npos);
+  for (int i = 0; i < 4; ++i) bytes[central + 24 + static_cast<std::size_t>(i)] = i == 3 ? '\x2a' : '\x00';  // uncompressed size: 704 MB
+  try {
+    read_npz(dir.write("claims.npz", bytes));
+    ADD_FAILURE() << "read";
+  } catch (const ParseError& error) {
+    EXPECT_NE(std::string(error.what()).find("claims 704643072 bytes"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "skinpose/mesh/subdivide.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/json_file.h"
 #include "skinpose/util/parallel_for.h"
 #include "skinpose/util/progress_bar.h"
 #include "skinpose/util/read_file.h"
@@ -127,17 +128,13 @@ namespace {
 
 nlohmann::json read_manifest(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "manifest.json";
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(read_file_bytes(path));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw ParseError(fmt::format("{}: not valid JSON (byte {})", path.string(), error.byte));
-  }
-  if (!manifest.is_object() || manifest.value("format", "") != kManifestFormat) {
+  const nlohmann::json manifest = read_json_file(path);
+  if (string_field(manifest, "format") != kManifestFormat) {
     throw ParseError(fmt::format("{}: not a skinpose pair manifest", path.string()));
   }
-  if (manifest.value("version", 0) != kManifestVersion) {
-    throw InvalidInputError(fmt::format("{}: manifest version {} is not supported (expected {})", path.string(), manifest.value("version", 0), kManifestVersion));
+  if (integer_field(manifest, "version") != kManifestVersion) {
+    throw InvalidInputError(fmt::format("{}: manifest version {} is not supported (expected {})", path.string(), integer_field(manifest, "version"),
+                                        kManifestVersion));
   }
   return manifest;
 }
@@ -161,8 +158,7 @@ std::vector<PairFiles> read_pair_manifest(const std::filesystem::path& directory
 
 std::string read_pair_protocol(const std::filesystem::path& directory) {
   const nlohmann::json manifest = read_manifest(directory);
-  const auto found = manifest.find("protocol");
-  return found != manifest.end() && found->is_string() ? found->get<std::string>() : "generated";
+  return string_field(manifest, "protocol", "generated");
 }
 
 }  // namespace skinpose

@@ -126,7 +126,8 @@ class GltfReader {
     std::vector<std::int32_t> order;
     if (primitive.indices >= 0) {
       for (const double index : read_accessor(primitive.indices, 1)) {
-        if (index < 0 || index >= static_cast<double>(count)) fail(fmt::format("primitive index {} out of range ({} vertices)", index, count));
+        // Written so that NaN fails too (it compares false both ways).
+        if (!(index >= 0 && index < static_cast<double>(count))) fail(fmt::format("primitive index {} out of range ({} vertices)", index, count));
         order.push_back(base + static_cast<std::int32_t>(index));
       }
     } else {

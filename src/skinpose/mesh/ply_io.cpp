@@ -242,7 +242,9 @@ Mesh read_body(const Header& header, Values& values, const std::string& source) 
     if (is_face && index_list < 0) {
       throw ParseError(fmt::format("{}: face element has no vertex_indices list", source));
     }
-    for (long long i = 0; i < element.count; ++i) {
+    // An element without properties holds no bytes, however many instances it declares.
+    const long long instances = element.properties.empty() ? 0 : element.count;
+    for (long long i = 0; i < instances; ++i) {
       values.begin_instance(element, i);
       float xyz[3] = {0, 0, 0};
       for (std::size_t p = 0; p < element.properties.size(); ++p) {

@@ -9,6 +9,7 @@
 
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/json_file.h"
 #include "skinpose/util/read_file.h"
 
 namespace skinpose {
@@ -108,17 +109,12 @@ void write_rig(const std::filesystem::path& path, const Rig& rig) {
 
 Rig read_rig(const std::filesystem::path& path) {
   const std::string source = path.string();
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(read_file_bytes(path));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw ParseError(fmt::format("{}: not valid JSON (byte {})", source, error.byte));
-  }
-  if (!json.is_object() || json.value("format", "") != kRigFormat) {
+  const nlohmann::json json = read_json_file(path);
+  if (string_field(json, "format") != kRigFormat) {
     throw ParseError(fmt::format("{}: not a skinpose rig file (expected \"format\": \"{}\")", source, kRigFormat));
   }
-  if (json.value("version", 0) != kRigVersion) {
-    throw InvalidInputError(fmt::format("{}: rig format version {} is not supported (expected {})", source, json.value("version", 0), kRigVersion));
+  if (integer_field(json, "version") != kRigVersion) {
+    throw InvalidInputError(fmt::format("{}: rig format version {} is not supported (expected {})", source, integer_field(json, "version"), kRigVersion));
   }
   Rig rig;
   try {

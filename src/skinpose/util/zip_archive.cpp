@@ -2,6 +2,7 @@
 
 #include <zip.h>
 
+#include <algorithm>
 #include <memory>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@ std::map<std::string, std::string> read_zip_entries(const std::filesystem::path&
   std::unique_ptr<zip_t, decltype(&zip_close)> archive(zip_open(source.c_str(), ZIP_RDONLY, &error_code), &zip_close);
   if (!archive) throw NotAZipArchiveError(fmt::format("{}: not a zip archive", source));
   std::map<std::string, std::string> entries;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path);
   const zip_int64_t count = zip_get_num_entries(archive.get(), 0);
   for (zip_int64_t e = 0; e < count; ++e) {
     zip_stat_t stat;
@@ -26,7 +28,14 @@ std::map<std::string, std::string> read_zip_entries(const std::filesystem::path&
       throw ParseError(fmt::format("{}: unreadable zip entry {}", source, e));
     }
     const std::string name = stat.name;
-    if (stat.size > kMaxZipEntryBytes) throw ParseError(fmt::format("{}: entry {} claims {} bytes", source, name, stat.size));
+    // A stored entry is as large as its bytes in the file, and deflate expands at most ~1032:1:
+    // a size claimed beyond that is damage, refused before it is allocated.
+    const bool stored = (stat.valid & ZIP_STAT_COMP_METHOD) != 0 && stat.comp_method == ZIP_CM_STORE;
+    const bool sized = (stat.valid & ZIP_STAT_COMP_SIZE) != 0;
+    const std::uint64_t most = !sized ? kMaxZipEntryBytes : stored ? stat.comp_size : std::min<std::uint64_t>(kMaxZipEntryBytes, stat.comp_size * 1032 + 1024);
+    if (stat.size > kMaxZipEntryBytes || stat.size > most || (sized && stat.comp_size > file_bytes)) {
+      throw ParseError(fmt::format("{}: entry {} claims {} bytes from {} in the file", source, name, stat.size, sized ? stat.comp_size : 0));
+    }
     std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(zip_fopen_index(archive.get(), static_cast<zip_uint64_t>(e), 0), &zip_fclose);
     if (!file) throw ParseError(fmt::format("{}: cannot open entry {}", source, name));
     std::string bytes(static_cast<std::size_t>(stat.size), '\0');

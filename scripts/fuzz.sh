@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Issue 14 §1: builds the libFuzzer targets (fuzz/) with clang, ASan and UBSan in build-fuzz/,
+# seeds each target's corpus (fuzz/corpus/TARGET, committed, plus fuzz_make_corpus's seeds),
+# and runs every target for SECONDS. A crash, a sanitizer report, a leak, an input slower
+# than 1 s or over 2 GB fails the script; libFuzzer writes the input as
+# build-fuzz/findings/TARGET/crash-* (or leak-, timeout-, oom-).
+# Usage: scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
+# CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time.
+# MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+shift || true
+targets=("$@")
+# assimp is left out unless named: its COLLADA parser allocates 3 GB for an 800-byte file
+# (an open finding, docs/reliability.md) until that reader runs in a child process of its own.
+((${#targets[@]} > 0)) || targets=(obj ply off glb gltf npz bvh morph_target model_file rig_json pair_manifest)
+mkdir -p build-fuzz
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
+  -DSKINPOSE_BUILD_FUZZERS=ON -DSKINPOSE_BUILD_TESTS=OFF -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > build-fuzz/configure.log
+cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_make_corpus "${targets[@]/#/fuzz_}" > build-fuzz/build.log
+rm -rf build-fuzz/seeds && build-fuzz/fuzz/fuzz_make_corpus build-fuzz/seeds
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
+failed=()
+for target in "${targets[@]}"; do
+  corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
+  mkdir -p "$corpus" "$findings" "fuzz/corpus/$target"
+  cp -n fuzz/corpus/"$target"/* build-fuzz/seeds/"$target"/* "$corpus"/ 2> /dev/null || true
+  log=build-fuzz/findings/$target.log
+  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+       -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
+    echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding"
+    if [[ ${MERGE:-0} == 1 ]]; then
+      rm -rf "fuzz/corpus/$target.new" && mkdir -p "fuzz/corpus/$target.new"
+      build-fuzz/fuzz/fuzz_"$target" -merge=1 "fuzz/corpus/$target.new" "$corpus" > "$log.merge" 2>&1
+      rm -rf "fuzz/corpus/$target" && mv "fuzz/corpus/$target.new" "fuzz/corpus/$target"
+    fi
+  else
+    echo "fuzz: $target: FINDING, see $log and $findings/" >&2
+    failed+=("$target")
+  fi
+done
+((${#failed[@]} == 0)) || { echo "fuzz: findings in ${failed[*]}" >&2; exit 1; }
