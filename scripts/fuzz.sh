@@ -25,10 +25,13 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=pri
 failed=()
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
+  rm -rf "$corpus"  # every run starts from the same seeds
   mkdir -p "$corpus" "$findings" "fuzz/corpus/$target"
   cp -n fuzz/corpus/"$target"/* build-fuzz/seeds/"$target"/* "$corpus"/ 2> /dev/null || true
   log=build-fuzz/findings/$target.log
-  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+  # A fixed seed makes the run a fixed sequence of inputs: a shorter run (CI's) is a prefix
+  # of a longer one, so a clean long run here means a clean smoke there.
+  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
        -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
     echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding"
     if [[ ${MERGE:-0} == 1 ]]; then

@@ -1,7 +1,9 @@
 #include "skinpose/mesh/gltf_document.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -89,6 +91,11 @@ class GltfReader {
 
  private:
   [[noreturn]] void fail(const std::string& message) const { document_.fail(message); }
+  /// `value` as a float; an error naming `what` where no float holds it (casting would be UB).
+  float finite_float(double value, const char* what) const {
+    if (!(std::abs(value) <= static_cast<double>(std::numeric_limits<float>::max()))) fail(fmt::format("{} {} is not a finite float", what, value));
+    return static_cast<float>(value);
+  }
   std::vector<double> read_accessor(int index, int components) const { return document_.read_accessor(index, components); }
 
   void visit(int node_index, const Eigen::Matrix4d& parent_world, int depth) {
@@ -120,7 +127,7 @@ class GltfReader {
     check_vertex_count(static_cast<long long>(base + count), document_.source);
     for (std::size_t v = 0; v < count; ++v) {
       const Eigen::Vector4d p = placement * Eigen::Vector4d(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2], 1.0);
-      for (int c = 0; c < 3; ++c) positions_.push_back(static_cast<float>(p[c]));
+      for (int c = 0; c < 3; ++c) positions_.push_back(finite_float(p[c], "position"));
     }
 
     std::vector<std::int32_t> order;
@@ -167,7 +174,10 @@ class GltfReader {
       std::vector<std::pair<std::int32_t, float>> slots;
       for (std::size_t s = 0; s < joint_sets.size(); ++s) {
         for (int k = 0; k < 4; ++k) {
-          slots.emplace_back(static_cast<std::int32_t>(joint_sets[s][4 * v + k]), static_cast<float>(weight_sets[s][4 * v + k]));
+          // JOINTS_n are unsigned bytes or shorts; anything else (a float accessor) is refused.
+          const double joint = joint_sets[s][4 * v + k];
+          if (!(joint >= 0 && joint <= 65535)) fail(fmt::format("JOINTS_{} value {} is not a joint index", s, joint));
+          slots.emplace_back(static_cast<std::int32_t>(joint), finite_float(weight_sets[s][4 * v + k], "weight"));
         }
       }
       influences_.push_back(std::move(slots));
@@ -199,7 +209,7 @@ class GltfReader {
       if (matrices.size() != gltf_skin.joints.size() * 16) fail("inverse bind matrix count differs from joint count");
       for (std::size_t j = 0; j < gltf_skin.joints.size(); ++j) {
         Eigen::Matrix4f matrix;
-        for (int i = 0; i < 16; ++i) matrix(i % 4, i / 4) = static_cast<float>(matrices[16 * j + i]);
+        for (int i = 0; i < 16; ++i) matrix(i % 4, i / 4) = finite_float(matrices[16 * j + i], "inverse bind matrix entry");
         skin.inverse_bind_matrices.push_back(matrix);
       }
     } else {
