@@ -1,8 +1,8 @@
 // Throughput of the mesh core on a 40k-vertex icosphere (a dense scanned character's size).
 #include <benchmark/benchmark.h>
 
-#include "skinpose/mesh/mesh_io.h"
-#include "skinpose/mesh/ply_io.h"
+#include "skinpose/io/mesh_io.h"
+#include "skinpose/io/ply_io.h"
 #include "skinpose/mesh/topology.h"
 #include "support/test_meshes.h"
 

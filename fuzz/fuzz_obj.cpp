@@ -1,6 +1,6 @@
 // libFuzzer target: the OBJ reader.
 #include "fuzz_input.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return skinpose::fuzz::read_input(data, size, "input.obj", [](const std::filesystem::path& path) { (void)skinpose::read_mesh(path); });

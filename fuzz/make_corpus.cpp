@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "skinpose/forward/model_file.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/util/npz.h"
 

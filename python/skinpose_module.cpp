@@ -17,7 +17,7 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/sequence_transfer.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/forward/forward_networks.h"
@@ -62,14 +62,12 @@ py::array_t<typename Matrix::Scalar> to_numpy(const Matrix& matrix) {
   return array;
 }
 
-/// The frame of one mesh from keyword arguments; a reference's unset ones are the source's.
-FrameOptions frame_of(const std::optional<std::string>& up, const std::optional<std::string>& front, std::optional<float> meters_per_unit,
-                      const FrameOptions* fallback = nullptr) {
-  FrameOptions frame = fallback != nullptr ? *fallback : FrameOptions{};
-  if (up) {
-    frame.up = parse_axis(*up);
-    frame.front.reset();  // a new up axis has its own default front
-  }
+/// The frame of one mesh from keyword arguments; axes not given are detected (orientation.h),
+/// as on the command line.
+FrameOptions frame_of(const std::optional<std::string>& up, const std::optional<std::string>& front, std::optional<float> meters_per_unit) {
+  FrameOptions frame;
+  frame.detect_axes = !up;
+  if (up) frame.up = parse_axis(*up);
   if (front) frame.front = parse_axis(*front);
   if (meters_per_unit) {
     if (!(*meters_per_unit > 0)) throw InvalidInputError(fmt::format("meters_per_unit: expected > 0, got {}", *meters_per_unit));
@@ -121,10 +119,16 @@ class PyModel {
     return {predict_rig(*networks_, mesh, "mesh", frame, weight_diffusion)};
   }
 
-  PoseTransferOptions transfer_options(const TransferKeywords& keywords) const {
+  /// A reference's axes are its own keywords, else the source's, else detected, where a
+  /// reference only its shape could orient takes the source's axes (as `skinpose transfer`).
+  PoseTransferOptions transfer_options(const TransferKeywords& keywords, const Mesh& source) const {
     PoseTransferOptions options;
     options.source_frame = frame_of(keywords.up, keywords.front, keywords.meters_per_unit);
-    options.reference_frame = frame_of(keywords.reference_up, keywords.reference_front, keywords.reference_meters_per_unit, &options.source_frame);
+    const bool own_axes = keywords.reference_up || keywords.reference_front;
+    options.reference_frame = own_axes ? frame_of(keywords.reference_up, keywords.reference_front, keywords.reference_meters_per_unit)
+                                       : frame_of(keywords.up, keywords.front, keywords.reference_meters_per_unit);
+    if (options.reference_frame.detect_axes) options.reference_frame.axes_when_shape_only = resolve_orientation(source, options.source_frame);
+    if (!keywords.reference_meters_per_unit) options.reference_frame.meters_per_unit = options.source_frame.meters_per_unit;
     options.fit.iterations = keywords.fit_iterations;
     options.weight_diffusion = keywords.weight_diffusion;
     options.residual_smoothing = keywords.residual_smoothing;
@@ -191,7 +195,7 @@ py::array_t<float> transfer_arrays(PyModel& model, const FloatArray& source_vert
                             const IndexArray& reference_faces, const py::kwargs& kwargs) {
   const Mesh source = mesh_of(source_vertices, source_faces, "source");
   const Mesh reference = mesh_of(reference_vertices, reference_faces, "reference");
-  return to_numpy(model.transfer_mesh(source, reference, model.transfer_options(keywords_of(kwargs))).vertices);
+  return to_numpy(model.transfer_mesh(source, reference, model.transfer_options(keywords_of(kwargs), source)).vertices);
 }
 
 /// Frames: a list of (vertices, faces) pairs, or of vertex arrays that share the source's faces.
@@ -210,7 +214,7 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
     }
   }
   if (references.empty()) throw InvalidInputError("transfer_sequence: no frames");
-  const PoseTransferOptions single = model.transfer_options(keywords_of(kwargs));
+  const PoseTransferOptions single = model.transfer_options(keywords_of(kwargs), source);
   SequenceOptions options;
   options.source_frame = single.source_frame;
   options.reference_frame = single.reference_frame;

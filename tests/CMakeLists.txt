@@ -15,18 +15,11 @@ skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
 
 skinpose_add_tests(mesh_tests
-  mesh/assimp_io_test.cpp
   mesh/canonical_frame_test.cpp
   mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
-  mesh/gltf_animation_test.cpp
-  mesh/gltf_io_test.cpp
-  mesh/makehuman_mesh_test.cpp
   mesh/mesh_info_test.cpp
-  mesh/mesh_io_test.cpp
-  mesh/obj_io_test.cpp
-  mesh/off_io_test.cpp
-  mesh/ply_io_test.cpp
+  mesh/orientation_test.cpp
   mesh/rig_test.cpp
   mesh/simplify_test.cpp
   mesh/subdivide_test.cpp
@@ -35,9 +28,20 @@ skinpose_add_tests(mesh_tests
   mesh/validate_test.cpp
   mesh/weight_diffusion_test.cpp
   mesh/weld_test.cpp)
-target_link_libraries(mesh_tests PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+target_link_libraries(mesh_tests PRIVATE nlohmann_json::nlohmann_json)
+
+skinpose_add_tests(io_tests
+  io/assimp_io_test.cpp
+  io/gltf_animation_test.cpp
+  io/gltf_io_test.cpp
+  io/makehuman_mesh_test.cpp
+  io/mesh_io_test.cpp
+  io/obj_io_test.cpp
+  io/off_io_test.cpp
+  io/ply_io_test.cpp)
+target_link_libraries(io_tests PRIVATE assimp::assimp TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # Tests that need MakeHuman data read it from $SKINPOSE_MAKEHUMAN, else from beside the repo.
-target_compile_definitions(mesh_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
+target_compile_definitions(io_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
 
 skinpose_add_tests(body_tests
   body/bone_alignment_test.cpp

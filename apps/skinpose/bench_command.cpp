@@ -21,7 +21,7 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/sequence_transfer.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/util/thread_count.h"
 #include "skinpose/util/error.h"
 

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 
 namespace skinpose::cli {
 

@@ -12,13 +12,14 @@
 namespace skinpose::cli {
 
 struct FrameFlags {
-  std::string up;              ///< empty: y (or, for a reference, the source's)
-  std::string front;           ///< empty: the default for `up` (or the source's)
+  std::string up;              ///< empty: detected (orientation.h)
+  std::string front;           ///< empty: detected with up, else the default for `up`
   float meters_per_unit = 0;   ///< 0: from the surface area (or the source's setting)
   /// The frame options (throws InvalidInputError for a bad axis).
   FrameOptions options() const;
-  /// The same, with empty flags taken from `fallback`'s.
-  FrameOptions options(const FrameFlags& fallback) const;
+  /// A reference's: its own flags, else the source's flags, else detected, where a reference
+  /// that only its shape could orient takes the source's axes (`source_axes`).
+  FrameOptions reference_options(const FrameFlags& source, const Orientation& source_axes) const;
 };
 
 /// Registers `--{prefix}up`, `--{prefix}front`, `--{prefix}meters-per-unit`.

@@ -5,8 +5,9 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "frame_options.h"
 #include "skinpose/mesh/canonical_frame.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
@@ -22,7 +23,7 @@ void add_render_command(CLI::App& app) {
     int columns = 0;
     float yaw = 25.0f;
     int panel_height = 360;
-    std::string up = "y";
+    FrameFlags frame;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("render", "Draw meshes side by side into a PNG, optionally coloured by dominant joint");
@@ -32,16 +33,18 @@ void add_render_command(CLI::App& app) {
   command->add_option("--columns", options->columns, "panels per row (default: one row)")->check(CLI::Range(1, 1000));
   command->add_option("--yaw", options->yaw, "view turn about the vertical, degrees")->check(CLI::Range(-180.0f, 180.0f));
   command->add_option("--height", options->panel_height, "panel height in pixels")->check(CLI::Range(64, 4096));
-  command->add_option("--up", options->up, "the meshes' up axis, drawn upright: x, y, z, -x, -y or -z (default y)");
+  command->add_option("--up", options->frame.up, "the meshes' up axis, drawn upright: x, y, z, -x, -y or -z (default: detected per mesh)");
+  command->add_option("--front", options->frame.front, "the axis the meshes face, drawn towards the viewer (default: detected with up)");
   command->callback([options] {
     if (options->rigs.size() > options->meshes.size()) {
       throw InvalidInputError(fmt::format("--rig: {} rigs for {} meshes", options->rigs.size(), options->meshes.size()));
     }
-    const Eigen::Matrix3f upright = rotation_to_y_up(parse_axis(options->up));
+    const FrameOptions frame = options->frame.options();
     std::vector<Mesh> meshes;
     for (const std::string& path : options->meshes) {
+      // Drawn as the networks see them: upright, facing the viewer, in meters.
       meshes.push_back(read_mesh(path));
-      meshes.back().vertices = meshes.back().vertices * upright.transpose();
+      meshes.back().vertices = to_canonical(canonical_frame(meshes.back(), frame, path), meshes.back().vertices);
     }
     std::vector<RenderPanel> panels(meshes.size());
     for (std::size_t i = 0; i < meshes.size(); ++i) {

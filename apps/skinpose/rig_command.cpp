@@ -8,7 +8,7 @@
 #include "model_option.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/util/file_extension.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose::cli {
@@ -34,7 +34,9 @@ void add_rig_command(CLI::App& app) {
     }
     const Mesh mesh = read_mesh(options->mesh);
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
-    const Rig rig = predict_rig(*model, mesh, options->mesh, options->frame.options(), options->weight_diffusion);
+    const FrameOptions frame = options->frame.options();
+    fmt::print("{}\n", describe_frame(mesh, frame, options->mesh));
+    const Rig rig = predict_rig(*model, mesh, options->mesh, frame, options->weight_diffusion);
     if (extension == ".json") {
       write_rig(options->out, rig);
     } else {

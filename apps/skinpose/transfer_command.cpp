@@ -11,8 +11,8 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
-#include "skinpose/mesh/gltf_animation.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/gltf_animation.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
 #include "skinpose/util/error.h"
@@ -51,7 +51,8 @@ void run_sequence(const Options& options) {
   const std::unique_ptr<PoseNetworks> model = load_inference_model(options.model);
   SequenceOptions sequence;
   sequence.source_frame = options.frame.options();
-  sequence.reference_frame = options.reference_frame.options(options.frame);
+  sequence.reference_frame = options.reference_frame.reference_options(options.frame, resolve_orientation(source, sequence.source_frame));
+  fmt::print("{}\n{}\n", describe_frame(source, sequence.source_frame, options.source), describe_frame(references.front(), sequence.reference_frame, names.front()));
   sequence.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
@@ -103,7 +104,8 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
   add_model_option(command, options->model);
   add_frame_options(command, options->frame, "", "the source's");
-  add_frame_options(command, options->reference_frame, "reference-", "the reference's (default: as the source's)");
+  add_frame_options(command, options->reference_frame, "reference-",
+                    "the reference's (default: the source's flags, else detected; a reference only its shape could orient takes the source's axes)");
   command->callback([options] {
     if (options->reference.empty() == options->reference_sequence.empty()) {
       throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR|ANIMATED.glb");
@@ -120,7 +122,9 @@ void add_transfer_command(CLI::App& app) {
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
     PoseTransferOptions transfer;
     transfer.source_frame = options->frame.options();
-    transfer.reference_frame = options->reference_frame.options(options->frame);
+    transfer.reference_frame = options->reference_frame.reference_options(options->frame, resolve_orientation(source, transfer.source_frame));
+    fmt::print("{}\n{}\n", describe_frame(source, transfer.source_frame, options->source),
+               describe_frame(reference, transfer.reference_frame, options->reference));
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
     transfer.residual_smoothing = options->residual_smoothing;

@@ -18,24 +18,16 @@ target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
 
-# mesh/: the Mesh type, file formats, topology, canonical frame.
+# mesh/: the Mesh type and its geometry: topology, canonical frame, welding, simplification, the rig.
 add_library(skinpose_mesh
-  mesh/assimp_io.cpp
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
-  mesh/gltf_animation.cpp
-  mesh/gltf_document.cpp
-  mesh/gltf_io.cpp
   mesh/mesh_info.cpp
-  mesh/mesh_io.cpp
-  mesh/obj_io.cpp
-  mesh/off_io.cpp
-  mesh/ply_io.cpp
+  mesh/orientation.cpp
   mesh/rig.cpp
   mesh/simplify.cpp
   mesh/subdivide.cpp
   mesh/subset_interpolation.cpp
-  mesh/text_lines.cpp
   mesh/topology.cpp
   mesh/triangulate.cpp
   mesh/validate.cpp
@@ -43,8 +35,24 @@ add_library(skinpose_mesh
   mesh/weld.cpp)
 target_link_libraries(skinpose_mesh
   PUBLIC skinpose_util Eigen3::Eigen
-  PRIVATE TinyGLTF::TinyGLTF assimp::assimp nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+  PRIVATE nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 skinpose_enable_warnings(skinpose_mesh)
+
+# io/: the file formats: OBJ, PLY, OFF, glTF (scenes, skins, animation playback), assimp.
+add_library(skinpose_io
+  io/assimp_io.cpp
+  io/gltf_animation.cpp
+  io/gltf_document.cpp
+  io/gltf_io.cpp
+  io/mesh_io.cpp
+  io/obj_io.cpp
+  io/off_io.cpp
+  io/ply_io.cpp
+  io/text_lines.cpp)
+target_link_libraries(skinpose_io
+  PUBLIC skinpose_mesh
+  PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
+skinpose_enable_warnings(skinpose_io)
 
 # body/: the 24-joint skeleton, poses, LBS, MakeHuman and SMPL body models.
 add_library(skinpose_body
@@ -64,7 +72,7 @@ add_library(skinpose_body
   body/skeleton.cpp
   body/skinning_fit.cpp
   body/smpl_body.cpp)
-target_link_libraries(skinpose_body PUBLIC skinpose_mesh nlohmann_json::nlohmann_json)
+target_link_libraries(skinpose_body PUBLIC skinpose_io nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_body)
 
 # data/: training pairs and data sets on disk.
@@ -169,7 +177,7 @@ skinpose_enable_warnings(skinpose_serve)
 add_library(skinpose_render
   render/image.cpp
   render/mesh_renderer.cpp)
-target_link_libraries(skinpose_render PUBLIC skinpose_mesh)
+target_link_libraries(skinpose_render PUBLIC skinpose_io)
 skinpose_enable_warnings(skinpose_render)
 
 # runtime/: process-wide compute settings (threads) for LibTorch.

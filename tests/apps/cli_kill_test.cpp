@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/train/checkpoint.h"
 #include "support/synthetic_smpl.h"

@@ -14,7 +14,7 @@
 
 #include "apps/cli_run.h"
 #include "skinpose/body/skeleton.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/nn/tensor_fingerprint.h"

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.h"
-#include "skinpose/mesh/mesh_io.h"
-#include "skinpose/mesh/ply_io.h"
+#include "skinpose/io/mesh_io.h"
+#include "skinpose/io/ply_io.h"
 #include "skinpose/util/read_file.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"

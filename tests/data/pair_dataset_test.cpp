@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/body/smpl_body.h"
-#include "skinpose/mesh/obj_io.h"
+#include "skinpose/io/obj_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"

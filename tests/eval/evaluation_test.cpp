@@ -8,7 +8,7 @@
 #include "skinpose/body/smpl_body.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/metrics.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/util/error.h"
 #include "support/synthetic_smpl.h"

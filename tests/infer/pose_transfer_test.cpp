@@ -112,6 +112,37 @@ TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
   EXPECT_LT((to_canonical(file, skinned) - (skinned_meters.rowwise() - bounding_box(source.vertices).center().transpose())).cwiseAbs().maxCoeff(), 1e-3f);
 }
 
+TEST(PoseTransfer, SmallSeparatePartsMoveRigidly) {
+  ForwardNetworks model = tiny_model(300);
+  Mesh source = stretched_sphere(3, 2.0f);
+  const Eigen::Index body_vertices = source.vertices.rows();
+  // Two eyes: icospheres of 2 cm radius in front of the head, separate from the body.
+  const float top = source.vertices.col(1).maxCoeff();
+  for (const float side : {-0.04f, 0.04f}) {
+    const Mesh eye = test::icosphere(1);
+    const Eigen::Index base = source.vertices.rows(), first = source.triangles.rows();
+    source.vertices.conservativeResize(base + eye.vertices.rows(), 3);
+    source.vertices.bottomRows(eye.vertices.rows()) = (0.02f * eye.vertices).rowwise() + Eigen::RowVector3f(side, 0.8f * top, 0.25f);
+    source.triangles.conservativeResize(first + eye.triangles.rows(), 3);
+    source.triangles.bottomRows(eye.triangles.rows()) = eye.triangles.array() + static_cast<std::int32_t>(base);
+  }
+  const PoseTransferResult result = transfer_pose(model, source, stretched_sphere(3, 1.0f));
+  ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
+  const auto distances = [](const Vertices& v, Eigen::Index begin, Eigen::Index end) {
+    std::vector<float> out;
+    for (Eigen::Index a = begin; a < end; ++a) {
+      for (Eigen::Index b = a + 1; b < end; ++b) out.push_back((v.row(a) - v.row(b)).norm());
+    }
+    return out;
+  };
+  const Eigen::Index eye_vertices = (source.vertices.rows() - body_vertices) / 2;
+  for (int eye = 0; eye < 2; ++eye) {
+    const Eigen::Index begin = body_vertices + eye * eye_vertices, end = begin + eye_vertices;
+    const std::vector<float> before = distances(source.vertices, begin, end), after = distances(result.posed.vertices, begin, end);
+    for (std::size_t k = 0; k < before.size(); ++k) EXPECT_NEAR(after[k], before[k], 1e-5f) << eye;
+  }
+}
+
 TEST(PoseTransfer, SeamSplitCopiesOfAVertexMoveTogether) {
   ForwardNetworks model = tiny_model(300);
   Mesh source = stretched_sphere(4, 2.0f);

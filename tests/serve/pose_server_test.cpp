@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/forward/forward_networks.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 #include "support/test_meshes.h"

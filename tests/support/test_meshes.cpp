@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "skinpose/body/skeleton.h"
@@ -157,6 +158,71 @@ JointPositions standing_skeleton() {
         at("hand", 0.62f, 1.01f, 0);
   }
   return joints;
+}
+
+namespace {
+
+/// Appends an ellipsoid from `a` to `b` (radius `radius` across, reaching `radius` past both ends).
+void append_ellipsoid(Mesh& body, const Eigen::Vector3f& a, const Eigen::Vector3f& b, float radius) {
+  const Mesh sphere = icosphere(2);
+  const Eigen::Vector3f axis = (b - a).norm() > 0 ? Eigen::Vector3f((b - a).normalized()) : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f side = axis.unitOrthogonal(), other = axis.cross(side);
+  const float half_length = 0.5f * (b - a).norm() + radius;
+  const Eigen::Vector3f center = 0.5f * (a + b);
+  const Eigen::Index base = body.vertices.rows();
+  body.vertices.conservativeResize(base + sphere.vertices.rows(), 3);
+  for (Eigen::Index v = 0; v < sphere.vertices.rows(); ++v) {
+    const Eigen::Vector3f p = sphere.vertices.row(v).transpose();
+    body.vertices.row(base + v) = (center + half_length * p.x() * axis + radius * p.y() * side + radius * p.z() * other).transpose();
+  }
+  const Eigen::Index first = body.triangles.rows();
+  body.triangles.conservativeResize(first + sphere.triangles.rows(), 3);
+  body.triangles.bottomRows(sphere.triangles.rows()) = sphere.triangles.array() + static_cast<std::int32_t>(base);
+  // (axis, side, axis × side) is right-handed, so the sphere's outward winding is kept.
+}
+
+}  // namespace
+
+Mesh ellipsoid_body() {
+  Mesh body = skinned_ellipsoid_body();
+  body.skin.reset();
+  return body;
+}
+
+Mesh skinned_ellipsoid_body() {
+  const JointPositions joints = standing_skeleton();
+  const auto& parents = skeleton_joint_parents();
+  Mesh body;
+  body.vertices.resize(0, 3);
+  body.triangles.resize(0, 3);
+  std::vector<int> owner;  // the joint each ellipsoid's vertices follow
+  for (int j = 0; j < kJointCount; ++j) {
+    const int parent = parents[static_cast<std::size_t>(j)];
+    if (parent < 0) continue;
+    const std::string_view name = skeleton_joint_names()[static_cast<std::size_t>(j)];
+    const bool limb = name.find("knee") != std::string_view::npos || name.find("ankle") != std::string_view::npos ||
+                      name.find("elbow") != std::string_view::npos || name.find("wrist") != std::string_view::npos;
+    const float radius = name.find("spine") != std::string_view::npos ? 0.12f : name.find("foot") != std::string_view::npos ? 0.04f : limb ? 0.055f : 0.05f;
+    append_ellipsoid(body, joints.row(parent).transpose(), joints.row(j).transpose(), radius);
+    owner.resize(static_cast<std::size_t>(body.vertices.rows()), parent);
+  }
+  const Eigen::Vector3f head = joints.row(skeleton_joint_index("head")).transpose();
+  append_ellipsoid(body, head + Eigen::Vector3f(0, 0.02f, 0.01f), head + Eigen::Vector3f(0, 0.1f, 0.01f), 0.09f);
+  owner.resize(static_cast<std::size_t>(body.vertices.rows()), skeleton_joint_index("head"));
+
+  Skin skin;
+  for (int j = 0; j < kJointCount; ++j) {
+    skin.joint_names.emplace_back(skeleton_joint_names()[static_cast<std::size_t>(j)]);
+    skin.joint_parents.push_back(parents[static_cast<std::size_t>(j)]);
+    Eigen::Matrix4f inverse_bind = Eigen::Matrix4f::Identity();
+    inverse_bind.block<3, 1>(0, 3) = -joints.row(j).transpose();
+    skin.inverse_bind_matrices.push_back(inverse_bind);
+  }
+  skin.vertex_joints = JointIndices::Zero(body.vertices.rows(), 1);
+  skin.vertex_weights = JointWeights::Ones(body.vertices.rows(), 1);
+  for (Eigen::Index v = 0; v < body.vertices.rows(); ++v) skin.vertex_joints(v, 0) = owner[static_cast<std::size_t>(v)];
+  body.skin = std::move(skin);
+  return body;
 }
 
 }  // namespace skinpose::test

@@ -38,6 +38,14 @@ Skin chain_skin(int vertex_count, int joint_count);
 /// joint positions [24,3] in the SMPL order of skeleton.h.
 JointPositions standing_skeleton();
 
+/// A body of ellipsoids, one around each bone of standing_skeleton and one for the head,
+/// so +Y up, facing +Z, toes forward; 24 components of 162 vertices each, meters.
+Mesh ellipsoid_body();
+
+/// The same with a skin: each ellipsoid weighted 1 to its bone's parent joint (the head's to
+/// the head), joints named as skeleton.h names them, bound where standing_skeleton puts them.
+Mesh skinned_ellipsoid_body();
+
 /// A fresh folder under the system temp directory, removed with its content on destruction.
 class ScratchDir {
  public:

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "skinpose/mesh/obj_io.h"
+#include "skinpose/io/obj_io.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/gzip_file.h"
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "skinpose/mesh/obj_io.h"
+#include "skinpose/io/obj_io.h"
 #include "skinpose/mesh/subdivide.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"

@@ -9,7 +9,7 @@
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/metrics.h"
 #include "skinpose/infer/pose_transfer.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"

@@ -1,10 +1,13 @@
 #include "skinpose/infer/pose_transfer.h"
 
+#include <Eigen/Geometry>
+
 #include "skinpose/body/skinning_fit.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/topology.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
@@ -20,6 +23,7 @@ struct PreparedSource::State {
   Rig rig;               ///< at every welded vertex, canonical frame
   std::unique_ptr<SubsetInterpolator> interpolator;
   VertexRings kept_rings;  ///< of the network mesh, for smoothing residuals
+  std::vector<std::vector<Eigen::Index>> rigid_parts;  ///< welded vertices of each small separate part
 };
 
 namespace {
@@ -31,6 +35,46 @@ struct PreparedReference {
   NetworkMesh network;
   NetworkRig rig;
 };
+
+/// Separate parts of the surface so small that they are rigid pieces (eyes, buttons, armour
+/// plates): components with under `kRigidPartArea` of the surface area.
+constexpr double kRigidPartArea = 0.02;
+
+std::vector<std::vector<Eigen::Index>> small_parts(const Mesh& mesh) {
+  const Components components = connected_components(mesh.vertex_count(), mesh.triangles);
+  if (components.count < 2) return {};
+  std::vector<double> area(static_cast<std::size_t>(components.count), 0.0);
+  double total = 0;
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const Eigen::Vector3f a = mesh.vertices.row(mesh.triangles(f, 0)), b = mesh.vertices.row(mesh.triangles(f, 1)),
+                          c = mesh.vertices.row(mesh.triangles(f, 2));
+    const double triangle = 0.5 * static_cast<double>((b - a).cross(c - a).norm());
+    area[static_cast<std::size_t>(components.labels[static_cast<std::size_t>(mesh.triangles(f, 0))])] += triangle;
+    total += triangle;
+  }
+  std::vector<std::vector<Eigen::Index>> members(static_cast<std::size_t>(components.count));
+  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v) members[static_cast<std::size_t>(components.labels[static_cast<std::size_t>(v)])].push_back(v);
+  std::vector<std::vector<Eigen::Index>> parts;
+  for (std::size_t c = 0; c < members.size(); ++c) {
+    if (members[c].size() >= 3 && area[c] < kRigidPartArea * total) parts.push_back(std::move(members[c]));
+  }
+  return parts;
+}
+
+/// Each part of `posed` replaced by its rest shape under the rigid motion that fits it best
+/// (Kabsch), so that no small part bends or tears.
+void make_parts_rigid(const Vertices& rest, Vertices& posed, const std::vector<std::vector<Eigen::Index>>& parts) {
+  for (const std::vector<Eigen::Index>& part : parts) {
+    const auto count = static_cast<Eigen::Index>(part.size());
+    Vertices part_rest(count, 3), part_posed(count, 3);
+    for (Eigen::Index k = 0; k < count; ++k) part_rest.row(k) = rest.row(part[k]), part_posed.row(k) = posed.row(part[k]);
+    const Eigen::Matrix4f motion =
+        fit_joint_transforms(part_rest, part_posed, JointIndices::Zero(count, 1), JointWeights::Ones(count, 1), {-1}, 0.0f).front();
+    for (Eigen::Index k = 0; k < count; ++k) {
+      posed.row(part[k]) = (motion.topLeftCorner<3, 3>() * part_rest.row(k).transpose() + motion.topRightCorner<3, 1>()).transpose();
+    }
+  }
+}
 
 /// `sweeps` Jacobi steps of r ← ½ r + ½ mean(1-ring of r).
 Vertices smoothed(const Vertices& values, const VertexRings& rings, int sweeps) {
@@ -88,6 +132,7 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
   s.rig = full_resolution_rig(s.config, s.network, skinning_rig, *s.interpolator);
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
+  s.rigid_parts = small_parts(s.welded.mesh);
 }
 
 PreparedSource::~PreparedSource() = default;
@@ -104,7 +149,8 @@ Transforms PreparedSource::file_transforms(const Transforms& canonical) const { 
 Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual) const {
   const State& s = *state_;
   const Vertices skinned = skin_vertices(s.welded.mesh.vertices, s.rig.vertex_joints, s.rig.vertex_weights, canonical_transforms);
-  const Vertices posed = skinned + s.interpolator->interpolate(kept_residual);
+  Vertices posed = skinned + s.interpolator->interpolate(kept_residual);
+  make_parts_rigid(s.welded.mesh.vertices, posed, s.rigid_parts);
   Mesh out = s.file_mesh;
   out.vertices = from_canonical(s.frame, unweld(posed, s.welded.original_to_welded));
   return out;

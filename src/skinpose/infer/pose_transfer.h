@@ -6,7 +6,9 @@
 /// fitted to the network's output (weighted Kabsch, skinning_fit.h) plus the network's
 /// residual over that LBS, carried by SubsetInterpolator. Where every vertex was kept (a mesh
 /// at the network resolution) and the residual is not smoothed, the result is the network's
-/// output exactly. Each mesh is put in the networks' frame first (user_frame.h: axes, units
+/// output exactly. Small separate parts (components under 2 % of the area: eyes, buttons,
+/// armour plates) then move rigidly, by the rigid motion that fits their posed vertices
+/// best, so none bends or tears. Each mesh is put in the networks' frame first (user_frame.h: axes, units
 /// from its area, centre; seams welded) and the result goes back to the source's; its
 /// bounding-box centre is the source's, as the networks work on centred meshes.
 ///

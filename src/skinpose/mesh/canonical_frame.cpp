@@ -13,18 +13,6 @@
 
 namespace skinpose {
 
-Axis parse_axis(std::string_view text) {
-  std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == "x" || lower == "+x") return Axis::positive_x;
-  if (lower == "-x") return Axis::negative_x;
-  if (lower == "y" || lower == "+y") return Axis::positive_y;
-  if (lower == "-y") return Axis::negative_y;
-  if (lower == "z" || lower == "+z") return Axis::positive_z;
-  if (lower == "-z") return Axis::negative_z;
-  throw InvalidInputError(fmt::format("axis '{}': expected one of x, y, z, -x, -y, -z", text));
-}
-
 Eigen::Matrix3f rotation_to_y_up(Axis up) {
   Eigen::Matrix3f r;
   switch (up) {
@@ -44,22 +32,6 @@ CanonicalFrame canonical_frame(const Vertices& vertices, Axis up) {
   frame.center = bounding_box(vertices).center();
   return frame;
 }
-
-namespace {
-
-Eigen::Vector3f axis_vector(Axis axis) {
-  switch (axis) {
-    case Axis::positive_x: return Eigen::Vector3f::UnitX();
-    case Axis::negative_x: return -Eigen::Vector3f::UnitX();
-    case Axis::positive_y: return Eigen::Vector3f::UnitY();
-    case Axis::negative_y: return -Eigen::Vector3f::UnitY();
-    case Axis::positive_z: return Eigen::Vector3f::UnitZ();
-    case Axis::negative_z: return -Eigen::Vector3f::UnitZ();
-  }
-  return Eigen::Vector3f::UnitY();
-}
-
-}  // namespace
 
 Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
   const Eigen::Vector3f u = axis_vector(up), f = axis_vector(front);
@@ -89,9 +61,34 @@ float meters_per_unit_from_height(double extent) {
   return static_cast<float>(1.7 / extent);
 }
 
+Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options) {
+  Orientation out;
+  if (options.detect_axes) {
+    out = detect_orientation(mesh);
+    if (out.source == Orientation::Source::shape && options.axes_when_shape_only) out = *options.axes_when_shape_only;
+  } else {
+    out.up = options.up;
+    out.front = default_front(options.up);
+    out.evidence = "as given";
+  }
+  if (options.front && *options.front != out.front) {
+    out.front = *options.front;
+    out.evidence += ", front as given";
+  }
+  return out;
+}
+
+std::string describe_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
+  const Orientation orientation = resolve_orientation(mesh, options);
+  const CanonicalFrame frame = canonical_frame(mesh, options, name);
+  return fmt::format("{}: up {}, front {} ({}); {:g} m per unit ({})", name, axis_name(orientation.up), axis_name(orientation.front),
+                     orientation.evidence, frame.scale, options.meters_per_unit > 0 ? "as given" : mesh.triangle_count() > 0 ? "from the area" : "from the height");
+}
+
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
-  CanonicalFrame frame = canonical_frame(mesh.vertices, options.up);
-  if (options.front) frame.rotation = rotation_to_canonical(options.up, *options.front);
+  const Orientation orientation = resolve_orientation(mesh, options);
+  CanonicalFrame frame = canonical_frame(mesh.vertices, orientation.up);
+  frame.rotation = rotation_to_canonical(orientation.up, orientation.front);
   if (options.meters_per_unit > 0) {
     frame.scale = options.meters_per_unit;
   } else if (mesh.triangle_count() > 0) {

@@ -10,15 +10,9 @@
 #include <Eigen/Core>
 
 #include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/orientation.h"
 
 namespace skinpose {
-
-/// A signed coordinate axis, as in `--up z` or `--up -y`.
-enum class Axis { positive_x, negative_x, positive_y, negative_y, positive_z, negative_z };
-
-/// Parses "x", "+x", "-x", … "z" (case-insensitive); throws InvalidInputError naming the
-/// accepted spellings otherwise.
-Axis parse_axis(std::string_view text);
 
 /// The proper rotation (det +1) that takes `up` to +Y. Z-up files (Blender's convention,
 /// −Y front) come out +Z front: (x, y, z) → (x, z, −y).
@@ -47,9 +41,21 @@ float meters_per_unit_from_area(double surface_area);
 
 struct FrameOptions {
   Axis up = Axis::positive_y;
-  std::optional<Axis> front;  ///< default: +Z, or −Y when up is ±Z (rotation_to_y_up's choice)
+  std::optional<Axis> front;  ///< default: default_front(up)
   float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
+  /// Up and front from detect_orientation instead of `up` (a given `front` still wins).
+  bool detect_axes = false;
+  /// With detect_axes, the axes of a mesh that only its shape could orient (no skeleton that
+  /// names its parts, no glTF convention); empty: the shape's answer. A posed reference can
+  /// fool the shape cues (a body lying or crouching), so a transfer gives it the source's.
+  std::optional<Orientation> axes_when_shape_only;
 };
+
+/// The up and front axes `options` give this mesh, and what told them.
+Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options);
+
+/// One line on the frame `options` give the mesh: axes and where they came from, units.
+std::string describe_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 
 /// Meters per file unit for a human this tall (the largest bounding-box extent, in file
 /// units), for point clouds, which have no area: the first of m, cm, mm, dm and inches that
@@ -57,8 +63,8 @@ struct FrameOptions {
 /// than the area (a pose changes the extent), so meshes use the area.
 float meters_per_unit_from_height(double extent);
 
-/// The frame of a mesh: axes from the options, bounding-box centre, and scale (from the area,
-/// or for a point cloud from its extent). Throws InvalidInputError (starting with `name`)
+/// The frame of a mesh: axes from resolve_orientation, bounding-box centre, and scale (from
+/// the area, or for a point cloud from its extent). Throws InvalidInputError (starting with `name`)
 /// when neither gives a scale (all points in one place).
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 

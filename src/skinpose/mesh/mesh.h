@@ -47,6 +47,8 @@ struct Mesh {
   Triangles triangle_texcoords;
   /// the bound skeleton, when the file has one
   std::optional<Skin> skin;
+  /// the file's format fixes its axes at +Y up, +Z front (glTF does); orientation.h trusts it
+  bool format_y_up_z_front = false;
 
   int vertex_count() const { return static_cast<int>(vertices.rows()); }
   int triangle_count() const { return static_cast<int>(triangles.rows()); }

@@ -4,10 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/mesh/topology.h"
+#include "skinpose/util/error.h"
 
 namespace skinpose {
 
-MeshInfo describe_mesh(const Mesh& mesh, const std::string& file) {
+MeshInfo describe_mesh(const Mesh& mesh, const std::string& file, const FrameOptions& frame) {
   MeshInfo info;
   info.file = file;
   info.vertices = mesh.vertex_count();
@@ -25,6 +26,12 @@ MeshInfo describe_mesh(const Mesh& mesh, const std::string& file) {
   info.euler_characteristic = euler_characteristic(mesh.triangles);
   info.closed = info.triangles > 0 && info.boundary_edges == 0;
   info.skin_joints = mesh.skin ? mesh.skin->joint_count() : 0;
+  info.orientation = resolve_orientation(mesh, frame);
+  try {
+    info.meters_per_unit = canonical_frame(mesh, frame, file).scale;
+  } catch (const InvalidInputError&) {
+    info.meters_per_unit = 0;  // no area and no extent: info still describes it
+  }
   return info;
 }
 
@@ -46,6 +53,10 @@ std::string mesh_info_json(const MeshInfo& info) {
       {"closed", info.closed},
       {"skin", info.skin_joints > 0},
       {"skin_joints", info.skin_joints},
+      {"up", axis_name(info.orientation.up)},
+      {"front", axis_name(info.orientation.front)},
+      {"orientation", info.orientation.evidence},
+      {"meters_per_unit", info.meters_per_unit},
   };
   return json.dump(2);
 }
@@ -66,6 +77,8 @@ std::string mesh_info_text(const MeshInfo& info) {
                       info.closed ? "yes" : "no", info.boundary_edges, info.non_manifold_edges, info.euler_characteristic);
   text += fmt::format("  degenerate    {} triangles\n", info.degenerate_triangles);
   text += fmt::format("  skin          {}\n", info.skin_joints > 0 ? fmt::format("{} joints", info.skin_joints) : "none");
+  text += fmt::format("  frame         up {}, front {} ({}); {}\n", axis_name(info.orientation.up), axis_name(info.orientation.front),
+                      info.orientation.evidence, info.meters_per_unit > 0 ? fmt::format("{:g} m per unit", info.meters_per_unit) : "no size");
   return text;
 }
 

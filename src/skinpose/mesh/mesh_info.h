@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/mesh.h"
 
@@ -25,10 +26,13 @@ struct MeshInfo {
   long long euler_characteristic = 0;
   bool closed = false;  ///< has triangles and no boundary edge
   int skin_joints = 0;  ///< 0 when the file has no skin
+  Orientation orientation;     ///< the axes `rig` and `transfer` would use, and what told them
+  float meters_per_unit = 0;   ///< the units they would use; 0 when nothing tells (no size)
 };
 
-/// Measures a validated mesh; `file` is only recorded.
-MeshInfo describe_mesh(const Mesh& mesh, const std::string& file);
+/// Measures a validated mesh; `file` is only recorded. `frame` gives the axes and units
+/// (default: detected).
+MeshInfo describe_mesh(const Mesh& mesh, const std::string& file, const FrameOptions& frame = {.detect_axes = true});
 
 /// One JSON object, keys as the MeshInfo fields (bounds as {"min":[..],"max":[..]}).
 std::string mesh_info_json(const MeshInfo& info);

@@ -31,6 +31,9 @@ void validate_skin(const Skin& skin, int vertex_count, const std::string& source
       throw InvalidInputError(fmt::format("{}: joint '{}' has invalid parent index {}", source,
                                           skin.joint_names[j], parent));
     }
+    if (!skin.inverse_bind_matrices[j].allFinite()) {
+      throw InvalidInputError(fmt::format("{}: joint '{}' has a non-finite inverse bind matrix (a joint scaled to zero?)", source, skin.joint_names[j]));
+    }
   }
   if (skin.vertex_joints.rows() != vertex_count || skin.vertex_weights.rows() != vertex_count ||
       skin.vertex_joints.cols() != skin.vertex_weights.cols()) {

@@ -91,6 +91,7 @@ WeldedMesh weld_vertices(const Mesh& mesh, float tolerance) {
   }
   welded.texcoords = mesh.texcoords;
   welded.triangle_texcoords = mesh.triangle_texcoords;
+  welded.format_y_up_z_front = mesh.format_y_up_z_front;
   if (mesh.skin) {
     Skin skin = *mesh.skin;
     skin.vertex_joints.resize(static_cast<Eigen::Index>(kept.size()), mesh.skin->vertex_joints.cols());

@@ -14,7 +14,7 @@
 
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
@@ -124,7 +124,7 @@ struct PoseServer::State {
     Rig rig;
     {
       const std::lock_guard<std::mutex> lock(networks_busy);
-      rig = predict_rig(*networks, mesh, "mesh", {});
+      rig = predict_rig(*networks, mesh, "mesh", {.detect_axes = true});
     }
     mesh.skin = rig_skin(rig);
     response.set_content(mesh_bytes(mesh, ".glb", folder), "model/gltf-binary");
@@ -140,6 +140,11 @@ struct PoseServer::State {
     PoseTransferOptions transfer_options;
     transfer_options.source_name = "source";
     transfer_options.reference_name = "reference";
+    // Axes as the command line finds them (frame_options.h): a reference only its shape
+    // could orient takes the source's.
+    transfer_options.source_frame.detect_axes = true;
+    transfer_options.reference_frame.detect_axes = true;
+    transfer_options.reference_frame.axes_when_shape_only = resolve_orientation(source, transfer_options.source_frame);
     PoseTransferResult result;
     {
       const std::lock_guard<std::mutex> lock(networks_busy);

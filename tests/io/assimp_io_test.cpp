@@ -1,4 +1,4 @@
-#include "skinpose/mesh/assimp_io.h"
+#include "skinpose/io/assimp_io.h"
 
 #include <gtest/gtest.h>
 

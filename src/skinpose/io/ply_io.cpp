@@ -1,4 +1,4 @@
-#include "skinpose/mesh/ply_io.h"
+#include "skinpose/io/ply_io.h"
 
 #include <bit>
 #include <cstring>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 #include "skinpose/mesh/triangulate.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/atomic_file.h"

@@ -1,7 +1,9 @@
-#include "skinpose/mesh/assimp_io.h"
+#include "skinpose/io/assimp_io.h"
 
-#include <array>
+#include <algorithm>
+#include <cctype>
 #include <map>
+#include <set>
 #include <vector>
 
 #include <Eigen/LU>
@@ -17,8 +19,6 @@
 namespace skinpose {
 
 namespace {
-
-constexpr std::array kAssimpExtensions = {".fbx", ".dae", ".3ds", ".blend", ".x", ".stl", ".lwo", ".ms3d", ".ase", ".ac"};
 
 Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
@@ -49,35 +49,56 @@ class AssimpReader {
   void append_mesh(const aiMesh& mesh, const Eigen::Matrix4d& world) {
     const auto base = static_cast<std::int32_t>(positions_.size() / 3);
     check_vertex_count(static_cast<long long>(base) + mesh.mNumVertices, source_);
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D& p = mesh.mVertices[v];
-      const Eigen::Vector4d placed = world * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      for (int c = 0; c < 3; ++c) positions_.push_back(static_cast<float>(placed[c]));
-      influences_.emplace_back();
-    }
+    influences_.resize(influences_.size() + mesh.mNumVertices);
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices == 1) continue;  // a point: its vertex is kept above
+      if (face.mNumIndices == 1) continue;  // a point: its vertex is kept
       if (face.mNumIndices != 3) {
         throw InvalidInputError(fmt::format("{}: mesh '{}' has line primitives (expected triangles or points)", source_, mesh.mName.C_Str()));
       }
       for (int c = 0; c < 3; ++c) triangles_.push_back(base + static_cast<std::int32_t>(face.mIndices[c]));
     }
-    const Eigen::Matrix4d world_to_mesh = world.inverse();
+    // A skinned vertex shows where its bones' nodes put it (bone world × offset, the offset
+    // taking mesh space to bone space at bind time), which need not be the bind pose; the
+    // skin is bound to the pose shown, so the vertices are its bind pose.
+    std::vector<Eigen::Matrix4d> blend(mesh.mNumVertices, Eigen::Matrix4d::Zero());
+    std::vector<double> total(mesh.mNumVertices, 0.0);
     for (unsigned b = 0; b < mesh.mNumBones; ++b) {
       const aiBone& bone = *mesh.mBones[b];
       const std::string name = bone.mName.C_Str();
+      const aiNode* bone_node = scene_.mRootNode->FindNode(bone.mName);
+      // A bone without a node stays at its bind pose.
+      const Eigen::Matrix4d bone_world = bone_node != nullptr ? node_world(*bone_node) : Eigen::Matrix4d(world * to_eigen(bone.mOffsetMatrix).inverse());
       auto [entry, inserted] = joint_of_name_.try_emplace(name, static_cast<int>(joint_names_.size()));
       if (inserted) {
         joint_names_.push_back(name);
-        // The offset matrix maps mesh space to bone space; ours maps world space.
-        inverse_bind_.push_back((to_eigen(bone.mOffsetMatrix) * world_to_mesh).cast<float>());
+        inverse_bind_.push_back(bone_world.inverse().cast<float>());
       }
+      const Eigen::Matrix4d skinning = bone_world * to_eigen(bone.mOffsetMatrix);
       for (unsigned w = 0; w < bone.mNumWeights; ++w) {
         const aiVertexWeight& weight = bone.mWeights[w];
+        if (weight.mVertexId >= mesh.mNumVertices) {
+          throw InvalidInputError(fmt::format("{}: bone '{}' weights vertex {} of a mesh of {}", source_, name, weight.mVertexId, mesh.mNumVertices));
+        }
         influences_[base + weight.mVertexId].emplace_back(entry->second, weight.mWeight);
+        if (weight.mWeight > 0) {
+          blend[weight.mVertexId] += weight.mWeight * skinning;
+          total[weight.mVertexId] += weight.mWeight;
+        }
       }
     }
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      const Eigen::Matrix4d& placement = total[v] > 0 ? Eigen::Matrix4d(blend[v] / total[v]) : world;
+      const Eigen::Vector4d placed = placement * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      for (int c = 0; c < 3; ++c) positions_.push_back(static_cast<float>(placed[c]));
+    }
+  }
+
+  static Eigen::Matrix4d node_world(const aiNode& node) {
+    Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
+    for (const aiNode* up = &node; up != nullptr; up = up->mParent) world = to_eigen(up->mTransformation) * world;
+    return world;
   }
 
   Skin build_skin(int vertex_count) const {
@@ -118,9 +139,31 @@ class AssimpReader {
 
 }  // namespace
 
-bool is_assimp_extension(std::string_view extension) {
-  return std::find(kAssimpExtensions.begin(), kAssimpExtensions.end(), extension) != kAssimpExtensions.end();
+const std::set<std::string>& assimp_extensions() {
+  static const std::set<std::string> extensions = [] {
+    std::string list;  // "*.3ds;*.3mf;…", asked of the installed assimp
+    Assimp::Importer().GetExtensionList(list);
+    std::set<std::string> out;
+    for (std::size_t start = 0; start < list.size();) {
+      std::size_t end = list.find(';', start);
+      if (end == std::string::npos) end = list.size();
+      std::string pattern = list.substr(start, end - start);
+      start = end + 1;
+      if (pattern.rfind("*.", 0) != 0) continue;
+      std::string extension = pattern.substr(1);
+      std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      // Our own readers keep these (strict errors, vertex order, glTF scenes).
+      for (const char* own : {".obj", ".ply", ".off", ".gltf", ".glb"}) {
+        if (extension == own) extension.clear();
+      }
+      if (!extension.empty()) out.insert(extension);
+    }
+    return out;
+  }();
+  return extensions;
 }
+
+bool is_assimp_extension(std::string_view extension) { return assimp_extensions().contains(std::string(extension)); }
 
 Mesh read_with_assimp(const std::filesystem::path& path) {
   const std::string source = path.string();

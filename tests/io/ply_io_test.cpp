@@ -1,4 +1,4 @@
-#include "skinpose/mesh/ply_io.h"
+#include "skinpose/io/ply_io.h"
 
 #include <bit>
 #include <cstring>

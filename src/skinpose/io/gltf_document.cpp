@@ -1,4 +1,4 @@
-#include "skinpose/mesh/gltf_document.h"
+#include "skinpose/io/gltf_document.h"
 
 #include <cmath>
 #include <cstdint>
@@ -232,6 +232,7 @@ class GltfReader {
     Mesh mesh;
     mesh.vertices = Eigen::Map<const Vertices>(positions_.data(), static_cast<Eigen::Index>(positions_.size() / 3), 3);
     mesh.triangles = to_triangles(triangles_);
+    mesh.format_y_up_z_front = true;  // glTF 2.0 §3.4: +Y up, the front faces +Z
     if (skin_index_ >= 0) mesh.skin = read_skin();
     return mesh;
   }
@@ -308,6 +309,75 @@ GltfNodeTransform gltf_node_transform(const tinygltf::Node& node) {
   if (node.rotation.size() == 4) transform.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
   if (node.scale.size() == 3) transform.scale = Eigen::Vector3d(node.scale[0], node.scale[1], node.scale[2]);
   return transform;
+}
+
+std::vector<GltfNodeTransform> gltf_rest_transforms(const GltfDocument& document) {
+  std::vector<GltfNodeTransform> rest;
+  for (const tinygltf::Node& node : document.model.nodes) rest.push_back(gltf_node_transform(node));
+  return rest;
+}
+
+std::vector<Eigen::Matrix4d> local_matrices(const std::vector<GltfNodeTransform>& transforms) {
+  std::vector<Eigen::Matrix4d> local;
+  for (const GltfNodeTransform& transform : transforms) local.push_back(transform.local());
+  return local;
+}
+
+std::vector<Eigen::Matrix4d> gltf_world_transforms(const GltfDocument& document, const std::vector<Eigen::Matrix4d>& local) {
+  std::vector<Eigen::Matrix4d> world(local.size(), Eigen::Matrix4d::Identity());
+  std::vector<std::pair<int, int>> stack;  // (node, depth)
+  for (const int root : document.roots) {
+    world[static_cast<std::size_t>(root)] = local[static_cast<std::size_t>(root)];
+    stack.emplace_back(root, 0);
+  }
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    if (depth > 1000) document.fail("node hierarchy is cyclic or deeper than 1000");
+    for (const int child : document.model.nodes[static_cast<std::size_t>(node)].children) {
+      world[static_cast<std::size_t>(child)] = world[static_cast<std::size_t>(node)] * local[static_cast<std::size_t>(child)];
+      stack.emplace_back(child, depth + 1);
+    }
+  }
+  return world;
+}
+
+Vertices pose_gltf_meshes(const GltfDocument& document, const GltfMeshes& meshes, const std::vector<Eigen::Matrix4d>& world,
+                          const std::vector<Eigen::Matrix4d>& rest_world_inverse) {
+  const Mesh& bind = meshes.mesh;
+  std::vector<Eigen::Matrix4d> joint_matrices;
+  if (bind.skin) {
+    const std::vector<int>& joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
+    for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
+      joint_matrices.push_back(world[static_cast<std::size_t>(joint_nodes[j])] * bind.skin->inverse_bind_matrices[j].cast<double>());
+    }
+  }
+  Vertices posed(bind.vertex_count(), 3);
+  for (Eigen::Index v = 0; v < bind.vertex_count(); ++v) {
+    const Eigen::Vector4d at_rest(bind.vertices(v, 0), bind.vertices(v, 1), bind.vertices(v, 2), 1.0);
+    Eigen::Matrix4d blend = Eigen::Matrix4d::Zero();
+    double total = 0;
+    if (bind.skin) {
+      for (Eigen::Index k = 0; k < bind.skin->vertex_weights.cols(); ++k) {
+        const double w = bind.skin->vertex_weights(v, k);
+        const int joint = bind.skin->vertex_joints(v, k);
+        if (w <= 0 || joint < 0 || joint >= static_cast<int>(joint_matrices.size())) continue;
+        blend += w * joint_matrices[static_cast<std::size_t>(joint)];
+        total += w;
+      }
+    }
+    Eigen::Vector4d p;
+    const std::size_t node = static_cast<std::size_t>(meshes.vertex_nodes[static_cast<std::size_t>(v)]);
+    if (total > 0) {
+      p = (blend / total) * at_rest;  // weights renormalised, as viewers do
+    } else if (document.model.nodes[node].skin < 0) {
+      p = world[node] * rest_world_inverse[node] * at_rest;  // unskinned: rigidly with its node
+    } else {
+      p = at_rest;
+    }
+    posed.row(v) = p.head<3>().cast<float>().transpose();
+  }
+  return posed;
 }
 
 }  // namespace skinpose

@@ -1,4 +1,4 @@
-#include "skinpose/mesh/obj_io.h"
+#include "skinpose/io/obj_io.h"
 
 #include <gtest/gtest.h>
 

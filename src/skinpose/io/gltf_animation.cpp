@@ -1,4 +1,4 @@
-#include "skinpose/mesh/gltf_animation.h"
+#include "skinpose/io/gltf_animation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-#include "skinpose/mesh/gltf_document.h"
+#include "skinpose/io/gltf_document.h"
 #include "skinpose/mesh/validate.h"
 
 namespace skinpose {
@@ -82,26 +82,6 @@ std::vector<Channel> read_channels(const GltfDocument& document, const tinygltf:
   return channels;
 }
 
-/// World transforms [nodes] of the default scene's tree for local transforms [nodes].
-std::vector<Eigen::Matrix4d> world_transforms(const GltfDocument& document, const std::vector<Eigen::Matrix4d>& local) {
-  std::vector<Eigen::Matrix4d> world(local.size(), Eigen::Matrix4d::Identity());
-  std::vector<std::pair<int, int>> stack;  // (node, depth)
-  for (const int root : document.roots) {
-    world[static_cast<std::size_t>(root)] = local[static_cast<std::size_t>(root)];
-    stack.emplace_back(root, 0);
-  }
-  while (!stack.empty()) {
-    const auto [node, depth] = stack.back();
-    stack.pop_back();
-    if (depth > 1000) document.fail("node hierarchy is cyclic or deeper than 1000");
-    for (const int child : document.model.nodes[static_cast<std::size_t>(node)].children) {
-      world[static_cast<std::size_t>(child)] = world[static_cast<std::size_t>(node)] * local[static_cast<std::size_t>(child)];
-      stack.emplace_back(child, depth + 1);
-    }
-  }
-  return world;
-}
-
 }  // namespace
 
 AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double frames_per_second, int animation, int max_frames) {
@@ -116,14 +96,9 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
   GltfMeshes meshes = read_gltf_meshes(document);
   validate_mesh(meshes.mesh, document.source);
 
-  std::vector<GltfNodeTransform> rest;
-  for (const tinygltf::Node& node : document.model.nodes) rest.push_back(gltf_node_transform(node));
-  std::vector<Eigen::Matrix4d> rest_local;
-  for (const GltfNodeTransform& transform : rest) rest_local.push_back(transform.local());
-  std::vector<Eigen::Matrix4d> rest_world_inverse = world_transforms(document, rest_local);
+  const std::vector<GltfNodeTransform> rest = gltf_rest_transforms(document);
+  std::vector<Eigen::Matrix4d> rest_world_inverse = gltf_world_transforms(document, local_matrices(rest));
   for (Eigen::Matrix4d& matrix : rest_world_inverse) matrix = matrix.inverse().eval();
-  std::vector<int> joint_nodes;
-  if (meshes.skin >= 0) joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
 
   double start = channels.front().times.front(), end = channels.front().times.back();
   for (const Channel& channel : channels) start = std::min(start, channel.times.front()), end = std::max(end, channel.times.back());
@@ -131,7 +106,6 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
 
   AnimationFrames out;
   out.name = gltf_animation.name.empty() ? fmt::format("animation {}", animation) : gltf_animation.name;
-  const Mesh& bind = meshes.mesh;
   for (long long f = 0; f < count; ++f) {
     const double t = start + static_cast<double>(f) / frames_per_second;
     std::vector<GltfNodeTransform> pose = rest;
@@ -142,43 +116,9 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
       if (channel.path == Path::scale) target.scale = v;
       if (channel.path == Path::rotation) target.rotation = Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized();
     }
-    std::vector<Eigen::Matrix4d> local;
-    for (const GltfNodeTransform& transform : pose) local.push_back(transform.local());
-    const std::vector<Eigen::Matrix4d> world = world_transforms(document, local);
-    // How each node moved since rest: what an unskinned vertex, placed at rest by read_gltf, follows.
-    std::vector<Eigen::Matrix4d> moved(world.size());
-    for (std::size_t n = 0; n < world.size(); ++n) moved[n] = world[n] * rest_world_inverse[n];
-    std::vector<Eigen::Matrix4d> joint_matrices;
-    for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
-      joint_matrices.push_back(world[static_cast<std::size_t>(joint_nodes[j])] * bind.skin->inverse_bind_matrices[j].cast<double>());
-    }
-
-    Mesh frame = bind;
+    Mesh frame = meshes.mesh;
     frame.skin.reset();  // its bind matrices describe the rest pose, not this frame
-    for (Eigen::Index v = 0; v < bind.vertex_count(); ++v) {
-      const Eigen::Vector4d at_rest(bind.vertices(v, 0), bind.vertices(v, 1), bind.vertices(v, 2), 1.0);
-      Eigen::Matrix4d blend = Eigen::Matrix4d::Zero();
-      double total = 0;
-      if (bind.skin) {
-        for (Eigen::Index k = 0; k < bind.skin->vertex_weights.cols(); ++k) {
-          const double w = bind.skin->vertex_weights(v, k);
-          const int joint = bind.skin->vertex_joints(v, k);
-          if (w <= 0 || joint < 0 || joint >= static_cast<int>(joint_matrices.size())) continue;
-          blend += w * joint_matrices[static_cast<std::size_t>(joint)];
-          total += w;
-        }
-      }
-      Eigen::Vector4d posed;
-      if (total > 0) {
-        posed = (blend / total) * at_rest;  // weights renormalised, as viewers do
-      } else if (const std::size_t node = static_cast<std::size_t>(meshes.vertex_nodes[static_cast<std::size_t>(v)]);
-                 document.model.nodes[node].skin < 0) {
-        posed = moved[node] * at_rest;  // unskinned: rigidly with its node
-      } else {
-        posed = at_rest;  // a skinned mesh's vertex with no weight stays in bind space
-      }
-      frame.vertices.row(v) = posed.head<3>().cast<float>().transpose();
-    }
+    frame.vertices = pose_gltf_meshes(document, meshes, gltf_world_transforms(document, local_matrices(pose)), rest_world_inverse);
     out.times.push_back(t);
     out.frames.push_back(std::move(frame));
   }

@@ -1,4 +1,4 @@
-#include "skinpose/mesh/off_io.h"
+#include "skinpose/io/off_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "skinpose/mesh/off_io.h"
+#include "skinpose/io/off_io.h"
 
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 #include "skinpose/mesh/triangulate.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/atomic_file.h"

@@ -1,11 +1,11 @@
-#include "skinpose/mesh/gltf_animation.h"
+#include "skinpose/io/gltf_animation.h"
 
 #include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
 
-#include "skinpose/mesh/gltf_io.h"
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/util/error.h"
 #include "support/expect_error.h"
 #include "support/hand_written_gltf.h"

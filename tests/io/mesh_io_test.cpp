@@ -1,4 +1,4 @@
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 
 #include <charconv>
 #include <cmath>

@@ -57,4 +57,20 @@ struct GltfNodeTransform {
 };
 GltfNodeTransform gltf_node_transform(const tinygltf::Node& node);
 
+/// Every node's local transform as the file states it, unanimated [nodes].
+std::vector<GltfNodeTransform> gltf_rest_transforms(const GltfDocument& document);
+/// The transforms' matrices [nodes].
+std::vector<Eigen::Matrix4d> local_matrices(const std::vector<GltfNodeTransform>& transforms);
+/// World transforms [nodes] of the default scene's tree for local transforms [nodes]
+/// (identity for nodes outside the scene).
+std::vector<Eigen::Matrix4d> gltf_world_transforms(const GltfDocument& document, const std::vector<Eigen::Matrix4d>& local);
+
+/// The vertices [V,3] of `meshes` as a viewer shows them when the nodes are at `world`:
+/// skinned vertices by the skin (joint world × inverse bind, weights renormalised), the
+/// others rigidly with their node, which read_gltf_meshes placed at its rest world transform
+/// (`rest_world_inverse` [nodes] undoes that). A skinned mesh's vertex without weight stays
+/// in bind space.
+Vertices pose_gltf_meshes(const GltfDocument& document, const GltfMeshes& meshes, const std::vector<Eigen::Matrix4d>& world,
+                          const std::vector<Eigen::Matrix4d>& rest_world_inverse);
+
 }  // namespace skinpose

@@ -1,12 +1,12 @@
-#include "skinpose/mesh/mesh_io.h"
+#include "skinpose/io/mesh_io.h"
 
 #include <fmt/format.h>
 
-#include "skinpose/mesh/assimp_io.h"
-#include "skinpose/mesh/gltf_io.h"
-#include "skinpose/mesh/obj_io.h"
-#include "skinpose/mesh/off_io.h"
-#include "skinpose/mesh/ply_io.h"
+#include "skinpose/io/assimp_io.h"
+#include "skinpose/io/gltf_io.h"
+#include "skinpose/io/obj_io.h"
+#include "skinpose/io/off_io.h"
+#include "skinpose/io/ply_io.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
@@ -25,8 +25,9 @@ Mesh read_mesh(const std::filesystem::path& path) {
   if (extension == ".off") return read_off(path);
   if (extension == ".gltf" || extension == ".glb") return read_gltf(path);
   if (is_assimp_extension(extension)) return read_with_assimp(path);
-  throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb, .fbx, .dae, .stl, .3ds, .blend)",
-                            path.string(), extension));
+  throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb or one of the {} formats of assimp, "
+                            "such as .fbx, .dae, .x, .b3d, .iqm, .smd, .md5mesh)",
+                            path.string(), extension, assimp_extensions().size()));
 }
 
 void write_mesh(const std::filesystem::path& path, const Mesh& mesh) {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file mesh_io.h
 /// Reading and writing meshes by file extension (case-insensitive).
-///   read:  .obj .ply .off .gltf .glb, and through assimp .fbx .dae .3ds .blend .x .stl …
+///   read:  .obj .ply .off .gltf .glb, and every format the installed assimp reads (.fbx .dae .x .b3d .iqm .smd …)
 ///   write: .obj .ply (binary little-endian) .off .gltf .glb
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "skinpose/mesh/gltf_io.h"
+#include "skinpose/io/gltf_io.h"
 
 #include <vector>
 
@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
-#include "skinpose/mesh/gltf_document.h"
+#include "skinpose/io/gltf_document.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
@@ -92,8 +92,23 @@ void add_skin(tinygltf::Model& model, tinygltf::Primitive& primitive, int mesh_n
 }  // namespace
 
 Mesh read_gltf(const std::filesystem::path& path) {
-  Mesh mesh = read_gltf_meshes(load_gltf_document(path)).mesh;
-  validate_mesh(mesh, path.string());
+  const GltfDocument document = load_gltf_document(path);
+  GltfMeshes meshes = read_gltf_meshes(document);
+  validate_mesh(meshes.mesh, document.source);
+  if (!meshes.mesh.skin) return std::move(meshes.mesh);
+  // A skinned mesh shows in the pose of its joints' nodes, which need not be its bind pose
+  // (a root that turns a Z-up character upright is common): pose it so, and bind the skin
+  // to that pose so that its vertices stay in bind space.
+  const std::vector<Eigen::Matrix4d> world = gltf_world_transforms(document, local_matrices(gltf_rest_transforms(document)));
+  std::vector<Eigen::Matrix4d> world_inverse(world.size());
+  for (std::size_t n = 0; n < world.size(); ++n) world_inverse[n] = world[n].inverse();
+  Mesh mesh = meshes.mesh;
+  mesh.vertices = pose_gltf_meshes(document, meshes, world, world_inverse);
+  const std::vector<int>& joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
+  for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
+    mesh.skin->inverse_bind_matrices[j] = world_inverse[static_cast<std::size_t>(joint_nodes[j])].cast<float>();
+  }
+  validate_mesh(mesh, document.source);
   return mesh;
 }
 

@@ -4,9 +4,12 @@
 ///
 /// Reading: every mesh node of the default scene in node order, each primitive's vertices
 /// appended in accessor order (glTF vertices are already split at UV seams; weld_vertices
-/// merges them when a caller wants that). Node transforms are applied, except on skinned
-/// nodes, whose vertices are in bind space by the glTF spec. The skin (one per file) keeps
-/// joint names, parents, inverse bind matrices and every JOINTS_n/WEIGHTS_n set.
+/// merges them when a caller wants that), placed as a viewer shows the file: unskinned meshes
+/// by their node's world transform, skinned ones by their skin (joint world × inverse bind;
+/// glTF ignores a skinned node's own transform). The skin (one per file) keeps joint names,
+/// parents and every JOINTS_n/WEIGHTS_n set; its inverse bind matrices are those of the pose
+/// shown, so the vertices are its bind pose. `GltfMeshes::vertex_nodes` maps the vertices
+/// back to their nodes (gltf_document.h).
 
 #include <filesystem>
 

@@ -1,11 +1,11 @@
-#include "skinpose/mesh/obj_io.h"
+#include "skinpose/io/obj_io.h"
 
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "skinpose/mesh/text_lines.h"
+#include "skinpose/io/text_lines.h"
 #include "skinpose/mesh/triangulate.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/atomic_file.h"

@@ -1,0 +1,310 @@
+#include "skinpose/mesh/orientation.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "skinpose/util/error.h"
+
+namespace skinpose {
+
+Axis parse_axis(std::string_view text) {
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == "x" || lower == "+x") return Axis::positive_x;
+  if (lower == "-x") return Axis::negative_x;
+  if (lower == "y" || lower == "+y") return Axis::positive_y;
+  if (lower == "-y") return Axis::negative_y;
+  if (lower == "z" || lower == "+z") return Axis::positive_z;
+  if (lower == "-z") return Axis::negative_z;
+  throw InvalidInputError(fmt::format("axis '{}': expected one of x, y, z, -x, -y, -z", text));
+}
+
+std::string axis_name(Axis axis) {
+  switch (axis) {
+    case Axis::positive_x: return "+x";
+    case Axis::negative_x: return "-x";
+    case Axis::positive_y: return "+y";
+    case Axis::negative_y: return "-y";
+    case Axis::positive_z: return "+z";
+    case Axis::negative_z: return "-z";
+  }
+  return "+y";
+}
+
+Eigen::Vector3f axis_vector(Axis axis) {
+  switch (axis) {
+    case Axis::positive_x: return Eigen::Vector3f::UnitX();
+    case Axis::negative_x: return -Eigen::Vector3f::UnitX();
+    case Axis::positive_y: return Eigen::Vector3f::UnitY();
+    case Axis::negative_y: return -Eigen::Vector3f::UnitY();
+    case Axis::positive_z: return Eigen::Vector3f::UnitZ();
+    case Axis::negative_z: return -Eigen::Vector3f::UnitZ();
+  }
+  return Eigen::Vector3f::UnitY();
+}
+
+Axis default_front(Axis up) {
+  switch (up) {
+    case Axis::negative_y: return Axis::negative_z;
+    case Axis::positive_z: return Axis::negative_y;
+    case Axis::negative_z: return Axis::positive_y;
+    default: return Axis::positive_z;
+  }
+}
+
+namespace {
+
+Axis signed_axis(int index, bool positive) {
+  constexpr std::array positives = {Axis::positive_x, Axis::positive_y, Axis::positive_z};
+  constexpr std::array negatives = {Axis::negative_x, Axis::negative_y, Axis::negative_z};
+  return positive ? positives[static_cast<std::size_t>(index)] : negatives[static_cast<std::size_t>(index)];
+}
+
+/// The signed axis nearest to `direction`, not along `excluded` (-1: any).
+Axis nearest_axis(const Eigen::Vector3f& direction, int excluded = -1) {
+  int best = -1;
+  for (int a = 0; a < 3; ++a) {
+    if (a != excluded && (best < 0 || std::abs(direction[a]) > std::abs(direction[best]))) best = a;
+  }
+  return signed_axis(best, direction[best] >= 0);
+}
+
+int axis_index(Axis axis) { return static_cast<int>(axis) / 2; }
+
+// ---- skeleton ---------------------------------------------------------------------------
+
+/// A joint name's words, lower case: "mixamorig:LeftFoot" → {left, foot}, "foot.L" →
+/// {foot, l}, "Bip01 L Toe0" → {bip, 01, l, toe, 0}, "lFoot" → {l, foot}.
+std::vector<std::string> name_tokens(std::string_view name) {
+  if (const auto colon = name.rfind(':'); colon != std::string_view::npos) name = name.substr(colon + 1);  // namespace prefix
+  std::vector<std::string> tokens;
+  std::string current;
+  auto flush = [&] {
+    if (!current.empty()) tokens.push_back(current);
+    current.clear();
+  };
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (!std::isalnum(c)) { flush(); continue; }
+    if (!current.empty()) {
+      const unsigned char previous = static_cast<unsigned char>(name[i - 1]);
+      const bool case_step = std::isupper(c) && std::islower(previous);       // camelCase
+      const bool digit_step = (std::isdigit(c) != 0) != (std::isdigit(previous) != 0);  // toe1
+      if (case_step || digit_step) flush();
+    }
+    current.push_back(static_cast<char>(std::tolower(c)));
+  }
+  flush();
+  return tokens;
+}
+
+enum class Part { none, head, hand, foot, neck };
+enum class Side { none, left, right };
+
+Part part_of(const std::vector<std::string>& tokens) {
+  for (const std::string& t : tokens) {
+    if (t == "head") return Part::head;
+    if (t == "neck") return Part::neck;
+    if (t == "foot" || t == "ankle" || t == "toe" || t == "toes") return Part::foot;
+    if (t == "hand" || t == "wrist") return Part::hand;
+  }
+  return Part::none;
+}
+
+Side side_of(const std::vector<std::string>& tokens) {
+  for (const std::string& t : tokens) {
+    if (t == "l" || t == "left") return Side::left;
+    if (t == "r" || t == "right") return Side::right;
+  }
+  return Side::none;
+}
+
+struct Mean {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  void add(const Eigen::Vector3d& p) { sum += p, ++count; }
+  Eigen::Vector3d value() const { return sum / std::max(count, 1); }
+};
+
+// ---- shape ------------------------------------------------------------------------------
+
+constexpr double kHeightAxisMargin = 0.35;  ///< Y stays the height axis above this share of the largest variance
+constexpr double kToeMargin = 0.02;         ///< toes past the shins, as a share of the height
+constexpr double kDepthMargin = 0.6;        ///< a standing body's depth variance against its width's
+
+/// Each vertex's share of the surface (a third of its triangles' areas); 1 each for a point cloud.
+std::vector<double> vertex_weights(const Mesh& mesh) {
+  std::vector<double> weights(static_cast<std::size_t>(mesh.vertex_count()), mesh.triangle_count() > 0 ? 0.0 : 1.0);
+  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)).cast<double>().transpose();
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1)).cast<double>().transpose();
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2)).cast<double>().transpose();
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) weights[static_cast<std::size_t>(mesh.triangles(f, k))] += third;
+  }
+  double total = 0;
+  for (const double w : weights) total += w;
+  if (!(total > 0)) std::fill(weights.begin(), weights.end(), 1.0);  // all triangles degenerate
+  return weights;
+}
+
+/// The vertices whose height (coordinate along `axis`, measured from `end` towards the other
+/// end, as a fraction of `length`) lies in [from, to]; widened until it holds three.
+std::vector<Eigen::Index> slice(const Mesh& mesh, int axis, double end, double direction, double length, double from, double to) {
+  std::vector<Eigen::Index> out;
+  for (double widen = 1.0; widen <= 4.0; widen *= 2.0) {
+    out.clear();
+    for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+      const double t = (mesh.vertices(v, axis) - end) * direction / length;
+      if (t >= from * widen && t <= to * widen) out.push_back(v);
+    }
+    if (out.size() >= 3) break;
+  }
+  return out;
+}
+
+/// The diagonal of a slice's bounds across the height axis.
+double spread_across(const Mesh& mesh, const std::vector<Eigen::Index>& vertices, int axis) {
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(1e300), upper = Eigen::Vector3d::Constant(-1e300);
+  for (const Eigen::Index v : vertices) {
+    const Eigen::Vector3d p = mesh.vertices.row(v).cast<double>().transpose();
+    lower = lower.cwiseMin(p), upper = upper.cwiseMax(p);
+  }
+  if (vertices.empty()) return 0;
+  Eigen::Vector3d extent = upper - lower;
+  extent[axis] = 0;
+  return extent.norm();
+}
+
+}  // namespace
+
+std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
+  Mean head, neck, feet, left, right;
+  // Positions of the left and right parts, per part, so that only parts found on both sides count.
+  std::array<Mean, 5> left_parts, right_parts;
+  for (int j = 0; j < skin.joint_count(); ++j) {
+    const std::vector<std::string> tokens = name_tokens(skin.joint_names[static_cast<std::size_t>(j)]);
+    const Part part = part_of(tokens);
+    if (part == Part::none) continue;
+    const Eigen::Matrix4d bind_world = skin.inverse_bind_matrices[static_cast<std::size_t>(j)].cast<double>().inverse();
+    const Eigen::Vector3d position = bind_world.block<3, 1>(0, 3);
+    if (!position.allFinite()) continue;
+    if (part == Part::head) head.add(position);
+    if (part == Part::neck) neck.add(position);
+    if (part == Part::foot) feet.add(position);
+    const Side side = side_of(tokens);
+    if (side == Side::left) left_parts[static_cast<std::size_t>(part)].add(position);
+    if (side == Side::right) right_parts[static_cast<std::size_t>(part)].add(position);
+  }
+  for (const Part part : {Part::hand, Part::foot}) {
+    const auto p = static_cast<std::size_t>(part);
+    if (left_parts[p].count > 0 && right_parts[p].count > 0) left.add(left_parts[p].value()), right.add(right_parts[p].value());
+  }
+  if (head.count == 0) head = neck;  // rigs whose head is a mesh, not a bone
+  if (head.count == 0 || feet.count == 0 || left.count == 0) return std::nullopt;
+  const Eigen::Vector3f up = (head.value() - feet.value()).cast<float>();
+  const Eigen::Vector3f leftward = (left.value() - right.value()).cast<float>();
+  if (!(up.norm() > 0) || !(leftward.norm() > 0)) return std::nullopt;
+  Orientation out;
+  out.source = Orientation::Source::skeleton;
+  out.up = nearest_axis(up);
+  // The character faces left × up: +X left and +Y up face +Z.
+  out.front = nearest_axis(leftward.cross(up), axis_index(out.up));
+  out.evidence = "from the skeleton: head, feet, left and right";
+  return out;
+}
+
+Orientation orientation_from_shape(const Mesh& mesh) {
+  Orientation out;
+  out.source = Orientation::Source::shape;
+  if (mesh.vertex_count() == 0) {
+    out.evidence = "default: no vertices";
+    return out;
+  }
+  const std::vector<double> weights = vertex_weights(mesh);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double total = 0;
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+    mean += weights[static_cast<std::size_t>(v)] * mesh.vertices.row(v).cast<double>().transpose();
+    total += weights[static_cast<std::size_t>(v)];
+  }
+  mean /= total;
+  Eigen::Vector3d variance = Eigen::Vector3d::Zero();
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+    variance += weights[static_cast<std::size_t>(v)] * (mesh.vertices.row(v).cast<double>().transpose() - mean).cwiseAbs2();
+  }
+  // Most files stand along +Y, and a posed body can fool every cue below (lying, kneeling,
+  // hands overhead), so the shape overrides +Y up and +Z front only on clear evidence: Y
+  // gives way as the height axis only when it spreads far less than another (a file turned
+  // on its side, where Y is a standing body's depth), and a +Y file is never turned over.
+  int height = 1;
+  if (variance[1] < kHeightAxisMargin * variance.maxCoeff()) variance.maxCoeff(&height);
+  const int a = (height + 1) % 3, b = (height + 2) % 3;
+  const int depth = variance[a] < variance[b] ? a : b, width = depth == a ? b : a;
+
+  const double lower = mesh.vertices.col(height).minCoeff(), upper = mesh.vertices.col(height).maxCoeff();
+  const double length = upper - lower;
+  if (!(length > 0)) {
+    out.evidence = "default: flat along every axis";
+    return out;
+  }
+  bool feet_low = true;
+  if (height != 1) {
+    const double spread_low = spread_across(mesh, slice(mesh, height, lower, 1.0, length, 0.0, 0.05), height);
+    const double spread_high = spread_across(mesh, slice(mesh, height, upper, -1.0, length, 0.0, 0.05), height);
+    feet_low = spread_low >= spread_high;
+  }
+  out.up = signed_axis(height, feet_low);
+
+  // Toes reach far past the shins, heels only a little: the feet's bounds along the depth
+  // axis are lopsided towards the front.
+  const double feet_end = feet_low ? lower : upper, inward = feet_low ? 1.0 : -1.0;
+  const std::vector<Eigen::Index> feet = slice(mesh, height, feet_end, inward, length, 0.0, 0.04);
+  const std::vector<Eigen::Index> shins = slice(mesh, height, feet_end, inward, length, 0.08, 0.15);
+  double shin_depth = 0, shin_total = 0;
+  for (const Eigen::Index v : shins) shin_depth += weights[static_cast<std::size_t>(v)] * mesh.vertices(v, depth), shin_total += weights[static_cast<std::size_t>(v)];
+  double ahead = 0, behind = 0;
+  if (shin_total > 0 && !feet.empty()) {
+    shin_depth /= shin_total;
+    for (const Eigen::Index v : feet) {
+      ahead = std::max(ahead, mesh.vertices(v, depth) - shin_depth);
+      behind = std::max(behind, shin_depth - mesh.vertices(v, depth));
+    }
+  }
+  const double lopsided = ahead - behind;  // > 0: toes towards +depth
+  const Axis fallback = default_front(out.up);
+  // A standing +Y body keeps +Z unless its feet and its build both say otherwise.
+  const bool clear = height != 1 ? std::abs(lopsided) > kToeMargin * length
+                                 : std::abs(lopsided) > 2 * kToeMargin * length && variance[depth] < kDepthMargin * variance[width];
+  const std::string axis_words = height == 1 ? "+Y stands" : "height axis, feet end";
+  if (clear) {
+    out.front = signed_axis(depth, lopsided > 0);
+    out.evidence = "from the shape: " + axis_words + ", toes";
+  } else {
+    out.front = axis_index(fallback) == depth || height == 1 ? fallback : signed_axis(depth, true);
+    out.evidence = "from the shape: " + axis_words + "; front by default, the feet say little";
+  }
+  return out;
+}
+
+Orientation detect_orientation(const Mesh& mesh) {
+  if (mesh.skin) {
+    if (std::optional<Orientation> found = orientation_from_skeleton(*mesh.skin)) return *found;
+  }
+  if (mesh.format_y_up_z_front) {
+    Orientation out;
+    out.source = Orientation::Source::format;
+    out.evidence = "glTF's convention: +Y up, +Z front";
+    return out;
+  }
+  return orientation_from_shape(mesh);
+}
+
+}  // namespace skinpose
