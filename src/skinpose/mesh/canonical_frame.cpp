@@ -65,7 +65,10 @@ Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options) {
   Orientation out;
   if (options.detect_axes) {
     out = detect_orientation(mesh);
-    if (out.source == Orientation::Source::shape && options.axes_when_shape_only) out = *options.axes_when_shape_only;
+    if (out.source == Orientation::Source::shape && options.axes_when_shape_only) {
+      out = *options.axes_when_shape_only;
+      out.evidence = "the source's axes: a posed shape alone is no guide";
+    }
   } else {
     out.up = options.up;
     out.front = default_front(options.up);
