@@ -20,11 +20,11 @@ std::filesystem::path makehuman_directory() {
   return from_environment ? from_environment : SKINPOSE_DEFAULT_MAKEHUMAN;
 }
 
-/// PMD of the model over identity's on 4 pairs of one seed at one resolution.
+/// PMD of the model over identity's on 20 pairs of one seed at one resolution.
 double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int vertices, int subdivisions) {
   const PairGenerator generator(std::shared_ptr<const BodyModel>(open_body_model("makehuman:" + makehuman_directory().string(), vertices)));
   PairDatasetOptions data;
-  data.pairs = 4;
+  data.pairs = 20;
   data.seed = 20261215;  // the sweep's seed, never used for training
   data.subdivisions = subdivisions;
   data.show_progress = false;
@@ -41,8 +41,9 @@ double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int verti
 // Bound: at the MakeHuman mesh's full 13380 vertices and subdivided to ~53k the ratio is
 // within 0.05 of the 1k one (the full mesh weighs hands and face more, docs/shipped_model.md),
 // and subdividing changes it by under 10 %. (On the sweep's 50 pairs 13380 and 53k agree
-// within 0.3 %; on 4 pairs each resolution's own simplification to the network's 1000
-// vertices moves the rig enough to make a few per cent.)
+// within 0.3 %. On fewer pairs each resolution's own simplification to the network's 1000
+// vertices moves the rig enough to matter: runs 13 + 14 differed by 19 % between 13380 and
+// 53k vertices on 4 pairs and by 21 % on 8, against 2.5 % on these 20.)
 TEST(ResolutionSweep, TheShippedModelsErrorIsFlatFromOneThousandToFiftyThousandVertices) {
   if (!std::filesystem::exists(makehuman_directory() / "mesh" / "base.obj")) GTEST_SKIP() << "MakeHuman data not found (set SKINPOSE_MAKEHUMAN)";
   ASSERT_TRUE(std::filesystem::exists(SKINPOSE_DEFAULT_MODEL)) << "the shipped model is missing: " << SKINPOSE_DEFAULT_MODEL;

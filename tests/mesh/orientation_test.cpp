@@ -47,15 +47,18 @@ Mesh stand(Mesh mesh, Axis up, Axis front) {
 
 std::string describe(Axis up, Axis front) { return "up " + axis_name(up) + ", front " + axis_name(front); }
 
-TEST(Orientation, ShapeFindsEveryAxisConventionOfAStandingBodyButUpsideDown) {
+TEST(Orientation, ShapeFindsEveryAxisConventionOfAStandingBodyButATurnedOverOrRoundY) {
   for (const auto& [up, front] : every_axis_convention()) {
     const Orientation found = orientation_from_shape(stand(test::ellipsoid_body(), up, front));
     // A posed +Y body can look upside down, so the shape never turns +Y over (−Y needs --up).
+    // A posed +Y body can look upside down or turned round, so the shape never turns a +Y
+    // file over or round: −Y up needs --up, a −Z front --front.
     if (up == Axis::negative_y) {
       EXPECT_EQ(found.up, Axis::positive_y);
       continue;
     }
-    EXPECT_EQ(describe(found.up, found.front), describe(up, front)) << found.evidence;
+    const Axis expected_front = up == Axis::positive_y && front == Axis::negative_z ? Axis::positive_z : front;
+    EXPECT_EQ(describe(found.up, found.front), describe(up, expected_front)) << found.evidence;
   }
 }
 

@@ -137,7 +137,8 @@ struct Mean {
 
 constexpr double kHeightAxisMargin = 0.35;  ///< Y stays the height axis above this share of the largest variance
 constexpr double kToeMargin = 0.02;         ///< toes past the shins, as a share of the height
-constexpr double kDepthMargin = 0.6;        ///< a standing body's depth variance against its width's
+constexpr double kSidewaysToeMargin = 0.05; ///< the same, for a +Y body to face ±X
+constexpr double kDepthMargin = 0.3;        ///< a T- or A-posed body's depth variance against its width's
 
 /// Each vertex's share of the surface (a third of its triangles' areas); 1 each for a point cloud.
 std::vector<double> vertex_weights(const Mesh& mesh) {
@@ -280,9 +281,11 @@ Orientation orientation_from_shape(const Mesh& mesh) {
   }
   const double lopsided = ahead - behind;  // > 0: toes towards +depth
   const Axis fallback = default_front(out.up);
-  // A standing +Y body keeps +Z unless its feet and its build both say otherwise.
+  // A +Y body keeps +Z unless it plainly faces sideways: a T- or A-posed build (arms make it
+  // far wider than deep) with toes that point along X. A stride's toes point both ways, so
+  // the shape never turns a +Y body's +Z front round.
   const bool clear = height != 1 ? std::abs(lopsided) > kToeMargin * length
-                                 : std::abs(lopsided) > 2 * kToeMargin * length && variance[depth] < kDepthMargin * variance[width];
+                                 : depth == 0 && std::abs(lopsided) > kSidewaysToeMargin * length && variance[depth] < kDepthMargin * variance[width];
   const std::string axis_words = height == 1 ? "+Y stands" : "height axis, feet end";
   if (clear) {
     out.front = signed_axis(depth, lopsided > 0);

@@ -50,6 +50,10 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin);
 /// - of the two other axes the narrower is front/back (shoulders are wider than deep), and
 ///   its sign is the way the toes stick out past the shins; where feet say nothing (a
 ///   long dress), the front is default_front's.
+/// Most files stand +Y up facing +Z, and a posed body fools every cue (lying, kneeling, a
+/// stride, hands overhead), so for them the shape only changes the front to ±X, and only
+/// for a plainly T- or A-posed build; Y stays up unless it spreads far less than another
+/// axis (a file turned on its side), and is never turned over.
 Orientation orientation_from_shape(const Mesh& mesh);
 
 /// The skeleton's answer, else the format's, else the shape's.
