@@ -20,6 +20,7 @@ void add_eval_command(CLI::App& app) {
     int max_pairs = -1;
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
+    bool detect_facing = false;
     PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   };
   auto options = std::make_shared<Options>();
@@ -30,6 +31,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--json", options->json, "also write the report as JSON");
   command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
   command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
+  command->add_flag("--detect-facing", options->detect_facing, "as for transfer: turn round a mesh whose rig faces away");
   command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
   // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
   command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));
@@ -44,6 +46,7 @@ void add_eval_command(CLI::App& app) {
     evaluation.max_pairs = options->max_pairs;
     evaluation.residual_smoothing = options->residual_smoothing;
     evaluation.weight_diffusion = options->weight_diffusion;
+    evaluation.detect_facing = options->detect_facing;
     evaluation.fit = options->fit;
     if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);

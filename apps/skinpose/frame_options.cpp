@@ -7,6 +7,7 @@ FrameOptions FrameFlags::options() const {
   out.detect_axes = up.empty();
   if (!up.empty()) out.up = parse_axis(up);
   if (!front.empty()) out.front = parse_axis(front);
+  out.detect_facing = detect_facing;
   out.meters_per_unit = meters_per_unit;
   return out;
 }
@@ -15,6 +16,7 @@ FrameOptions FrameFlags::reference_options(const FrameFlags& source, const Orien
   const bool own_axes = !up.empty() || !front.empty();
   FrameOptions out = own_axes ? options() : source.options();
   if (out.detect_axes) out.axes_when_shape_only = source_axes;
+  out.detect_facing = source.detect_facing;
   if (!(meters_per_unit > 0)) out.meters_per_unit = source.meters_per_unit;
   return out;
 }
@@ -23,10 +25,17 @@ void add_frame_options(CLI::App* command, FrameFlags& flags, const std::string& 
   command->add_option("--" + prefix + "up", flags.up,
                       whose + " up axis: x, y, z, -x, -y or -z (default: detected from the skeleton, glTF's convention or the shape)");
   command->add_option("--" + prefix + "front", flags.front,
-                      "the axis " + whose + " character faces (default: detected with up; with --" + prefix + "up, z, or -y when up is z, as Blender's)");
+                      "the axis " + whose + " character faces (default: detected with up; with --" + prefix + "up, z, or -y when up is z, as Blender's; "
+                      "--detect-facing turns a body round whose rig faces the other way)");
   command->add_option("--" + prefix + "meters-per-unit", flags.meters_per_unit,
                       whose + " file units (default: told from the surface area: m, cm, mm, dm or inches)")
       ->check(CLI::Range(1e-6f, 1e6f));
+}
+
+void add_facing_option(CLI::App* command, FrameFlags& flags) {
+  command->add_flag("--detect-facing", flags.detect_facing,
+                    "turn a body round whose rig says it faces away from its front axis (every mesh; misses some, and can turn a "
+                    "front-facing body in an unusual pose wrongly: docs/inference.md)");
 }
 
 }  // namespace skinpose::cli

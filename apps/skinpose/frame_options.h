@@ -15,6 +15,7 @@ struct FrameFlags {
   std::string up;              ///< empty: detected (orientation.h)
   std::string front;           ///< empty: detected with up, else the default for `up`
   float meters_per_unit = 0;   ///< 0: from the surface area (or the source's setting)
+  bool detect_facing = false;  ///< the source's flag covers both meshes (infer/facing.h)
   /// The frame options (throws InvalidInputError for a bad axis).
   FrameOptions options() const;
   /// A reference's: its own flags, else the source's flags, else detected, where a reference
@@ -24,5 +25,8 @@ struct FrameFlags {
 
 /// Registers `--{prefix}up`, `--{prefix}front`, `--{prefix}meters-per-unit`.
 void add_frame_options(CLI::App* command, FrameFlags& flags, const std::string& prefix = "", const std::string& whose = "the meshes'");
+
+/// Registers `--detect-facing` (infer/facing.h), for commands that run the networks.
+void add_facing_option(CLI::App* command, FrameFlags& flags);
 
 }  // namespace skinpose::cli

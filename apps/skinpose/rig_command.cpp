@@ -25,6 +25,7 @@ void add_rig_command(CLI::App& app) {
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);
   add_frame_options(command, options->frame);
+  add_facing_option(command, options->frame);
   command->add_option("--weight-diffusion", options->weight_diffusion, "λ of the implicit diffusion of the predicted weights (default 0: as predicted; transfer skins with 10)")
       ->check(CLI::Range(0.0f, 1e4f));
   command->callback([options] {

@@ -104,6 +104,7 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
   add_model_option(command, options->model);
   add_frame_options(command, options->frame, "", "the source's");
+  add_facing_option(command, options->frame);
   add_frame_options(command, options->reference_frame, "reference-",
                     "the reference's (default: the source's flags, else detected; a reference only its shape could orient takes the source's axes)");
   command->callback([options] {
@@ -131,6 +132,9 @@ void add_transfer_command(CLI::App& app) {
     transfer.weight_diffusion = options->weight_diffusion;
     transfer.fit.iterations = options->fit_iterations;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
+    for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
+      if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
+    }
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
     if (extension == ".glb" || extension == ".gltf") out.skin = posed_skin(result);

@@ -153,6 +153,7 @@ skinpose_enable_warnings(skinpose_train)
 # Through forward/pose_networks.h, so it runs without LibTorch.
 add_library(skinpose_infer
   infer/network_mesh.cpp
+  infer/facing.cpp
   infer/pose_fitting.cpp
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp

@@ -85,6 +85,7 @@ PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOpt
   options.weight_diffusion = evaluation.weight_diffusion;
   options.fit = evaluation.fit;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
+  options.source_frame.detect_facing = options.reference_frame.detect_facing = evaluation.detect_facing;
   options.source_name = files.source.string();
   options.reference_name = files.reference.string();
   return options;

@@ -36,6 +36,7 @@ struct EvaluationOptions {
   int max_pairs = -1;                        ///< -1: all
   int residual_smoothing = kDefaultResidualSmoothing;  ///< PoseTransferOptions::residual_smoothing
   float weight_diffusion = kDefaultWeightDiffusion;  ///< PoseTransferOptions::weight_diffusion
+  bool detect_facing = false;  ///< FrameOptions::detect_facing, for both meshes
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< PoseTransferOptions::fit (0: the networks alone)
   bool show_progress = true;
 };

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "skinpose/body/skinning_fit.h"
+#include "skinpose/infer/facing.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
@@ -18,6 +19,7 @@ struct PreparedSource::State {
   Mesh file_mesh;        ///< as given (topology and attributes of the output)
   WeldedMesh welded;     ///< canonical frame
   NetworkMesh network;
+  bool turned = false;   ///< turned around to face the networks' front (facing.h)
   NetworkRig network_rig;
   Rig kept_rig;          ///< at the kept vertices
   Rig rig;               ///< at every welded vertex, canonical frame
@@ -27,14 +29,6 @@ struct PreparedSource::State {
 };
 
 namespace {
-
-/// A reference made ready for the networks (canonical frame, welded, network mesh, rig).
-struct PreparedReference {
-  CanonicalFrame frame;
-  WeldedMesh welded;
-  NetworkMesh network;
-  NetworkRig rig;
-};
 
 /// Separate parts of the surface so small that they are rigid pieces (eyes, buttons, armour
 /// plates): components with under `kRigidPartArea` of the surface area.
@@ -74,6 +68,17 @@ void make_parts_rigid(const Vertices& rest, Vertices& posed, const std::vector<s
       posed.row(part[k]) = (motion.topLeftCorner<3, 3>() * part_rest.row(k).transpose() + motion.topRightCorner<3, 1>()).transpose();
     }
   }
+}
+
+/// The pose turned 180° about the vertical through `centre` (the source's network centre,
+/// where its result sits): transforms and residual alike.
+void turn_around(FramePose& frame, const Eigen::Vector3f& centre) {
+  const Eigen::Matrix3f turn = Eigen::Vector3f(-1, 1, -1).asDiagonal();
+  for (Eigen::Matrix4f& a : frame.transforms) {
+    a.topLeftCorner<3, 3>() = (turn * a.topLeftCorner<3, 3>()).eval();
+    a.topRightCorner<3, 1>() = (turn * (a.topRightCorner<3, 1>() - centre) + centre).eval();
+  }
+  frame.kept_residual = (frame.kept_residual * turn).eval();
 }
 
 /// `sweeps` Jacobi steps of r ← ½ r + ½ mean(1-ring of r).
@@ -119,13 +124,14 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.config = networks.config();
-  s.frame = canonical_frame(source_file, frame, name);
   s.file_mesh = source_file;
   s.file_mesh.skin.reset();
-  // Seam-split copies of a vertex (glTF, FBX) are one point of the surface for the networks.
-  s.welded = weld_vertices(to_canonical(s.frame, source_file));
-  s.network = prepare_network_mesh(s.welded.mesh, s.config, name);
-  s.network_rig = run_rigging_net(networks, s.network);
+  PreparedMesh prepared = prepare_mesh(source_file, frame, s.config, name);
+  s.network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame.detect_facing).front());
+  s.frame = prepared.frame;
+  s.welded = std::move(prepared.welded);
+  s.network = std::move(prepared.network);
+  s.turned = prepared.turned;
   // The transfer network reads the raw prediction; skinning uses the diffused weights.
   const NetworkRig skinning_rig = diffused(s.network_rig, s.network, weight_diffusion);
   s.kept_rig = network_resolution_rig(s.config, s.network, skinning_rig);
@@ -141,6 +147,8 @@ PreparedSource::PreparedSource(PreparedSource&&) noexcept = default;
 Rig PreparedSource::file_rig() const { return from_canonical(state_->frame, unweld(state_->rig, state_->welded.original_to_welded)); }
 
 const CanonicalFrame& PreparedSource::frame() const { return state_->frame; }
+
+bool PreparedSource::turned() const { return state_->turned; }
 
 JointPositions PreparedSource::canonical_joints() const { return state_->rig.joints; }
 
@@ -163,22 +171,21 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
   std::vector<FramePose> frames(references.size());
   std::size_t first = 0;
   while (first < references.size()) {
-    std::vector<PreparedReference> group;
+    std::vector<PreparedMesh> group;
     for (std::size_t i = first; i < references.size() && group.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
-      PreparedReference r;
-      r.frame = canonical_frame(*references[i], reference_frame, names[i]);
-      r.welded = weld_vertices(to_canonical(r.frame, *references[i]));
-      r.network = prepare_network_mesh(r.welded.mesh, s.config, names[i]);
+      PreparedMesh r = prepare_mesh(*references[i], reference_frame, s.config, names[i]);
       if (!group.empty() && r.network.vertex_count() != group.front().network.vertex_count()) break;  // a batch needs one size
       group.push_back(std::move(r));
     }
     const auto b = static_cast<long long>(group.size());
+    std::vector<PreparedMesh*> members;
+    for (PreparedMesh& r : group) members.push_back(&r);
+    const std::vector<NetworkRig> reference_rigs = rig_facing_forward(networks, members, reference_frame.detect_facing);
     std::vector<const NetworkInput*> inputs;
-    for (const PreparedReference& r : group) inputs.push_back(&r.network.input);
-    const std::vector<NetworkRig> reference_rigs = networks.rig(inputs);
+    for (const PreparedMesh& r : group) inputs.push_back(&r.network.input);
     const std::vector<Vertices> predicted = networks.transfer(s.network.input, s.network_rig, inputs, reference_rigs);  // network frame
     for (long long i = 0; i < b; ++i) {
-      const PreparedReference& r = group[static_cast<std::size_t>(i)];
+      const PreparedMesh& r = group[static_cast<std::size_t>(i)];
       FramePose& frame = frames[first + static_cast<std::size_t>(i)];
       // In the source's canonical frame; the network frame differs by the kept vertices' centre.
       const Vertices kept_posed = (predicted[static_cast<std::size_t>(i)].rowwise() + s.network.centre.transpose()).eval();
@@ -200,10 +207,13 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
           for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += shift;
         }
       }
+      // Each faced the networks' front; the result faces the way the reference does.
+      if (r.turned != s.turned) turn_around(frame, s.network.centre);
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
       frame.reference_frame = r.frame;
+      frame.reference_turned = r.turned;
     }
     first += group.size();
   }
@@ -222,6 +232,8 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.transforms = prepared.file_transforms(frame.transforms);
   result.source_frame = prepared.frame();
   result.reference_frame = frame.reference_frame;
+  result.source_turned = prepared.turned();
+  result.reference_turned = frame.reference_turned;
   return result;
 }
 

@@ -55,6 +55,7 @@ struct PoseTransferResult {
   Rig reference_rig;       ///< predicted, at every reference vertex, in the reference's
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
   CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
+  bool source_turned = false, reference_turned = false;  ///< turned round to face the networks (facing.h)
 };
 
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
@@ -74,6 +75,8 @@ class PreparedSource {
   /// The predicted rig at every vertex of the file, in the file's frame.
   Rig file_rig() const;
   const CanonicalFrame& frame() const;
+  /// Whether the source was turned round to face the networks (facing.h).
+  bool turned() const;
   /// The predicted joints in the canonical frame (meters), where FramePose transforms act.
   JointPositions canonical_joints() const;
   /// Canonical-frame transforms → the file's frame.
@@ -95,6 +98,7 @@ struct FramePose {
   Vertices kept_residual; ///< [V',3] network output − LBS at the kept vertices
   Rig reference_rig;      ///< in the reference's file frame
   CanonicalFrame reference_frame;
+  bool reference_turned = false;  ///< turned round to face the networks (facing.h)
 };
 
 /// The references through the networks; those with equal network vertex counts are run

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "skinpose/infer/facing.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/weight_diffusion.h"
 #include "skinpose/mesh/weld.h"
@@ -64,12 +65,11 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
 }
 
 Rig predict_rig(PoseNetworks& networks, const Mesh& file_mesh, const std::string& name, const FrameOptions& frame_options, float weight_diffusion) {
-  const CanonicalFrame frame = canonical_frame(file_mesh, frame_options, name);
-  const WeldedMesh welded = weld_vertices(to_canonical(frame, file_mesh));  // seams are one surface point
-  const NetworkMesh prepared = prepare_network_mesh(welded.mesh, networks.config(), name);
-  const SubsetInterpolator interpolator(welded.mesh, prepared.simplified.kept_vertices);
-  const Rig rig = full_resolution_rig(networks.config(), prepared, diffused(run_rigging_net(networks, prepared), prepared, weight_diffusion), interpolator);
-  return from_canonical(frame, unweld(rig, welded.original_to_welded));
+  PreparedMesh prepared = prepare_mesh(file_mesh, frame_options, networks.config(), name);
+  const NetworkRig network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame_options.detect_facing).front());
+  const SubsetInterpolator interpolator(prepared.welded.mesh, prepared.network.simplified.kept_vertices);
+  const Rig rig = full_resolution_rig(networks.config(), prepared.network, diffused(network_rig, prepared.network, weight_diffusion), interpolator);
+  return from_canonical(prepared.frame, unweld(rig, prepared.welded.original_to_welded));
 }
 
 }  // namespace skinpose

@@ -49,6 +49,11 @@ struct FrameOptions {
   /// names its parts, no glTF convention); empty: the shape's answer. A posed reference can
   /// fool the shape cues (a body lying or crouching), so a transfer gives it the source's.
   std::optional<Orientation> axes_when_shape_only;
+  /// Turn the body round when its rig says it faces away from `front` (infer/facing.h: the
+  /// networks know bodies within ±45° of facing the front). Off by default: on native test
+  /// pairs at 13380 vertices it turned 2 of 100 front-facing meshes wrongly, each a failed
+  /// pair (docs/inference.md, "Facing").
+  bool detect_facing = false;
 };
 
 /// The up and front axes `options` give this mesh, and what told them.
