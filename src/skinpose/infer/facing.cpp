@@ -12,7 +12,8 @@ namespace skinpose {
 namespace {
 
 // Each cue over its median size per side (as read minus turned round) on 64 native tuning
-// pairs, weighted 3 : 2 : 2 for the legs' toes, knee and foot, 1 for the elbow.
+// pairs, weighted 3 : 2 : 2 for the legs' toes, knee and foot, 1 for the elbow: the weights
+// and margin that best kept front-facing meshes on those and 60 generated tuning pairs.
 constexpr double kToes = 1.87, kKnees = 67.1, kFeet = 9.74, kElbows = 20.8;
 
 struct Side {
