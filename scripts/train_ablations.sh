@@ -15,15 +15,8 @@ test_pairs=${3:-$out/test200}
 mkdir -p "$out"
 common=(--batch 4 --vertices 1000 --lr-scale 10 --validate-every 100 --validation-pairs 16)
 
-# train_stage OUT STAGE [FLAGS...]: one stage, resumed if its checkpoint exists, skipped when done.
-train_stage() {
-  local model=$1 stage=$2
-  shift 2
-  [[ -f $model ]] && return
-  local resume=()
-  [[ -f $model.ckpt ]] && resume=(--resume)
-  "$skinpose" --threads 2 train --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
-}
+# shellcheck source=train_stage.sh
+source scripts/train_stage.sh
 
 declare -A rig_flags=([full]="" [ns]="--plain-softmax" [nk]="--cross-entropy")
 for name in full ns nk; do

@@ -3,7 +3,8 @@
 # "Training on the task"). One stretch = a rig run (stage 1) then the transfer re-fitted to
 # that rig (stage 2), both from the previous stretch's model, on pairs that mix our 24-joint
 # LBS with MakeHuman's native 163-bone skinning, recombined and extreme poses, yaw and tilt,
-# self pairs and 8 vertex subsets of 700-1500 vertices. Each run resumes from its checkpoint,
+# bodies turned round (30 %: real files and held-out clips face away), self pairs and 8 vertex
+# subsets of 700-1500 vertices. Each run resumes from its checkpoint,
 # so the script can be stopped and run again; validation covers both protocols.
 # Every stretch validates on the same pairs (--validation-seed 11), so the curve is one run's;
 # give each stretch its own SEED for new training pairs.
@@ -24,7 +25,7 @@ batch=4
 (( batch % ranks == 0 )) || { echo "train_wide: RANKS must divide the batch of $batch" >&2; exit 2; }
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
-      --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --tilt 8 --noise 0.002)
+      --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --turn-around 0.3 --tilt 8 --noise 0.002)
 common=(--batch $(( batch / ranks )) --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 

@@ -6,7 +6,7 @@ target_link_libraries(skinpose_cli_common PUBLIC skinpose_util CLI11::CLI11)
 skinpose_enable_warnings(skinpose_cli_common)
 
 add_executable(skinpose_cli main.cpp bench_command.cpp convert_command.cpp forward_command.cpp frame_options.cpp generate_command.cpp info_command.cpp
-                            model_option.cpp render_command.cpp rig_command.cpp serve_command.cpp transfer_command.cpp)
+                            model_option.cpp plot_command.cpp render_command.cpp rig_command.cpp serve_command.cpp transfer_command.cpp)
 set_target_properties(skinpose_cli PROPERTIES OUTPUT_NAME skinpose)
 target_link_libraries(skinpose_cli PRIVATE skinpose_cli_common skinpose_data skinpose_infer skinpose_render skinpose_serve)
 skinpose_enable_warnings(skinpose_cli)

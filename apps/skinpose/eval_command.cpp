@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,11 +8,58 @@
 #include "commands.h"
 #include "libtorch_commands.h"
 #include "model_option.h"
+#include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/evaluation.h"
 #include "skinpose/infer/pose_transfer.h"
+#include "skinpose/io/mesh_io.h"
+#include "skinpose/render/line_plot.h"
+#include "skinpose/render/mesh_renderer.h"
 #include "skinpose/util/atomic_file.h"
+#include "skinpose/util/error.h"
 
 namespace skinpose::cli {
+
+namespace {
+
+void write_json(const std::string& path, const nlohmann::json& json) {
+  const std::string text = json.dump(1);
+  write_file_atomically(path, [&](std::ostream& stream) { stream << text << '\n'; });
+}
+
+/// PMD against σ for every method but identity (the source unchanged, far above the rest;
+/// the title gives it).
+Image noise_plot(const std::vector<EvaluationReport>& reports) {
+  std::vector<PlotSeries> series;
+  double identity = 0;
+  for (std::size_t row = 0; row < reports.front().rows.size(); ++row) {
+    const std::string& method = reports.front().rows[row].method;
+    if (method == "identity") {
+      identity = reports.front().rows[row].pmd * 1e4;
+      continue;
+    }
+    PlotSeries line{method, {}, {}, series_color(static_cast<int>(series.size()))};
+    for (const EvaluationReport& report : reports) {
+      line.x.push_back(100.0 * report.reference_noise);
+      line.y.push_back(report.rows[row].pmd * 1e4);
+    }
+    series.push_back(std::move(line));
+  }
+  PlotOptions options;
+  options.title = fmt::format("PMD against reference noise, {} pairs (identity {:.0f})", reports.front().pairs, identity);
+  options.x_label = "noise sigma, % of the body's height";
+  options.y_label = "PMD x1e-4 m2";
+  return plot_lines(series, options);
+}
+
+/// The first pair at the largest σ: the reference, the reference with its noise, the first
+/// model's result, the ground truth.
+Image noise_picture(const std::string& pairs, const EvaluationReport& report) {
+  const PairFiles files = read_pair_manifest(pairs).front();
+  const Mesh reference = read_mesh(files.reference), target = read_mesh(files.target);
+  return render_panels({{&reference, {}}, {&report.first_reference, {}}, {&report.first_result, {}}, {&target, {}}});
+}
+
+}  // namespace
 
 void add_eval_command(CLI::App& app) {
   struct Options {
@@ -21,6 +69,9 @@ void add_eval_command(CLI::App& app) {
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
     bool detect_facing = false;
+    std::vector<double> noise_percent;
+    bool noise_on_source = false;
+    std::string plot, picture;
     PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   };
   auto options = std::make_shared<Options>();
@@ -32,6 +83,12 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
   command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
   command->add_flag("--detect-facing", options->detect_facing, "as for transfer: turn round a mesh whose rig faces away");
+  command->add_option("--noise", options->noise_percent, "Gaussian noise on the reference, sigma in % of its height; several (0,0.5,1,2) sweep a curve")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 100.0));
+  command->add_flag("--noise-on-source", options->noise_on_source, "--noise goes on the source too");
+  command->add_option("--plot", options->plot, "with --noise: a PNG of PMD against sigma");
+  command->add_option("--picture", options->picture, "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth)");
   command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
   // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
   command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));
@@ -50,11 +107,28 @@ void add_eval_command(CLI::App& app) {
     evaluation.fit = options->fit;
     if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
-    const EvaluationReport report = evaluate(evaluation);
-    fmt::print("{}", format_report(report));
-    if (!options->json.empty()) {
-      const std::string text = report_json(report).dump(1);
-      write_file_atomically(options->json, [&](std::ostream& stream) { stream << text << '\n'; });
+    evaluation.noise_on_source = options->noise_on_source;
+    if ((!options->plot.empty() || !options->picture.empty()) && options->noise_percent.empty()) throw InvalidInputError("eval: --plot and --picture need --noise");
+    if (options->noise_percent.empty()) {
+      const EvaluationReport report = evaluate(evaluation);
+      fmt::print("{}", format_report(report));
+      if (!options->json.empty()) write_json(options->json, report_json(report));
+      return;
+    }
+    std::vector<double> levels;
+    for (const double percent : options->noise_percent) levels.push_back(percent / 100.0);
+    const std::vector<EvaluationReport> reports = evaluate_noise(evaluation, levels);
+    nlohmann::json json_reports = nlohmann::json::array();
+    for (const EvaluationReport& report : reports) {
+      fmt::print("noise sigma {:g}% of the height{}: {}", 100.0 * report.reference_noise, options->noise_on_source ? " (source too)" : "", format_report(report));
+      json_reports.push_back(report_json(report));
+    }
+    fmt::print("{}", format_noise_table(reports));
+    if (!options->json.empty()) write_json(options->json, {{"format", "skinpose-eval-noise"}, {"version", 1}, {"noise_on_source", options->noise_on_source}, {"reports", json_reports}});
+    if (!options->plot.empty()) write_png(options->plot, noise_plot(reports));
+    if (!options->picture.empty()) {
+      const auto largest = std::max_element(reports.begin(), reports.end(), [](const auto& a, const auto& b) { return a.reference_noise < b.reference_noise; });
+      write_png(options->picture, noise_picture(options->pairs, *largest));
     }
   });
 }

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   skinpose::cli::add_convert_command(app);
   skinpose::cli::add_generate_command(app);
   skinpose::cli::add_render_command(app);
+  skinpose::cli::add_plot_command(app);
   skinpose::cli::add_rig_command(app);
   skinpose::cli::add_transfer_command(app);
   skinpose::cli::add_bench_command(app);

@@ -43,6 +43,7 @@ void add_train_command(CLI::App& app) {
     std::string transfer_prior = "source";
     long long stop_after = -1;
     bool paper_weight_loss = false;
+    bool gt_top_k_index = false;
     // The data (docs/training_data.md, "Training on the task"); defaults are the seed's generator.
     int subsets = 1;
     std::vector<int> subset_vertices = {700, 1500};
@@ -54,6 +55,7 @@ void add_train_command(CLI::App& app) {
     double self_pairs = 0.0;
     float yaw = 0.0f;
     float tilt = 0.0f;
+    double turn_around = 0.0;
     // Data-parallel training (docs/distributed_training.md); unset: from the environment.
     int world_size = -1;
     int rank = -1;
@@ -98,6 +100,8 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.5));
   command->add_option("--yaw", options->yaw, "random turn of every body about the vertical, up to ± degrees")->check(CLI::Range(0.0f, 180.0f));
   command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
+  command->add_option("--turn-around", options->turn_around, "probability that a body is turned round 180° about the vertical (faces away)")
+      ->check(CLI::Range(0.0, 1.0));
   command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
       ->check(CLI::Range(1, 65536));
   command->add_option("--rank", options->rank, "this process's rank, 0 to world size - 1 (default: RANK or SLURM_PROCID, else 0)")
@@ -108,6 +112,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--check-replicas-every", options->replica_check_every, "steps between checks that all ranks hold the same weights (default: at each validation)")
       ->check(CLI::Range(1LL, 1'000'000LL));
   command->add_flag("--paper-weight-loss", options->paper_weight_loss, "eq. (17) alone, without our dense support term");
+  command->add_flag("--gt-topk-index", options->gt_top_k_index, "the paper's GTidx: while the rig trains, Sparse-Softmax keeps the true weights' top k");
   command->add_flag("--plain-softmax", options->ablation.plain_softmax, "ablation N(S): softmax instead of Sparse-Softmax");
   command->add_flag("--cross-entropy", options->ablation.cross_entropy, "ablation N(K): cross-entropy weight loss instead of KL");
   command->add_flag("--all-ones-weights", options->ablation.all_ones_weights, "ablation N(W): all-ones weights in the transfer branch");
@@ -129,6 +134,7 @@ void add_train_command(CLI::App& app) {
     generator_options.same_body_probability = options->self_pairs;
     generator_options.poses.max_yaw_degrees = options->yaw;
     generator_options.max_tilt_degrees = options->tilt;
+    generator_options.turn_around_probability = options->turn_around;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
     TrainingData data;
@@ -171,6 +177,7 @@ void add_train_command(CLI::App& app) {
     train_options.learning_rate_scale = options->learning_rate_scale;
     train_options.warmup_steps = options->warmup;
     train_options.paper_weight_loss = options->paper_weight_loss;
+    train_options.ground_truth_top_k = options->gt_top_k_index;
     train_options.network = NetworkConfig::standard();
     train_options.network.network_vertices = body->vertex_count();
     train_options.network.ablation = options->ablation;
@@ -186,7 +193,8 @@ void add_train_command(CLI::App& app) {
                                       {"bone_perturbation_degrees", options->bone_perturbation},
                                       {"self_pairs", options->self_pairs},
                                       {"yaw_degrees", options->yaw},
-                                      {"tilt_degrees", options->tilt}};
+                                      {"tilt_degrees", options->tilt},
+                                      {"turn_around", options->turn_around}};
     train_options.parallel = parallel.get();
     train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);

@@ -174,9 +174,11 @@ add_library(skinpose_serve serve/pose_server.cpp)
 target_link_libraries(skinpose_serve PUBLIC skinpose_infer PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_serve)
 
-# render/: PNG pictures of meshes.
+# render/: PNG pictures of meshes, and line charts.
 add_library(skinpose_render
+  render/bitmap_font.cpp
   render/image.cpp
+  render/line_plot.cpp
   render/mesh_renderer.cpp)
 target_link_libraries(skinpose_render PUBLIC skinpose_io)
 skinpose_enable_warnings(skinpose_render)

@@ -199,6 +199,24 @@ TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   EXPECT_EQ(again["rows"][3]["pmd_1e4"], report["rows"][3]["pmd_1e4"]);
 }
 
+TEST(CliModel, EvalNoiseSweepPrintsTheCurveAndDrawsItsPictures) {
+  const Fixture f;
+  const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));
+  ASSERT_EQ(run_cli(f.dir, fmt::format("generate --out '{}' --pairs 2 --seed 3 --body 'smpl:{}' --full-resolution", f.dir.path("pairs").string(),
+                                       smpl.string())).exit_code, 0);
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{0}/pairs' --model '{1}' --noise 0,1 --json '{0}/noise.json' --plot '{0}/curve.png' "
+                                                "--picture '{0}/noisy.png'", f.dir.path("").string(), f.model));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("against the noise sigma"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("noise sigma 1% of the height"), std::string::npos) << run.out;
+  const nlohmann::json report = nlohmann::json::parse(read_file_bytes(f.dir.path("noise.json")));
+  ASSERT_EQ(report["reports"].size(), 2u);
+  EXPECT_EQ(report["reports"][1]["reference_noise"], 0.01);
+  for (const char* png : {"curve.png", "noisy.png"}) EXPECT_EQ(read_file_bytes(f.dir.path(png)).substr(1, 3), "PNG") << png;
+  expect_one_line_error(run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{0}/pairs' --model '{1}' --plot '{0}/x.png'", f.dir.path("").string(), f.model)),
+                        "--noise");
+}
+
 TEST(CliModel, BenchTimesEveryStepAsJson) {
   const Fixture f;
   const auto smpl = test::write_synthetic_smpl(f.dir.path("smpl.npz"));

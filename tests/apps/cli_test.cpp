@@ -81,7 +81,7 @@ TEST(Cli, LibTorchCommandsAreHandedOverWithTheirOwnHelp) {
   test::ScratchDir dir;
   const CliRun all = run_cli(dir, "--help");
   EXPECT_EQ(all.exit_code, 0);
-  for (const char* command : {"info", "convert", "generate", "render", "rig", "transfer", "eval", "bench", "train", "serve", "upgrade-model"}) {
+  for (const char* command : {"info", "convert", "generate", "render", "plot", "rig", "transfer", "eval", "bench", "train", "serve", "upgrade-model"}) {
     EXPECT_NE(all.out.find(command), std::string::npos) << command << " missing from\n" << all.out;
   }
   const CliRun train = run_cli(dir, "--threads 1 train --help");  // answered by skinpose-networks
@@ -133,6 +133,25 @@ TEST(Cli, GenerateWithTheSameSeedWritesIdenticalFilesAndRenderDrawsThem) {
                                                  dir.path("a").string(), dir.path("pair.png").string()));
   ASSERT_EQ(render.exit_code, 0) << render.err;
   EXPECT_EQ(read_file_bytes(dir.path("pair.png")).substr(1, 3), "PNG");
+}
+
+TEST(Cli, PlotDrawsTrainingLogsAndNamesWhatIsMissing) {
+  test::ScratchDir dir;
+  std::string log;
+  for (int step = 10; step <= 200; step += 10) log += fmt::format("{{\"stage\": 1, \"step\": {}, \"loss\": {}, \"weights\": {}}}\n", step, 1.0 / step, 2.0 / step);
+  log += "{\"stage\": 1, \"step\": 200, \"validation\": true, \"native\": {\"joint_error_mm\": 80.5}}\n";
+  dir.write("a.log.jsonl", log);
+  dir.write("b.log.jsonl", log);
+  const CliRun run = run_cli(dir, fmt::format("plot '{0}/a.log.jsonl' '{0}/b.log.jsonl' --key weights --smooth 3 -o '{0}/curve.png'", dir.path("").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(read_file_bytes(dir.path("curve.png")).substr(1, 3), "PNG");
+  const CliRun validation = run_cli(dir, fmt::format("plot '{0}/a.log.jsonl' --validation --key native.joint_error_mm -o '{0}/v.png'", dir.path("").string()));
+  EXPECT_EQ(validation.exit_code, 0) << validation.err;
+  expect_one_line_error(run_cli(dir, fmt::format("plot '{0}/a.log.jsonl' --key edges -o '{0}/x.png'", dir.path("").string())), "'edges'");
+  dir.write("broken.log.jsonl", "{\"stage\": 1, \"step\"\n");
+  expect_one_line_error(run_cli(dir, fmt::format("plot '{0}/broken.log.jsonl' -o '{0}/x.png'", dir.path("").string())), "broken.log.jsonl:1");
+  expect_one_line_error(run_cli(dir, fmt::format("plot '{0}/none.log.jsonl' -o '{0}/x.png'", dir.path("").string())), "none.log.jsonl");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
 }
 
 TEST(Cli, TrainWritesModelCheckpointAndLog) {

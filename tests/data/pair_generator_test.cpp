@@ -97,6 +97,26 @@ TEST_F(PairGeneratorTest, YawAndTiltTurnEveryPoseAboutThePelvis) {
   EXPECT_LT(largest_yaw, 101.0 * EIGEN_PI / 180.0);
 }
 
+TEST_F(PairGeneratorTest, TurnAroundFacesSomeBodiesAwayAndLeavesTheOthersAlone) {
+  PairGeneratorOptions options;
+  options.poses.max_yaw_degrees = 30.0f;
+  options.turn_around_probability = 0.5;
+  const PairGenerator generator(body, options);
+  int away = 0, front = 0;
+  for (std::uint64_t index = 0; index < 32; ++index) {
+    const TrainingPair pair = generator.generate(4, index);
+    for (const Pose* pose : {&pair.source_parameters.pose, &pair.reference_parameters.pose}) {
+      const Eigen::Vector3f facing = pose->rotations[0] * Eigen::Vector3f::UnitZ();
+      const double yaw = std::abs(std::atan2(static_cast<double>(facing.x()), static_cast<double>(facing.z()))) * 180.0 / EIGEN_PI;
+      // Within the yaw of the front, or within it of the back: nothing in between.
+      EXPECT_TRUE(yaw < 30.5 || yaw > 149.5) << yaw;
+      (yaw > 90.0 ? away : front) += 1;
+    }
+  }
+  EXPECT_GT(away, 16);
+  EXPECT_GT(front, 16);
+}
+
 TEST_F(PairGeneratorTest, EveryPoseNamesWhereItCameFrom) {
   EXPECT_EQ(PairGenerator(body).generate(1, 0).source_parameters.pose_source, "sampler");
   PairGeneratorOptions options;

@@ -70,6 +70,34 @@ TEST(Evaluation, EveryRowIsFiniteAndIdentityIsTheDirectPmd) {
   EXPECT_NE(format_report(report).find("oracle rig + N(D)"), std::string::npos);
 }
 
+TEST(Evaluation, NoiseSweepNoisesTheReferenceByAFractionOfItsHeight) {
+  const TinySet set;
+  EvaluationOptions options;
+  options.pairs = set.dir.path("pairs");
+  options.models = {set.model};
+  options.show_progress = false;
+  const std::vector<EvaluationReport> sweep = evaluate_noise(options, {0.0, 0.01});
+  ASSERT_EQ(sweep.size(), 2u);
+  const EvaluationReport clean = evaluate(options);
+  EXPECT_EQ(sweep[0].rows[0].pmd, clean.rows[0].pmd);  // σ = 0 is the plain evaluation
+  // At 1 %: the reference the methods met is the file's plus noise of RMS 1 % of its height.
+  const Mesh reference = read_mesh(read_pair_manifest(options.pairs).front().reference);
+  const float height = reference.vertices.col(1).maxCoeff() - reference.vertices.col(1).minCoeff();
+  const double rms = std::sqrt((sweep[1].first_reference.vertices - reference.vertices).squaredNorm() / static_cast<double>(reference.vertices.size()));
+  EXPECT_NEAR(rms, 0.01 * height, 0.0015 * height);
+  EXPECT_EQ(sweep[1].first_result.vertex_count(), read_mesh(read_pair_manifest(options.pairs).front().source).vertex_count());
+  // The reference's noise leaves identity and the oracle (true rigs) alone; on the source too, it does not.
+  EXPECT_EQ(sweep[1].rows[3].pmd, clean.rows[3].pmd);
+  EXPECT_EQ(sweep[1].rows[2].pmd, clean.rows[2].pmd);
+  EXPECT_NE(sweep[1].rows[0].pmd, clean.rows[0].pmd);
+  options.noise_on_source = true;
+  EXPECT_GT(evaluate_noise(options, {0.01})[0].rows[3].pmd, clean.rows[3].pmd);
+  const std::string table = format_noise_table(sweep);
+  EXPECT_NE(table.find("1%"), std::string::npos);
+  EXPECT_NE(table.find("N(D) skeleton LBS"), std::string::npos);
+  EXPECT_THROW(evaluate_noise(options, {-0.1}), InvalidInputError);
+}
+
 TEST(Evaluation, MissingPairsOrModelAreErrors) {
   const TinySet set;
   EvaluationOptions options;

@@ -51,6 +51,22 @@ TEST(SparseSoftmax, GradientMatchesFiniteDifferencesAndIsZeroOutsideTopK) {
   }
 }
 
+TEST(SparseSoftmax, AtGivenIndicesKeepsThoseEvenWhereTheyAreNotTheLargest) {
+  // The GT-index variant: the support is the ground truth's, the values the network's.
+  const torch::Tensor a = torch::tensor({{1.0, 3.0, 2.0, -1.0}}, torch::dtype(torch::kDouble).requires_grad(true));
+  const torch::Tensor indices = torch::tensor({{3, 0}}, torch::kLong);
+  const torch::Tensor w = sparse_softmax_at(a, indices);
+  const double z = std::exp(-1.0) + std::exp(1.0);
+  EXPECT_NEAR(w[0][0].item<double>(), std::exp(1.0) / z, 1e-9);
+  EXPECT_NEAR(w[0][3].item<double>(), std::exp(-1.0) / z, 1e-9);
+  EXPECT_EQ(w[0][1].item<double>(), 0.0);
+  w[0][0].backward();
+  EXPECT_EQ(a.grad()[0][1].item<double>(), 0.0);  // no gradient off the given support
+  EXPECT_NE(a.grad()[0][3].item<double>(), 0.0);
+  // With the row's own top k, it is sparse_softmax.
+  EXPECT_TRUE(torch::allclose(sparse_softmax_at(a.detach(), std::get<1>(a.detach().topk(2, -1))), sparse_softmax(a.detach(), 2)));
+}
+
 TEST(SkinningPool, IsTheWeightedMeanAndUnpoolBlends) {
   // 3 vertices, 2 joints.
   const torch::Tensor w = torch::tensor({{{1.0f, 0.0f}, {0.5f, 0.5f}, {0.0f, 1.0f}}});

@@ -13,6 +13,7 @@
 #include "skinpose/train/cosine_schedule.h"
 #include "skinpose/train/losses.h"
 #include "skinpose/train/training_batch.h"
+#include "skinpose/train/training_step.h"
 #include "skinpose/util/error.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
@@ -77,6 +78,23 @@ TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
     last = loss.item<double>();
   }
   EXPECT_LT(last, first / 10.0) << "first " << first << " last " << last;
+}
+
+TEST_F(SyntheticTraining, GroundTruthTopKPutsTheRigsWeightsOnTheTrueSupport) {
+  torch::manual_seed(2);
+  SkinposeModel model(test::tiny_network());
+  const TrainingBatch batch = make_training_batch(generator->generate_batch(4, 0, 2, 1), 24, test::tiny_network().knn);
+  const RigPrediction rig = model->rigging->forward(batch.input.source_vertices, batch.input.source_rings, batch.input.source_knn, batch.source_weights);
+  const torch::Tensor true_top = std::get<1>(batch.source_weights.topk(test::tiny_network().sparse_top_k, -1));
+  const torch::Tensor on_true_top = torch::zeros_like(rig.weights).scatter(-1, true_top, 1.0) > 0;
+  EXPECT_FALSE(((rig.weights > 0) & ~on_true_top).any().item<bool>());
+  // The stage's weight loss sees those weights: eq. (17) sums over the true joints, which an
+  // untrained rig's own top k mostly misses.
+  StageSettings stage = stage_settings(1);
+  const double own = stage_losses(model, batch, stage).weights.item<double>();
+  stage.ground_truth_top_k = true;
+  const double given = stage_losses(model, batch, stage).weights.item<double>();
+  EXPECT_NE(given, own);
 }
 
 TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {

@@ -97,6 +97,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
         {"max_yaw_degrees", generator_options.poses.max_yaw_degrees},
         {"calm_probability", generator_options.poses.calm_probability},
         {"max_tilt_degrees", generator_options.max_tilt_degrees},
+        {"turn_around_probability", generator_options.turn_around_probability},
         {"library_probability", generator_options.library_probability},
         {"library_poses", generator_options.held_out_library ? "held out" : "training"},
         {"library_pose_count", (generator_options.held_out_library ? generator.body().held_out_poses() : generator.body().pose_library()).size()},

@@ -132,8 +132,10 @@ Pose PairGenerator::sample_pose(Random& random, std::string* source) const {
   } else {
     pose = poses_.sample(random);
   }
-  // The whole body turns: a yaw about the vertical, then a small tilt about a horizontal axis.
-  const double yaw = random.uniform(-1.0, 1.0) * options_.poses.max_yaw_degrees;
+  // The whole body turns: a yaw about the vertical (turned round at times), then a small tilt
+  // about a horizontal axis.
+  double yaw = random.uniform(-1.0, 1.0) * options_.poses.max_yaw_degrees;
+  if (options_.turn_around_probability > 0.0 && random.chance(options_.turn_around_probability)) yaw += 180.0;
   Eigen::Matrix3f orientation = turn_about(Eigen::Vector3f::UnitY(), yaw);
   if (options_.max_tilt_degrees > 0.0f) {
     const double heading = random.uniform(0.0, 2.0 * EIGEN_PI);

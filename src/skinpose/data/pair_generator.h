@@ -24,6 +24,10 @@ struct PairGeneratorOptions {
   PoseSamplerOptions poses;
   /// Random tilt of the whole body about a horizontal axis, up to ± this many degrees.
   float max_tilt_degrees = 0.0f;
+  /// Probability that a body is turned round (180° about the vertical, on top of the yaw),
+  /// so that training sees bodies that face away from the file's front, as real files and
+  /// the held-out clips do. 0 draws nothing, so older sets keep their bytes.
+  double turn_around_probability = 0.0;
   /// Probability that a pose comes from the body model's pose library (when it has one),
   /// mirrored half of the time, instead of the sampler.
   double library_probability = 0.15;

@@ -13,6 +13,7 @@
 #include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
+#include "skinpose/util/random.h"
 
 namespace skinpose {
 
@@ -91,6 +92,16 @@ PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOpt
   return options;
 }
 
+/// Unit Gaussian noise per pair (the same at every σ), scaled by σ × the mesh's height.
+void add_relative_noise(Mesh& mesh, double sigma, std::uint64_t seed) {
+  if (sigma <= 0) return;
+  const float height = mesh.vertices.col(1).maxCoeff() - mesh.vertices.col(1).minCoeff();
+  Random random(seed);
+  for (Eigen::Index i = 0; i < mesh.vertices.size(); ++i) mesh.vertices.data()[i] += static_cast<float>(sigma * height * random.normal());
+}
+
+constexpr std::uint64_t kReferenceNoiseSeed = 0x6e6f697365ull, kSourceNoiseSeed = 0x736f75726365ull;
+
 }  // namespace
 
 EvaluationReport evaluate(const EvaluationOptions& options) {
@@ -107,6 +118,8 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   }
   std::vector<Accumulator> model_rows(models.size());
   Accumulator skeleton, oracle, identity;
+  EvaluationReport report;
+  report.reference_noise = options.reference_noise;
 
   ProgressBar progress("pairs", static_cast<long long>(files.size()), options.show_progress ? stderr : nullptr);
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -115,10 +128,16 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     if (pair.target.vertex_count() != pair.source.vertex_count()) {
       throw InvalidInputError(fmt::format("{}: {} vertices, the source has {}", files[i].target.string(), pair.target.vertex_count(), pair.source.vertex_count()));
     }
+    add_relative_noise(pair.reference, options.reference_noise, item_seed(kReferenceNoiseSeed, i));
+    if (options.noise_on_source) add_relative_noise(pair.source, options.reference_noise, item_seed(kSourceNoiseSeed, i));
     for (std::size_t m = 0; m < models.size(); ++m) {
       const auto start = Clock::now();
       const PoseTransferResult result = transfer_pose(*models[m], pair.source, pair.reference, transfer_options(files[i], options));
       model_rows[m].add(result.posed.vertices, pair, seconds_since(start), &result.source_rig);
+      if (m == 0 && i == 0) {
+        report.first_reference = pair.reference;
+        report.first_result = result.posed;
+      }
       if (m == 0) {
         const auto skeleton_start = Clock::now();
         skeleton.add(skeleton_lbs(pair.source, result.source_rig, result.reference_rig), pair, seconds_since(skeleton_start), &result.source_rig);
@@ -133,7 +152,6 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   }
   progress.finish();
 
-  EvaluationReport report;
   report.protocol = read_pair_protocol(options.pairs);
   report.pairs = static_cast<int>(files.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
@@ -148,6 +166,29 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   add_row(oracle, "oracle rig + N(D)");
   add_row(identity, "identity");
   return report;
+}
+
+std::vector<EvaluationReport> evaluate_noise(EvaluationOptions options, const std::vector<double>& levels) {
+  std::vector<EvaluationReport> reports;
+  for (const double sigma : levels) {
+    if (!(sigma >= 0 && sigma <= 1)) throw InvalidInputError(fmt::format("eval: noise level {} is not a fraction of the height in [0, 1]", sigma));
+    options.reference_noise = sigma;
+    reports.push_back(evaluate(options));
+  }
+  return reports;
+}
+
+std::string format_noise_table(const std::vector<EvaluationReport>& reports) {
+  if (reports.empty()) return {};
+  std::string out = fmt::format("PMD x1e-4 m^2 against the noise sigma (% of the body's height), {} pairs\n{:<28}", reports.front().pairs, "method");
+  for (const EvaluationReport& report : reports) out += fmt::format(" {:>9}", fmt::format("{:g}%", 100.0 * report.reference_noise));
+  out += '\n';
+  for (std::size_t row = 0; row < reports.front().rows.size(); ++row) {
+    out += fmt::format("{:<28}", reports.front().rows[row].method);
+    for (const EvaluationReport& report : reports) out += fmt::format(" {:>9.3f}", report.rows[row].pmd * 1e4);
+    out += '\n';
+  }
+  return out;
 }
 
 std::string format_report(const EvaluationReport& report) {
@@ -178,7 +219,8 @@ nlohmann::json report_json(const EvaluationReport& report) {
     item["pair_pmd_1e4"] = per_pair;
     rows.push_back(item);
   }
-  return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs}, {"rows", rows}};
+  return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs},
+          {"reference_noise", report.reference_noise}, {"rows", rows}};
 }
 
 }  // namespace skinpose

@@ -38,16 +38,31 @@ struct EvaluationOptions {
   float weight_diffusion = kDefaultWeightDiffusion;  ///< PoseTransferOptions::weight_diffusion
   bool detect_facing = false;  ///< FrameOptions::detect_facing, for both meshes
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< PoseTransferOptions::fit (0: the networks alone)
+  /// Gaussian noise on the reference, the paper's Fig. 12: σ as a fraction of the reference's
+  /// height (its vertical extent), on every coordinate. Each pair draws the same unit noise
+  /// at every σ, so a sweep over σ is one smooth curve per pair.
+  double reference_noise = 0;
+  bool noise_on_source = false;  ///< the same σ on the source too, of its own height
   bool show_progress = true;
 };
 
 struct EvaluationReport {
   std::string protocol;  ///< the data set's: "generated" or "native" (docs/training_data.md)
   int pairs = 0;
+  double reference_noise = 0;  ///< EvaluationOptions::reference_noise
   std::vector<MethodScores> rows;
+  /// The first pair's reference as the methods met it (noise and all), and the first
+  /// model's result on it: for pictures.
+  Mesh first_reference, first_result;
 };
 
 EvaluationReport evaluate(const EvaluationOptions& options);
+
+/// The report at each noise level σ (EvaluationOptions::reference_noise), in order.
+std::vector<EvaluationReport> evaluate_noise(EvaluationOptions options, const std::vector<double>& levels);
+
+/// PMD against σ: one row per method, one column per level.
+std::string format_noise_table(const std::vector<EvaluationReport>& reports);
 
 /// A fixed-width table in the seed's units (PMD, EL, CD ×1e-4; MaxDist ×1e-1).
 std::string format_report(const EvaluationReport& report);

@@ -43,7 +43,8 @@ RiggingNetImpl::RiggingNetImpl(const NetworkConfig& config) : config_(config) {
   joint_offset_ = register_module("joint_offset", torch::nn::Linear(in, 3));
 }
 
-RigPrediction RiggingNetImpl::forward(const torch::Tensor& vertices, const torch::Tensor& rings, const torch::Tensor& vertex_knn) {
+RigPrediction RiggingNetImpl::forward(const torch::Tensor& vertices, const torch::Tensor& rings, const torch::Tensor& vertex_knn,
+                                      const torch::Tensor& support_weights) {
   RigPrediction out;
   // Both encoders start from the same positions: their first kNN is shared.
   const torch::Tensor knn = vertex_knn.defined() ? vertex_knn : knn_indices(vertices, config_.knn);
@@ -51,7 +52,13 @@ RigPrediction RiggingNetImpl::forward(const torch::Tensor& vertices, const torch
   const torch::Tensor global = std::get<0>(leaky(global_->forward(local)).max(1, /*keepdim=*/true));
   const torch::Tensor both = torch::cat({local, global.expand({-1, local.size(1), -1})}, -1);
   out.confidences = head3_->forward(leaky(head2_->forward(leaky(head1_->forward(both)))));  // eq. (4)
-  out.weights = config_.ablation.plain_softmax ? torch::softmax(out.confidences, -1) : sparse_softmax(out.confidences, config_.sparse_top_k);
+  if (config_.ablation.plain_softmax) {
+    out.weights = torch::softmax(out.confidences, -1);
+  } else if (support_weights.defined()) {
+    out.weights = sparse_softmax_at(out.confidences, std::get<1>(support_weights.topk(config_.sparse_top_k, /*dim=*/-1)));
+  } else {
+    out.weights = sparse_softmax(out.confidences, config_.sparse_top_k);
+  }
 
   const torch::Tensor features = encode_vertices(joint_encoder_, vertices, rings, knn);
   const torch::Tensor centroids = skinning_pool(out.weights, vertices);  // [B,J,3]

@@ -26,8 +26,11 @@ class RiggingNetImpl : public torch::nn::Module {
  public:
   explicit RiggingNetImpl(const NetworkConfig& config);
   /// vertices [B,V,3] (canonical frame, meters), rings [B,V,R] int64, and optionally the
-  /// vertices' own kNN [B,V,k] (see position_knn)
-  RigPrediction forward(const torch::Tensor& vertices, const torch::Tensor& rings, const torch::Tensor& vertex_knn = {});
+  /// vertices' own kNN [B,V,k] (see position_knn). `support_weights` [B,V,J], in training
+  /// only: Sparse-Softmax keeps these weights' top K instead of the confidences' (the
+  /// GT-index variant, given the ground truth).
+  RigPrediction forward(const torch::Tensor& vertices, const torch::Tensor& rings, const torch::Tensor& vertex_knn = {},
+                        const torch::Tensor& support_weights = {});
 
  private:
   NetworkConfig config_;

@@ -13,4 +13,8 @@ namespace skinpose {
 /// changes eq. 5 only in where ε applies).
 at::Tensor sparse_softmax(const at::Tensor& confidences, int k, double epsilon = 1e-10);
 
+/// The same softmax over the entries at `indices` [..., K] instead of the row's K largest:
+/// the GT-index variant (the paper's Table 3) passes the ground truth's top K.
+at::Tensor sparse_softmax_at(const at::Tensor& confidences, const at::Tensor& indices, double epsilon = 1e-10);
+
 }  // namespace skinpose

@@ -229,6 +229,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     StageSettings stage = stage_settings(options.stages[index]);
     stage.learning_rate *= options.learning_rate_scale;
     stage.weight_support = !options.paper_weight_loss;
+    stage.ground_truth_top_k = options.ground_truth_top_k;
     const long long steps = options.steps[index];
     torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
     long long step = 0;
@@ -297,6 +298,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
               {"learning_rate_scale", options.learning_rate_scale},
               {"warmup_steps", options.warmup_steps},
               {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
+              {"sparse_softmax_support", options.ground_truth_top_k ? "ground truth's top k" : "own top k"},
               {"seed", options.seed},
               {"device", options.device},
               {"world_size", shards},

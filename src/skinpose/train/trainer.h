@@ -37,6 +37,7 @@ struct TrainOptions {
   double learning_rate_scale = 1.0;    ///< multiplies every stage's paper learning rate
   long long warmup_steps = 0;          ///< linear learning-rate warm-up at the start of every stage (CosineSchedule)
   bool paper_weight_loss = false;      ///< eq. (17) alone, without the dense support term
+  bool ground_truth_top_k = false;     ///< StageSettings::ground_truth_top_k (the paper's GTidx)
   bool show_progress = true;
   NetworkConfig network = NetworkConfig::standard();
   nlohmann::json data_description;     ///< recorded in the model file

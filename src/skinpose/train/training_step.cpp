@@ -30,7 +30,8 @@ StageLosses stage_losses(SkinposeModel& model, const TrainingBatch& batch, const
   auto rig_both = [&] {
     const torch::Tensor vertices = torch::cat({batch.input.source_vertices, batch.input.reference_vertices});
     const torch::Tensor rings = concat_rings(batch.input.source_rings, batch.input.reference_rings);
-    return model->rigging->forward(vertices, rings, torch::cat({batch.input.source_knn, batch.input.reference_knn}));
+    const torch::Tensor support = stage.ground_truth_top_k && stage.train_rigging ? torch::cat({batch.source_weights, batch.reference_weights}) : torch::Tensor();
+    return model->rigging->forward(vertices, rings, torch::cat({batch.input.source_knn, batch.input.reference_knn}), support);
   };
   RigPrediction rig;
   if (stage.train_rigging) {

@@ -24,6 +24,9 @@ struct StageSettings {
   bool train_rigging = true;
   bool train_transfer = false;
   bool weight_support = true;  ///< add weight_support_loss to eq. (17) (ours; see losses.h)
+  /// The GT-index variant (the paper's Table 3): while the rig trains, Sparse-Softmax keeps
+  /// the ground truth's top K joints instead of its own.
+  bool ground_truth_top_k = false;
 };
 /// The paper's weights and learning rates for stage 1, 2 or 3.
 StageSettings stage_settings(int stage);
