@@ -8,6 +8,7 @@ add_library(skinpose_util
   util/file_extension.cpp
   util/gzip_file.cpp
   util/json_file.cpp
+  util/notice.cpp
   util/npz.cpp
   util/zip_archive.cpp
   util/parallel_for.cpp

@@ -1,10 +1,15 @@
 #include "skinpose/io/assimp_io.h"
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weld.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/notice.h"
 #include "support/expect_error.h"
 #include "support/test_meshes.h"
 
@@ -59,6 +64,24 @@ TEST(AssimpIo, BrokenFileIsParseErrorNamingIt) {
   const std::string message = test::error_message<ParseError>([&] { read_with_assimp(path); });
   EXPECT_TRUE(test::starts_with(message, path.string() + ": not a readable mesh file")) << message;
   EXPECT_THROW(read_with_assimp(dir.path("missing.fbx")), IoError);
+}
+
+// minetest_game's player (player_api/models/character.b3d; model by MirceaKitsune and others,
+// CC BY-SA 3.0), read where Debian's minetest-data puts it: a blocky figure of boxes whose
+// animation has keys at frame 221 of 220, which assimp's validation alone would refuse.
+TEST(AssimpIo, KeysPastTheAnimationsEndAreMovedWithANote) {
+  const std::filesystem::path character = "/usr/share/games/minetest/games/minetest_game/mods/player_api/models/character.b3d";
+  if (!std::filesystem::exists(character)) GTEST_SKIP() << "minetest-data not installed (apt-get install minetest-data)";
+  std::vector<std::string> notes;
+  set_notice_sink([&](std::string_view note) { notes.emplace_back(note); });
+  const Mesh mesh = read_with_assimp(character);
+  set_notice_sink({});
+  EXPECT_EQ(mesh.vertex_count(), 252);
+  EXPECT_EQ(mesh.triangle_count(), 84);
+  ASSERT_TRUE(mesh.skin.has_value());
+  EXPECT_EQ(mesh.skin->joint_count(), 6);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("character.b3d: 18 animation keys past the animation's end moved to its end"), std::string::npos) << notes[0];
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ TEST(CanonicalUnits, TellsMetersCentimetersMillimetersFromAPersonsArea) {
   EXPECT_EQ(meters_per_unit_from_area(1.8e4), 0.01f);        // cm
   EXPECT_EQ(meters_per_unit_from_area(1.8e6), 0.001f);       // mm
   EXPECT_EQ(meters_per_unit_from_area(180.0), 0.1f);         // MakeHuman's decimeters
+  EXPECT_EQ(meters_per_unit_from_area(577.0), 0.1f);         // a blocky figure of boxes, 17 dm tall
   EXPECT_NEAR(meters_per_unit_from_area(1e10), std::sqrt(1.7 / 1e10), 1e-9);  // nothing fits: an adult's area
 }
 

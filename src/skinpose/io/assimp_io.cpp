@@ -14,6 +14,7 @@
 
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/notice.h"
 #include "skinpose/util/read_file.h"
 
 namespace skinpose {
@@ -137,6 +138,29 @@ class AssimpReader {
   std::map<std::string, int> joint_of_name_;
 };
 
+/// Keys after their animation's end, which assimp's validation refuses though viewers play
+/// such files (minetest's character.b3d has one frame past its 220): moved to the end.
+/// Returns how many moved.
+long long clamp_keys_past_the_end(aiScene& scene) {
+  long long clamped = 0;
+  const auto clamp = [&](auto* keys, unsigned count, double end) {
+    for (unsigned k = 0; k < count; ++k) {
+      if (keys[k].mTime > end) keys[k].mTime = end, ++clamped;
+    }
+  };
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+    const aiAnimation& animation = *scene.mAnimations[a];
+    if (animation.mDuration <= 0) continue;  // no duration: validation checks nothing
+    for (unsigned c = 0; c < animation.mNumChannels; ++c) {
+      aiNodeAnim& channel = *animation.mChannels[c];
+      clamp(channel.mPositionKeys, channel.mNumPositionKeys, animation.mDuration);
+      clamp(channel.mRotationKeys, channel.mNumRotationKeys, animation.mDuration);
+      clamp(channel.mScalingKeys, channel.mNumScalingKeys, animation.mDuration);
+    }
+  }
+  return clamped;
+}
+
 }  // namespace
 
 const std::set<std::string>& assimp_extensions() {
@@ -170,12 +194,20 @@ Mesh read_with_assimp(const std::filesystem::path& path) {
   require_readable_file(path);  // the same errors as every other format
   Assimp::Importer importer;
   // No JoinIdenticalVertices: vertex order and count stay as the importer produced them.
-  const aiScene* scene = importer.ReadFile(source, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
-  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+  const auto refuse = [&] {
     std::string reason = importer.GetErrorString();
     reason = reason.substr(0, reason.find('\n'));
     throw ParseError(fmt::format("{}: not a readable mesh file: {}", source, reason.empty() ? "incomplete scene" : reason));
+  };
+  const aiScene* scene = importer.ReadFile(source, aiProcess_Triangulate);
+  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) refuse();
+  // The scene stays the importer's; mending its key times before validation is what
+  // assimp's own post-processing steps do to it in place.
+  if (const long long clamped = clamp_keys_past_the_end(const_cast<aiScene&>(*scene)); clamped > 0) {
+    notice(fmt::format("{}: {} animation key{} past the animation's end moved to its end", source, clamped, clamped == 1 ? "" : "s"));
   }
+  scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
+  if (scene == nullptr) refuse();
   Mesh mesh = AssimpReader(*scene, source).read();
   validate_mesh(mesh, source);
   return mesh;

@@ -47,7 +47,7 @@ float meters_per_unit_from_area(double surface_area) {
   if (!(surface_area > 0) || !std::isfinite(surface_area)) return 1.0f;
   for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
     const double square_meters = surface_area * unit * unit;
-    if (square_meters >= 0.25 && square_meters <= 4.0) return static_cast<float>(unit);
+    if (square_meters >= 0.25 && square_meters <= 6.0) return static_cast<float>(unit);
   }
   return static_cast<float>(std::sqrt(1.7 / surface_area));
 }

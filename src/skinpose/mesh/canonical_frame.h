@@ -35,7 +35,8 @@ CanonicalFrame canonical_frame(const Vertices& vertices, Axis up = Axis::positiv
 /// Meters per file unit for a human of this surface area (in squared file units), from the
 /// area alone, so any pose gives the same answer: the first of meters, centimeters,
 /// millimeters, decimeters (MakeHuman's own unit) and inches that puts the area in a human
-/// range (0.25–4 m², a small child to a tall adult in clothes); failing all, the scale
+/// range (0.25–6 m², a small child to a blocky low-poly figure, whose boxes have about three
+/// times a real body's area: minetest's 1.7 m character has 5.8 m²); failing all, the scale
 /// that makes it 1.7 m² (an adult's).
 float meters_per_unit_from_area(double surface_area);
 

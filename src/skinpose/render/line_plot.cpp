@@ -73,7 +73,7 @@ Image plot_lines(const std::vector<PlotSeries>& series, const PlotOptions& optio
   Image image(options.width, options.height, 255);
   // The plot area, with room for ticks and labels left and below, the title above.
   const int left = 16 + kGlyphHeight + 8 + 7 * kGlyphAdvance, right = options.width - 16;
-  const int top = 16 + 2 * kGlyphHeight + 8, bottom = options.height - (16 + 2 * kGlyphHeight + 12);
+  const int top = 8 + 2 * kGlyphHeight + 10 + kGlyphHeight + 8, bottom = options.height - (16 + 2 * kGlyphHeight + 12);
   const auto px = [&](double x) { return left + (x - x_min) / (x_max - x_min) * (right - left); };
   const auto py = [&](double y) { return bottom - y / y_top * (bottom - top); };
 
@@ -90,7 +90,7 @@ Image plot_lines(const std::vector<PlotSeries>& series, const PlotOptions& optio
   draw_line(image, left, bottom, right, bottom, kInk);
   draw_line(image, left, top, left, bottom, kInk);
   draw_text(image, (left + right - text_width(options.x_label)) / 2, options.height - 16 - kGlyphHeight, options.x_label, kInk);
-  draw_text(image, 16, top - 2 * kGlyphHeight - 4, options.y_label, kInk);
+  draw_text(image, 16, top - kGlyphHeight - 8, options.y_label, kInk);
   draw_text(image, (options.width - text_width(options.title, 2)) / 2, 8, options.title, kInk, 2);
 
   for (const PlotSeries& s : series) {
