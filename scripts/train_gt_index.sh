@@ -5,7 +5,7 @@
 # paper (`--paper-weight-loss`), and the paper's decoder form, then are scored together by
 # `skinpose eval` on the test pairs; the skinning weight loss curves of stage 1 are drawn by
 # `skinpose plot`. Every stage resumes from its checkpoint, so the script can be run again.
-# Usage: scripts/train_gt_index.sh [STEPS] [OUT_DIR] [TEST_PAIRS_DIR]
+# Usage: [THREADS=N] scripts/train_gt_index.sh [STEPS] [OUT_DIR] [TEST_PAIRS_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=./build/apps/skinpose/skinpose
@@ -29,4 +29,4 @@ if [[ ! -d $test_pairs ]]; then
 fi
 "$skinpose" plot "$out/full.stage1.pt.log.jsonl" "$out/gtidx.stage1.pt.log.jsonl" --stage 1 --key weights --smooth 9 \
   --title "Skinning weight loss, stage 1" -o "$out/weight_loss.png"
-"$skinpose" --threads 2 eval --pairs "$test_pairs" --model "$out/full.pt" --model "$out/gtidx.pt" --json "$out/table3.json"
+"$skinpose" --threads "${THREADS:-2}" eval --pairs "$test_pairs" --model "$out/full.pt" --model "$out/gtidx.pt" --json "$out/table3.json"
