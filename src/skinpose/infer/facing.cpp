@@ -102,17 +102,16 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
 
 namespace {
 
-/// (x, y, z) → (−x, y, −z): 180° about +Y.
+/// Row vectors turned round: v ← v turnᵀ, and the turn is its own transpose.
 template <class Matrix>
 void turn_rows(Matrix& rows) {
-  rows.col(0) *= -1;
-  rows.col(2) *= -1;
+  rows = (rows * turn_around_rotation()).eval();
 }
 
 }  // namespace
 
 void turn_around(PreparedMesh& mesh) {
-  const Eigen::Matrix3f turn = Eigen::Vector3f(-1, 1, -1).asDiagonal();
+  const Eigen::Matrix3f turn = turn_around_rotation();
   mesh.frame.rotation = turn * mesh.frame.rotation;
   turn_rows(mesh.welded.mesh.vertices);
   turn_rows(mesh.network.simplified.mesh.vertices);

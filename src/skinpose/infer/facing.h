@@ -56,7 +56,10 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned);
 /// turned no mesh that faced the front and missed 10 of 134 that faced away.
 inline constexpr double kFacingTurnMargin = 6.0;
 
-/// The mesh turned 180° about the networks' vertical (+Y), frame included.
+/// 180° about the networks' vertical (+Y): (x, y, z) → (−x, y, −z).
+inline Eigen::Matrix3f turn_around_rotation() { return Eigen::Vector3f(-1, 1, -1).asDiagonal(); }
+
+/// The mesh turned by turn_around_rotation(), frame included.
 void turn_around(PreparedMesh& mesh);
 
 }  // namespace skinpose

@@ -73,7 +73,7 @@ void make_parts_rigid(const Vertices& rest, Vertices& posed, const std::vector<s
 /// The pose turned 180° about the vertical through `centre` (the source's network centre,
 /// where its result sits): transforms and residual alike.
 void turn_around(FramePose& frame, const Eigen::Vector3f& centre) {
-  const Eigen::Matrix3f turn = Eigen::Vector3f(-1, 1, -1).asDiagonal();
+  const Eigen::Matrix3f turn = turn_around_rotation();
   for (Eigen::Matrix4f& a : frame.transforms) {
     a.topLeftCorner<3, 3>() = (turn * a.topLeftCorner<3, 3>()).eval();
     a.topRightCorner<3, 1>() = (turn * (a.topRightCorner<3, 1>() - centre) + centre).eval();
