@@ -61,12 +61,11 @@ constexpr std::array kGlyphs = {
     Glyph{'%', {"##   ", "##  #", "   # ", "  #  ", " #   ", "#  ##", "   ##"}},
     Glyph{'(', {"   # ", "  #  ", " #   ", " #   ", " #   ", "  #  ", "   # "}},
     Glyph{')', {" #   ", "  #  ", "   # ", "   # ", "   # ", "  #  ", " #   "}},
-    Glyph{'x', {"     ", "     ", "#   #", " # # ", "  #  ", " # # ", "#   #"}},  // the times sign
 };
 // clang-format on
 
 const Glyph* find_glyph(char c) {
-  // The exact character first (lower-case 'x' is the smaller times sign), then upper case.
+  // The exact character first, then its upper case.
   for (const Glyph& glyph : kGlyphs) {
     if (glyph.character == c) return &glyph;
   }
