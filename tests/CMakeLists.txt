@@ -31,6 +31,7 @@ skinpose_add_tests(mesh_tests
 target_link_libraries(mesh_tests PRIVATE nlohmann_json::nlohmann_json)
 
 skinpose_add_tests(io_tests
+  io/assimp_animation_test.cpp
   io/assimp_io_test.cpp
   io/gltf_animation_test.cpp
   io/gltf_io_test.cpp
@@ -76,10 +77,12 @@ target_link_libraries(forward_tests PRIVATE skinpose_nn skinpose_infer skinpose_
 target_compile_definitions(forward_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                                  SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(infer_tests infer/facing_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
+skinpose_add_tests(infer_tests infer/facing_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp
+                   infer/unposed_fallback_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer skinpose_nn)  # LibTorch only to initialise the tiny networks' weights
 
-skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/facing_test.cpp eval/metrics_test.cpp eval/resolution_sweep_test.cpp eval/self_pair_test.cpp)
+skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/facing_test.cpp eval/metrics_test.cpp eval/real_characters_test.cpp eval/resolution_sweep_test.cpp
+                    eval/self_pair_test.cpp)
 target_link_libraries(eval_tests PRIVATE skinpose_eval)
 target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                               SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")

@@ -10,12 +10,15 @@
 #include "model_option.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/evaluation.h"
+#include "skinpose/eval/real_characters.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/render/line_plot.h"
 #include "skinpose/render/mesh_renderer.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/file_extension.h"
 
 namespace skinpose::cli {
 
@@ -59,12 +62,55 @@ Image noise_picture(const std::string& pairs, const EvaluationReport& report) {
   return render_panels({{&reference, {}}, {&report.first_reference, {}}, {&report.first_result, {}}, {&target, {}}});
 }
 
+/// The animated files named, a folder standing for its animated files in name order.
+std::vector<std::filesystem::path> animated_files(const std::vector<std::string>& named) {
+  std::vector<std::filesystem::path> files;
+  for (const std::filesystem::path path : named) {
+    if (!std::filesystem::is_directory(path)) {
+      files.push_back(path);
+      continue;
+    }
+    std::vector<std::filesystem::path> inside;
+    for (const auto& entry : std::filesystem::directory_iterator(path)) {
+      if (entry.is_regular_file() && is_animation_extension(lowercase_extension(entry.path()))) inside.push_back(entry.path());
+    }
+    if (inside.empty()) throw InvalidInputError(fmt::format("{}: no animated files in the folder", path.string()));
+    std::sort(inside.begin(), inside.end());
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  return files;
+}
+
+template <typename Options>
+void run_real_benchmark(const Options& options) {
+  RealCharacterOptions real;
+  real.characters = animated_files(options.real);
+  for (const std::string& model : options.models) real.models.emplace_back(model);
+  real.pairs_per_character = options.real_pairs;
+  real.residual_smoothing = options.residual_smoothing;
+  real.weight_diffusion = options.weight_diffusion;
+  real.fit = options.fit;
+  const RealCharacterReport report = evaluate_real_characters(real);
+  fmt::print("{}", format_real_report(report));
+  if (!options.json.empty()) write_json(options.json, real_report_json(report));
+  if (options.picture.empty()) return;
+  std::filesystem::create_directories(options.picture);
+  for (std::size_t c = 0; c < report.characters.size(); ++c) {
+    std::vector<RenderPanel> panels;
+    for (const Mesh& mesh : report.pair_meshes[c]) panels.push_back({&mesh, {}});
+    RenderOptions layout;
+    layout.columns = 4;
+    write_png(std::filesystem::path(options.picture) / (std::filesystem::path(report.characters[c]).stem().string() + ".png"), render_panels(panels, layout));
+  }
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
   struct Options {
     std::string pairs, json;
-    std::vector<std::string> models;
+    std::vector<std::string> models, real;
+    int real_pairs = 12;
     int max_pairs = -1;
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
@@ -76,7 +122,11 @@ void add_eval_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", std::string(libtorch_command_description("eval")));
-  command->add_option("--pairs", options->pairs, "folder written by `skinpose generate`")->required();
+  auto* pairs = command->add_option("--pairs", options->pairs, "folder written by `skinpose generate`");
+  auto* real = command->add_option("--real", options->real,
+                                   "instead of --pairs: animated characters (files, or folders of them), posed by their own animations");
+  real->excludes(pairs);
+  command->add_option("--real-pairs", options->real_pairs, "with --real: frame pairs drawn per character")->check(CLI::Range(1, 10000));
   command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
   command->add_option("--json", options->json, "also write the report as JSON");
@@ -88,7 +138,9 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 100.0));
   command->add_flag("--noise-on-source", options->noise_on_source, "--noise goes on the source too");
   command->add_option("--plot", options->plot, "with --noise: a PNG of PMD against sigma");
-  command->add_option("--picture", options->picture, "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth)");
+  command->add_option("--picture", options->picture,
+                      "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth); "
+                      "with --real: a folder of one PNG per character, a row per pair (source, reference, result, truth)");
   command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
   // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
   command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));
@@ -98,6 +150,13 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
       ->check(CLI::Range(0.0f, 10.0f));
   command->callback([options] {
+    if (options->pairs.empty() == options->real.empty()) throw InvalidInputError("eval: give --pairs DIR or --real FILE...");
+    if (options->models.empty()) options->models.push_back(default_model_path());
+    if (!options->real.empty()) {
+      if (!options->noise_percent.empty() || !options->plot.empty()) throw InvalidInputError("eval: --noise and --plot go with --pairs");
+      run_real_benchmark(*options);
+      return;
+    }
     EvaluationOptions evaluation;
     evaluation.pairs = options->pairs;
     evaluation.max_pairs = options->max_pairs;
@@ -105,7 +164,6 @@ void add_eval_command(CLI::App& app) {
     evaluation.weight_diffusion = options->weight_diffusion;
     evaluation.detect_facing = options->detect_facing;
     evaluation.fit = options->fit;
-    if (options->models.empty()) options->models.push_back(default_model_path());
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     evaluation.noise_on_source = options->noise_on_source;
     if ((!options->plot.empty() || !options->picture.empty()) && options->noise_percent.empty()) throw InvalidInputError("eval: --plot and --picture need --noise");

@@ -13,7 +13,7 @@ namespace skinpose::cli {
 
 /// Name and one-line description of each LibTorch command, in --help order.
 inline constexpr std::array<std::pair<std::string_view, std::string_view>, 3> kLibTorchCommands = {{
-    {"eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2)"},
+    {"eval", "Score the model(s) and the baselines on generated pairs (the seed's Tables 1-2), or on real characters posed by their own animations"},
     {"train", "Train the rigging and transfer networks (the seed's three stages)"},
     {"upgrade-model", "Rewrite a model file of format 1 or 2 (a LibTorch archive) as format 3, which inference reads"},
 }};

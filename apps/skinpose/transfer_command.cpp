@@ -11,7 +11,7 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
-#include "skinpose/io/gltf_animation.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
@@ -30,15 +30,15 @@ void run_sequence(const Options& options) {
   std::vector<std::string> names;  // for errors
   std::vector<std::string> stems;  // of the output files
   const std::string extension = lowercase_extension(sequence_path);
-  if (std::filesystem::is_regular_file(sequence_path) && (extension == ".glb" || extension == ".gltf")) {
-    AnimationFrames animation = sample_gltf_animation(sequence_path, options.fps);
+  if (std::filesystem::is_regular_file(sequence_path) && is_animation_extension(extension)) {
+    AnimationFrames animation = sample_animation(sequence_path, options.fps);
     for (std::size_t i = 0; i < animation.frames.size(); ++i) {
       names.push_back(fmt::format("{} ('{}' at {:.3f} s)", sequence_path.string(), animation.name, animation.times[i]));
       stems.push_back(fmt::format("{:04d}", i));
     }
     references = std::move(animation.frames);
   } else {
-    if (!std::filesystem::is_directory(sequence_path)) throw IoError(fmt::format("{}: not a folder or an animated .glb/.gltf", sequence_path.string()));
+    if (!std::filesystem::is_directory(sequence_path)) throw IoError(fmt::format("{}: not a folder or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …)", sequence_path.string()));
     std::vector<std::filesystem::path> paths;
     for (const auto& entry : std::filesystem::directory_iterator(sequence_path)) {
       if (entry.is_regular_file() && is_readable_mesh_extension(lowercase_extension(entry.path()))) paths.push_back(entry.path());
@@ -59,11 +59,16 @@ void run_sequence(const Options& options) {
   sequence.residual_smoothing = options.residual_smoothing;
   sequence.weight_diffusion = options.weight_diffusion;
   sequence.fit.iterations = options.fit_iterations;
+  sequence.unposed_fallback = !options.no_unposed_fallback;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
   fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", stems.size(), result.seconds,
              static_cast<double>(stems.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
+  if (result.unposed_frames > 0) {
+    fmt::print("{} of {} frames: the pose found explains the frame worse than the source unposed does: those frames are the source unposed\n",
+               result.unposed_frames, stems.size());
+  }
 }
 
 }  // namespace
@@ -78,13 +83,14 @@ void add_transfer_command(CLI::App& app) {
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
     int fit_iterations = kDefaultFitIterations;
+    bool no_unposed_fallback = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
   auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
-                                       "a folder of reference frames (mesh files, in name order) or an animated .glb/.gltf: -o is then a folder");
+                                       "a folder of reference frames (mesh files, in name order) or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …): -o is then a folder");
   reference_option->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
@@ -97,7 +103,9 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--fit-iterations", options->fit_iterations,
                       "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));
-  command->add_option("--fps", options->fps, "animated .glb/.gltf references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
+  command->add_flag("--no-unposed-fallback", options->no_unposed_fallback,
+                    "keep the pose found even where it explains the reference worse than the source unposed does");
+  command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
@@ -109,7 +117,7 @@ void add_transfer_command(CLI::App& app) {
                     "the reference's (default: the source's flags, else detected; a reference only its shape could orient takes the source's axes)");
   command->callback([options] {
     if (options->reference.empty() == options->reference_sequence.empty()) {
-      throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR|ANIMATED.glb");
+      throw InvalidInputError("transfer: give --reference MESH or --reference-sequence DIR|ANIMATED_FILE");
     }
     if (!options->reference_sequence.empty()) {
       run_sequence(*options);
@@ -131,9 +139,13 @@ void add_transfer_command(CLI::App& app) {
     transfer.residual_smoothing = options->residual_smoothing;
     transfer.weight_diffusion = options->weight_diffusion;
     transfer.fit.iterations = options->fit_iterations;
+    transfer.unposed_fallback = !options->no_unposed_fallback;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
+    }
+    if (result.kept_unposed) {
+      fmt::print("{}: the pose found explains it worse than the source unposed does: the source is written unposed\n", options->reference);
     }
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

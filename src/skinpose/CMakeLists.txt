@@ -41,7 +41,10 @@ skinpose_enable_warnings(skinpose_mesh)
 
 # io/: the file formats: OBJ, PLY, OFF, glTF (scenes, skins, animation playback), assimp.
 add_library(skinpose_io
+  io/animation.cpp
+  io/assimp_animation.cpp
   io/assimp_io.cpp
+  io/assimp_scene.cpp
   io/gltf_animation.cpp
   io/gltf_document.cpp
   io/gltf_io.cpp
@@ -159,14 +162,16 @@ add_library(skinpose_infer
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp
+  infer/unposed_fallback.cpp
   infer/user_frame.cpp)
 target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
 skinpose_enable_warnings(skinpose_infer)
 
-# eval/: DESIGN §6 metrics and the report of every method on generated pairs.
+# eval/: DESIGN §6 metrics, the report of every method on generated pairs, the real-character benchmark.
 add_library(skinpose_eval
   eval/evaluation.cpp
-  eval/metrics.cpp)
+  eval/metrics.cpp
+  eval/real_characters.cpp)
 target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data skinpose_nn nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_eval)
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/infer/facing.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
+#include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/util/error.h"
 #include "support/test_meshes.h"
@@ -31,15 +33,18 @@ void expect_valid_rig(const Rig& rig, int vertices) {
 TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   ForwardNetworks model = tiny_model(1000);
   const Mesh source = stretched_sphere(3, 2.0f);  // 642 vertices: nothing to simplify
-  const Mesh reference = stretched_sphere(2, 1.5f);
+  const Mesh reference = stretched_sphere(3, 1.5f);  // 642: over half the resolution, so not subdivided
   PoseTransferOptions exact;
-  exact.residual_smoothing = 0;  // the network's correction as it is
+  exact.residual_smoothing = 0;       // the network's correction as it is
+  exact.unposed_fallback = false;     // a random network's pose, however poor
   const PoseTransferResult result = transfer_pose(model, source, reference, exact);
   ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
   EXPECT_EQ(result.posed.triangles, source.triangles);
   // With the correction smoothed (the default), the result moves off the raw output, by
   // less than the output moved the source.
-  const PoseTransferResult smooth = transfer_pose(model, source, reference);
+  PoseTransferOptions smoothed;
+  smoothed.unposed_fallback = false;
+  const PoseTransferResult smooth = transfer_pose(model, source, reference, smoothed);
   EXPECT_GT((smooth.posed.vertices - result.posed.vertices).norm(), 0.0f);
   EXPECT_LT((smooth.posed.vertices - result.posed.vertices).norm(), (result.posed.vertices - source.vertices).norm());
 
@@ -211,6 +216,52 @@ TEST(PoseTransfer, SeveralComponentsAndNonManifoldEdgesArePosedTogether) {
   ASSERT_EQ(result.posed.vertex_count(), both.vertex_count());
   EXPECT_TRUE(result.posed.vertices.allFinite());
   expect_valid_rig(result.source_rig, both.vertex_count());
+}
+
+/// `count` unit boxes in a row, each its own 8 corners: a blocky low-poly figure.
+Mesh boxes(int count) {
+  Mesh mesh;
+  mesh.vertices.resize(8 * count, 3);
+  mesh.triangles.resize(12 * count, 3);
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (int b = 0; b < count; ++b) {
+    for (int c = 0; c < 8; ++c) mesh.vertices.row(8 * b + c) << 0.3f * static_cast<float>(c & 1), 0.3f * static_cast<float>((c >> 1) & 1) + 0.35f * static_cast<float>(b), 0.2f * static_cast<float>(c >> 2);
+    for (int f = 0; f < 12; ++f) mesh.triangles.row(12 * b + f) << 8 * b + faces[f][0], 8 * b + faces[f][1], 8 * b + faces[f][2];
+  }
+  return mesh;
+}
+
+TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) {
+  ForwardNetworks model = tiny_model(300);
+  const Mesh figure = boxes(6);  // 48 corners, as minetest's player
+  FrameOptions meters;
+  meters.meters_per_unit = 1.0f;
+  const PreparedMesh prepared = prepare_mesh(figure, meters, model.config(), "figure");
+  ASSERT_GE(prepared.welded.mesh.vertex_count(), 150);  // half the network resolution
+  const Vertices canonical = to_canonical(prepared.frame, figure.vertices);
+  EXPECT_TRUE(prepared.welded.mesh.vertices.topRows(48).isApprox(canonical, 1e-6f));  // its own vertices first
+  PoseTransferOptions options;
+  options.source_frame = options.reference_frame = meters;
+  options.unposed_fallback = false;
+  const PoseTransferResult result = transfer_pose(model, figure, stretched_sphere(3, 1.5f), options);
+  ASSERT_EQ(result.posed.vertex_count(), 48);
+  EXPECT_EQ(result.posed.triangles, figure.triangles);
+  EXPECT_TRUE(result.posed.vertices.allFinite());
+  expect_valid_rig(result.source_rig, 48);
+}
+
+TEST(PoseTransfer, APoseThatExplainsTheReferenceWorseThanTheSourceGivesTheSourceBack) {
+  ForwardNetworks model = tiny_model(300);
+  const Mesh source = stretched_sphere(3, 2.0f);
+  // Posed onto itself, nothing explains the reference better than the source as it is.
+  const PoseTransferResult self = transfer_pose(model, source, source);
+  EXPECT_TRUE(self.kept_unposed);
+  EXPECT_TRUE(self.posed.vertices.isApprox(source.vertices, 1e-5f));
+  PoseTransferOptions keep;
+  keep.unposed_fallback = false;
+  const PoseTransferResult kept = transfer_pose(model, source, source, keep);
+  EXPECT_FALSE(kept.kept_unposed);
+  EXPECT_FALSE(kept.posed.vertices.isApprox(source.vertices, 1e-5f));  // a random network moves it
 }
 
 TEST(PoseTransfer, TooSmallInputIsAnError) {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/subdivide.h"
 
 namespace skinpose {
 
@@ -92,10 +93,24 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned) {
   return evidence < -kFacingTurnMargin && left_leg < 0 && right_leg < 0;
 }
 
+namespace {
+
+/// The networks learnt bodies of 700-1500 vertices, and a low-poly figure (minetest's player:
+/// six boxes, 48 corners) reaches them as a few scattered points. Midpoint subdivision adds
+/// vertices on its edges, the original ones keeping their indices (so the way back to the
+/// file, WeldedMesh::original_to_welded, still holds), until it has `minimum` vertices.
+void densify_low_poly(Mesh& mesh, int minimum) {
+  for (int step = 0; step < 8 && mesh.triangle_count() > 0 && mesh.vertex_count() < minimum; ++step) mesh = subdivide_midpoints(mesh).mesh;
+}
+
+}  // namespace
+
 PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name) {
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, options, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
+  // Fewer points than the networks' k neighbours are no body: prepare_network_mesh refuses them.
+  if (prepared.welded.mesh.vertex_count() > config.knn) densify_low_poly(prepared.welded.mesh, config.network_vertices / 2);
   prepared.network = prepare_network_mesh(prepared.welded.mesh, config, name);
   return prepared;
 }

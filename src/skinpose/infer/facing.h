@@ -30,7 +30,8 @@ struct PreparedMesh {
 };
 
 /// The file mesh in its canonical frame (FrameOptions), welded (seam copies of a vertex are
-/// one surface point) and simplified for the networks. `name` prefixes errors.
+/// one surface point), midpoint-subdivided when it has under half the network resolution
+/// (a low-poly figure; its own vertices come first) and simplified for the networks. `name` prefixes errors.
 PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name);
 
 /// The rigging net's output for each mesh (one batch: equal network vertex counts). With

@@ -6,18 +6,10 @@
 /// matrices), the rest rigidly with their node. Morph-target weights are not applied.
 
 #include <filesystem>
-#include <string>
-#include <vector>
 
-#include "skinpose/mesh/mesh.h"
+#include "skinpose/io/animation.h"
 
 namespace skinpose {
-
-struct AnimationFrames {
-  std::string name;           ///< the animation's name, or "animation N"
-  std::vector<double> times;  ///< [T] seconds, from the first key on, 1/fps apart
-  std::vector<Mesh> frames;   ///< [T] posed meshes, vertices and triangles as read_gltf gives them
-};
 
 /// Samples animation `animation` of a .glb/.gltf at `frames_per_second` from its first key
 /// to its last (at most `max_frames`). Throws InvalidInputError naming the file when it has
