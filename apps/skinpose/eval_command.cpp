@@ -81,6 +81,9 @@ std::vector<std::filesystem::path> animated_files(const std::vector<std::string>
   return files;
 }
 
+/// Rows of a character's picture: enough to see how it fails, few enough to read.
+constexpr std::size_t kPicturedPairs = 4;
+
 template <typename Options>
 void run_real_benchmark(const Options& options) {
   RealCharacterOptions real;
@@ -97,7 +100,8 @@ void run_real_benchmark(const Options& options) {
   std::filesystem::create_directories(options.picture);
   for (std::size_t c = 0; c < report.characters.size(); ++c) {
     std::vector<RenderPanel> panels;
-    for (const Mesh& mesh : report.pair_meshes[c]) panels.push_back({&mesh, {}});
+    const std::vector<Mesh>& meshes = report.pair_meshes[c];
+    for (std::size_t i = 0; i < std::min<std::size_t>(meshes.size(), 4 * kPicturedPairs); ++i) panels.push_back({&meshes[i], {}});
     RenderOptions layout;
     layout.columns = 4;
     write_png(std::filesystem::path(options.picture) / (std::filesystem::path(report.characters[c]).stem().string() + ".png"), render_panels(panels, layout));
@@ -140,7 +144,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--plot", options->plot, "with --noise: a PNG of PMD against sigma");
   command->add_option("--picture", options->picture,
                       "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth); "
-                      "with --real: a folder of one PNG per character, a row per pair (source, reference, result, truth)");
+                      "with --real: a folder of one PNG per character, its first four pairs (source, reference, result, truth)");
   command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
   // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
   command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));

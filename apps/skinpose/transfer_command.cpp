@@ -59,16 +59,11 @@ void run_sequence(const Options& options) {
   sequence.residual_smoothing = options.residual_smoothing;
   sequence.weight_diffusion = options.weight_diffusion;
   sequence.fit.iterations = options.fit_iterations;
-  sequence.unposed_fallback = !options.no_unposed_fallback;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
   fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", stems.size(), result.seconds,
              static_cast<double>(stems.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
-  if (result.unposed_frames > 0) {
-    fmt::print("{} of {} frames: the pose found explains the frame worse than the source unposed does: those frames are the source unposed\n",
-               result.unposed_frames, stems.size());
-  }
 }
 
 }  // namespace
@@ -83,7 +78,6 @@ void add_transfer_command(CLI::App& app) {
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
     int fit_iterations = kDefaultFitIterations;
-    bool no_unposed_fallback = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -103,8 +97,6 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--fit-iterations", options->fit_iterations,
                       "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));
-  command->add_flag("--no-unposed-fallback", options->no_unposed_fallback,
-                    "keep the pose found even where it explains the reference worse than the source unposed does");
   command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
@@ -139,13 +131,9 @@ void add_transfer_command(CLI::App& app) {
     transfer.residual_smoothing = options->residual_smoothing;
     transfer.weight_diffusion = options->weight_diffusion;
     transfer.fit.iterations = options->fit_iterations;
-    transfer.unposed_fallback = !options->no_unposed_fallback;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
-    }
-    if (result.kept_unposed) {
-      fmt::print("{}: the pose found explains it worse than the source unposed does: the source is written unposed\n", options->reference);
     }
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

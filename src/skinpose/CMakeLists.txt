@@ -162,7 +162,6 @@ add_library(skinpose_infer
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp
-  infer/unposed_fallback.cpp
   infer/user_frame.cpp)
 target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
 skinpose_enable_warnings(skinpose_infer)

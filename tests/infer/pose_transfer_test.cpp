@@ -35,16 +35,13 @@ TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   const Mesh source = stretched_sphere(3, 2.0f);  // 642 vertices: nothing to simplify
   const Mesh reference = stretched_sphere(3, 1.5f);  // 642: over half the resolution, so not subdivided
   PoseTransferOptions exact;
-  exact.residual_smoothing = 0;       // the network's correction as it is
-  exact.unposed_fallback = false;     // a random network's pose, however poor
+  exact.residual_smoothing = 0;  // the network's correction as it is
   const PoseTransferResult result = transfer_pose(model, source, reference, exact);
   ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
   EXPECT_EQ(result.posed.triangles, source.triangles);
   // With the correction smoothed (the default), the result moves off the raw output, by
   // less than the output moved the source.
-  PoseTransferOptions smoothed;
-  smoothed.unposed_fallback = false;
-  const PoseTransferResult smooth = transfer_pose(model, source, reference, smoothed);
+  const PoseTransferResult smooth = transfer_pose(model, source, reference);
   EXPECT_GT((smooth.posed.vertices - result.posed.vertices).norm(), 0.0f);
   EXPECT_LT((smooth.posed.vertices - result.posed.vertices).norm(), (result.posed.vertices - source.vertices).norm());
 
@@ -233,7 +230,7 @@ Mesh boxes(int count) {
 
 TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) {
   ForwardNetworks model = tiny_model(300);
-  const Mesh figure = boxes(6);  // 48 corners, as minetest's player
+  const Mesh figure = boxes(6);  // 48 corners: minetest's player has 56
   FrameOptions meters;
   meters.meters_per_unit = 1.0f;
   const PreparedMesh prepared = prepare_mesh(figure, meters, model.config(), "figure");
@@ -242,26 +239,11 @@ TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) 
   EXPECT_TRUE(prepared.welded.mesh.vertices.topRows(48).isApprox(canonical, 1e-6f));  // its own vertices first
   PoseTransferOptions options;
   options.source_frame = options.reference_frame = meters;
-  options.unposed_fallback = false;
   const PoseTransferResult result = transfer_pose(model, figure, stretched_sphere(3, 1.5f), options);
   ASSERT_EQ(result.posed.vertex_count(), 48);
   EXPECT_EQ(result.posed.triangles, figure.triangles);
   EXPECT_TRUE(result.posed.vertices.allFinite());
   expect_valid_rig(result.source_rig, 48);
-}
-
-TEST(PoseTransfer, APoseThatExplainsTheReferenceWorseThanTheSourceGivesTheSourceBack) {
-  ForwardNetworks model = tiny_model(300);
-  const Mesh source = stretched_sphere(3, 2.0f);
-  // Posed onto itself, nothing explains the reference better than the source as it is.
-  const PoseTransferResult self = transfer_pose(model, source, source);
-  EXPECT_TRUE(self.kept_unposed);
-  EXPECT_TRUE(self.posed.vertices.isApprox(source.vertices, 1e-5f));
-  PoseTransferOptions keep;
-  keep.unposed_fallback = false;
-  const PoseTransferResult kept = transfer_pose(model, source, source, keep);
-  EXPECT_FALSE(kept.kept_unposed);
-  EXPECT_FALSE(kept.posed.vertices.isApprox(source.vertices, 1e-5f));  // a random network moves it
 }
 
 TEST(PoseTransfer, TooSmallInputIsAnError) {

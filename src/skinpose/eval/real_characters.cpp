@@ -161,13 +161,9 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
       }
       report.pairs.push_back(std::move(score));
     }
-    // The unposed fallback would hand a self pair its source back exactly: measured without
-    // it, a self pair shows what the networks do to a character they should leave alone.
     const Mesh& self = frames[pairs[c].front().first];
-    PoseTransferOptions self_transfer = transfer;
-    self_transfer.unposed_fallback = false;
     for (std::size_t m = 0; m < models.size(); ++m) {
-      report.self_rms[m].push_back(rms_per_height(transfer_pose(*models[m], self, self, self_transfer).posed.vertices, self.vertices, character.height));
+      report.self_rms[m].push_back(rms_per_height(transfer_pose(*models[m], self, self, transfer).posed.vertices, self.vertices, character.height));
       progress.update(++done, character.name);
     }
   }

@@ -96,7 +96,7 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned) {
 namespace {
 
 /// The networks learnt bodies of 700-1500 vertices, and a low-poly figure (minetest's player:
-/// six boxes, 48 corners) reaches them as a few scattered points. Midpoint subdivision adds
+/// seven boxes, 56 corners) reaches them as a few scattered points. Midpoint subdivision adds
 /// vertices on its edges, the original ones keeping their indices (so the way back to the
 /// file, WeldedMesh::original_to_welded, still holds), until it has `minimum` vertices.
 void densify_low_poly(Mesh& mesh, int minimum) {

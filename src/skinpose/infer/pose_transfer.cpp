@@ -6,7 +6,6 @@
 #include "skinpose/infer/facing.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
-#include "skinpose/infer/unposed_fallback.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/topology.h"
@@ -167,7 +166,7 @@ Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vert
 
 std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
-                                   int residual_smoothing, const PoseFitOptions& fit, bool unposed_fallback) {
+                                   int residual_smoothing, const PoseFitOptions& fit) {
   const PreparedSource::State& s = source.state();
   std::vector<FramePose> frames(references.size());
   std::size_t first = 0;
@@ -208,17 +207,8 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
           for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += shift;
         }
       }
-      // Both face the networks' front here, so the pose is judged before it is turned.
-      const Vertices& kept_rest = s.network.simplified.mesh.vertices;
-      if (unposed_fallback &&
-          worse_than_unposed(skin_vertices(kept_rest, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms) + frame.kept_residual,
-                             kept_rest, r.network.simplified.mesh.vertices)) {
-        frame.transforms.assign(frame.transforms.size(), Eigen::Matrix4f::Identity());
-        frame.kept_residual.setZero();
-        frame.kept_unposed = true;
-      } else if (r.turned != s.turned) {
-        turn_around(frame, s.network.centre);  // each faced the networks' front; the result faces the way the reference does
-      }
+      // Each faced the networks' front; the result faces the way the reference does.
+      if (r.turned != s.turned) turn_around(frame, s.network.centre);
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
       const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
@@ -233,8 +223,7 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
   const PreparedSource prepared(networks, source, options.source_frame, options.source_name, options.weight_diffusion);
   FramePose frame =
-      std::move(pose_frames(networks, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit,
-                              options.unposed_fallback)
+      std::move(pose_frames(networks, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit)
                     .front());
   PoseTransferResult result;
   result.posed = prepared.assemble(frame.transforms, frame.kept_residual);
@@ -245,7 +234,6 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.reference_frame = frame.reference_frame;
   result.source_turned = prepared.turned();
   result.reference_turned = frame.reference_turned;
-  result.kept_unposed = frame.kept_unposed;
   return result;
 }
 

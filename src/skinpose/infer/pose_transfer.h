@@ -8,8 +8,7 @@
 /// at the network resolution) and the residual is not smoothed, the result is the network's
 /// output exactly. Small separate parts (components under 2 % of the area: eyes, buttons,
 /// armour plates) then move rigidly, by the rigid motion that fits their posed vertices
-/// best, so none bends or tears. A pose that explains the reference worse than the source
-/// unposed does is dropped for the source unposed (unposed_fallback.h). Each mesh is put in the networks' frame first (user_frame.h: axes, units
+/// best, so none bends or tears. Each mesh is put in the networks' frame first (user_frame.h: axes, units
 /// from its area, centre; seams welded) and the result goes back to the source's; its
 /// bounding-box centre is the source's, as the networks work on centred meshes.
 ///
@@ -48,8 +47,6 @@ struct PoseTransferOptions {
   /// Test-time pose fitting after the networks (iterations 0: off). When on, the result is
   /// the source's articulated LBS under the fitted transforms, without the network's residual.
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
-  /// The source unposed where the pose explains the reference worse (unposed_fallback.h).
-  bool unposed_fallback = true;
 };
 
 struct PoseTransferResult {
@@ -59,7 +56,6 @@ struct PoseTransferResult {
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
   CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
   bool source_turned = false, reference_turned = false;  ///< turned round to face the networks (facing.h)
-  bool kept_unposed = false;  ///< the pose explained the reference worse than the source did (unposed_fallback.h)
 };
 
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
@@ -103,14 +99,12 @@ struct FramePose {
   Rig reference_rig;      ///< in the reference's file frame
   CanonicalFrame reference_frame;
   bool reference_turned = false;  ///< turned round to face the networks (facing.h)
-  bool kept_unposed = false;      ///< identity: the pose explained the reference worse (unposed_fallback.h)
 };
 
 /// The references through the networks; those with equal network vertex counts are run
 /// `batch` at a time.
 std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1,
-                                   int residual_smoothing = kDefaultResidualSmoothing, const PoseFitOptions& fit = {},
-                                   bool unposed_fallback = true);
+                                   int residual_smoothing = kDefaultResidualSmoothing, const PoseFitOptions& fit = {});
 
 }  // namespace skinpose

@@ -99,8 +99,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
     std::vector<const Mesh*> group;
     std::vector<std::string> group_names;
     for (std::size_t i = first; i < std::min(references.size(), first + chunk); ++i) group.push_back(&references[i]), group_names.push_back(names[i]);
-    for (FramePose& f : pose_frames(networks, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing, options.fit,
-                                    options.unposed_fallback)) {
+    for (FramePose& f : pose_frames(networks, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing, options.fit)) {
       frames.push_back(std::move(f));
     }
     progress.update(static_cast<long long>(frames.size()));
@@ -112,7 +111,6 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
   for (const FramePose& f : smooth) result.frames.push_back(prepared.assemble(f.transforms, f.kept_residual));
   result.source_rig = prepared.file_rig();
-  for (const FramePose& f : frames) result.unposed_frames += f.kept_unposed ? 1 : 0;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));
   return result;

@@ -23,7 +23,6 @@ struct SequenceOptions {
   int residual_smoothing = kDefaultResidualSmoothing;  ///< as PoseTransferOptions
   float weight_diffusion = kDefaultWeightDiffusion;    ///< as PoseTransferOptions
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< as PoseTransferOptions
-  bool unposed_fallback = true;  ///< as PoseTransferOptions
   bool show_progress = true;
 };
 
@@ -33,7 +32,6 @@ struct SequenceResult {
   double seconds = 0;        ///< networks and assembly, not file reading
   double raw_jitter_mm = 0;  ///< before smoothing
   double jitter_mm = 0;      ///< after
-  int unposed_frames = 0;    ///< frames whose pose explained the reference worse than the source (unposed_fallback.h)
 };
 
 /// `references` and `names` (for errors) in frame order; at least one frame.
