@@ -2,7 +2,10 @@
   blender --background --factory-startup --python tests/blender/test_addon.py -- REPO CLI WORK [PICTURE.png]
 Enables the add-on from the repository, rigs a generated body (bones, groups, deformation),
 poses it like another body ("Pose like active", equal to the Python module's transfer) and
-like an animation ("Pose like animation"). Exit 0: passed, 1: failed, 77: skipped (no data).
+like an animation ("Pose like animation"). Then imports the GLBs of `skinpose rig` and
+`skinpose transfer` with Blender's own glTF importer, as a user would, for a generated body
+and for BCN_Epileptic.X (assimp-testmodels), and checks their armatures deform sensibly.
+Exit 0: passed, 1: failed, 77: skipped (no data).
 """
 import math
 import os
@@ -152,6 +155,49 @@ def main():
 
     if picture:
         render(scene, source, reference, picture)
+
+    for name, mesh_file in [("generated", os.path.join(work, "00000_source.obj")), ("BCN", "/usr/share/assimp/models/X/BCN_Epileptic.X")]:
+        if not os.path.exists(mesh_file):
+            print(f"{name}: {mesh_file} not installed (apt-get install assimp-testmodels): its GLB check skipped")
+            continue
+        rig_glb, posed_glb = os.path.join(work, f"{name}_rig.glb"), os.path.join(work, f"{name}_posed.glb")
+        subprocess.run([cli, "rig", mesh_file, "-o", rig_glb], check=True, capture_output=True)
+        subprocess.run([cli, "transfer", "--source", mesh_file, "--reference", os.path.join(work, "00000_reference.obj"), "--reference-up", "y",
+                        "-o", posed_glb], check=True, capture_output=True)
+        for glb in (rig_glb, posed_glb):
+            check_imported_rig(glb)
+
+
+def check_imported_rig(path):
+    """A GLB as Blender's glTF importer reads it: an armature of 24 named bones, a vertex group
+    per bone, an Armature modifier; a knee turn moves the foot, and no foot bone drives more
+    than a plausible share of the body."""
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.import_scene.gltf(filepath=path)
+    armatures = [o for o in bpy.data.objects if o.type == "ARMATURE"]
+    meshes = [o for o in bpy.data.objects if o.type == "MESH"]
+    check(len(armatures) == 1 and len(meshes) == 1, f"{path}: {len(armatures)} armatures, {len(meshes)} meshes")
+    armature, mesh = armatures[0], meshes[0]
+    names = [b.name for b in armature.data.bones]
+    check(len(names) == 24 and "left_ankle" in names and "left_knee" in names, f"{path}: bones {names}")
+    check(set(g.name for g in mesh.vertex_groups) <= set(names) and len(mesh.vertex_groups) >= 20, f"{path}: vertex groups")
+    check(any(m.type == "ARMATURE" and m.object == armature for m in mesh.modifiers), f"{path}: no Armature modifier")
+    rest = evaluated_local(mesh)
+    height = float(np.ptp(rest, axis=0).max())
+    shares = {}
+    for bone in ("left_ankle", "left_knee"):
+        pose_bone = armature.pose.bones[bone]
+        pose_bone.rotation_mode = "XYZ"
+        pose_bone.rotation_euler = (math.radians(45), 0, 0)
+        bpy.context.view_layer.update()
+        moved = np.linalg.norm(evaluated_local(mesh) - rest, axis=1) > 1e-4 * height
+        pose_bone.rotation_euler = (0, 0, 0)
+        bpy.context.view_layer.update()
+        shares[bone] = float(moved.mean())
+    check(0 < shares["left_ankle"] < 0.15, f"{path}: turning the left ankle moves {shares['left_ankle'] * 100:.1f} % of the vertices")
+    check(shares["left_ankle"] < shares["left_knee"] < 0.35, f"{path}: turning the left knee moves {shares['left_knee'] * 100:.1f} % of the vertices")
+    print(f"{os.path.basename(path)}: 24 bones, {len(mesh.vertex_groups)} groups; the left ankle moves {shares['left_ankle'] * 100:.1f} % "
+          f"of {len(rest)} vertices, the left knee {shares['left_knee'] * 100:.1f} %")
 
 
 def render(scene, source, reference, path):

@@ -36,12 +36,15 @@ TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   const Mesh reference = stretched_sphere(3, 1.5f);  // 642: over half the resolution, so not subdivided
   PoseTransferOptions exact;
   exact.residual_smoothing = 0;  // the network's correction as it is
+  exact.fit.iterations = 0;      // the networks alone: no test-time fit to replace their result
   const PoseTransferResult result = transfer_pose(model, source, reference, exact);
   ASSERT_EQ(result.posed.vertex_count(), source.vertex_count());
   EXPECT_EQ(result.posed.triangles, source.triangles);
   // With the correction smoothed (the default), the result moves off the raw output, by
   // less than the output moved the source.
-  const PoseTransferResult smooth = transfer_pose(model, source, reference);
+  PoseTransferOptions smoothed;
+  smoothed.fit.iterations = 0;
+  const PoseTransferResult smooth = transfer_pose(model, source, reference, smoothed);
   EXPECT_GT((smooth.posed.vertices - result.posed.vertices).norm(), 0.0f);
   EXPECT_LT((smooth.posed.vertices - result.posed.vertices).norm(), (result.posed.vertices - source.vertices).norm());
 

@@ -26,11 +26,13 @@ struct PoseFitOptions {
   float prior_weight = 0.005f;   ///< per joint, on the turn (radians) away from the start
   float damping = 1e-3f;        ///< Levenberg-Marquardt, relative to the system's diagonal
   /// meters: transfer uses the fit only where it explains the reference this well (mean
-  /// part-wise distance, both ways): the source's own body in the reference's pose. Elsewhere
-  /// (another body, a rig too unsure for the parts to match) the networks' result stands.
-  float accept_distance = 0.02f;
+  /// part-wise distance, both ways): the source's own body in the reference's pose, or one
+  /// close to it. Elsewhere (a rig too unsure for the parts to match) the networks' result
+  /// stands. 5 cm, as far as a fit may be after two steps and go on: on 60 + 60 tuning pairs
+  /// it beat 2, 3.5 and 7 cm (docs/inference.md).
+  float accept_distance = 0.05f;
   /// meters: after two steps a fit still this far from the reference stops (it would not be
-  /// accepted; other bodies stay 4–18 cm away), so trying costs little where it cannot help.
+  /// accepted), so trying costs little where it cannot help.
   float abandon_distance = 0.05f;
 
   PoseFitOptions& with_iterations(int steps) {
