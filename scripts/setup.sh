@@ -21,7 +21,7 @@ packages=(
 )
 # Debian's Blender runs the add-on's test (tests/blender/); without its recommends it installs in ~35 s.
 # Debian's Chromium runs the page's browser test (tests/web/).
-# minetest-data's blocky player (player_api/models/character.b3d) is read by an assimp test.
+# minetest-data's blocky player (player_api/models/character.b3d) is read by the assimp, animation and real-character tests.
 lean_packages=(blender chromium minetest-data)
 
 # The packages among "$@" that are not installed, one per line.
