@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "makehuman_rig_seeds.h"
 #include "skinpose/forward/model_file.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path root = argv[1];
-  for (const char* target : {"obj", "ply", "off", "glb", "gltf", "assimp", "npz", "bvh", "morph_target", "model_file", "rig_json", "pair_manifest"}) {
+  for (const char* target : {"obj", "ply", "off", "glb", "gltf", "assimp", "npz", "bvh", "morph_target", "mhskel", "mhw", "model_file", "rig_json", "pair_manifest"}) {
     std::filesystem::create_directories(root / target);
   }
   write_mesh(root / "obj" / "tetrahedron.obj", tetrahedron(false));
@@ -78,6 +79,8 @@ int main(int argc, char** argv) {
              " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\n"
              "MOTION\nFrames: 2\nFrame Time: 0.033333\n0 0 0 0 0 0 0 0 0\n1 2 3 10 20 30 5 5 5\n");
   write_text(root / "morph_target" / "small.target", "# a comment\n0 0.1 0.2 0.3\n5 -0.5 0 0.25\n63 1 1 1\n");
+  write_text(root / "mhskel" / "two_bones.mhskel", skinpose::fuzz::kRigSeedSkeleton);
+  write_text(root / "mhw" / "two_bones.mhw", skinpose::fuzz::kRigSeedWeights);
   ModelFile model;
   model.config = NetworkConfig::standard();
   model.parameters.push_back({"rigging.head3.bias", {{24}, std::vector<float>(24, 0.5f)}});

@@ -3,7 +3,9 @@
 # seeds each target's corpus (fuzz/corpus/TARGET, committed, plus fuzz_make_corpus's seeds),
 # and runs every target for SECONDS. A crash, a sanitizer report, a leak, an input slower
 # than 1 s or over 2 GB fails the script; libFuzzer writes the input as
-# build-fuzz/findings/TARGET/crash-* (or leak-, timeout-, oom-).
+# build-fuzz/findings/TARGET/crash-* (or leak-, timeout-, oom-). A finding inside a reader's
+# child process (util/isolated_call.h) leaves the fuzzer running but writes such a file, so
+# any file there fails the target too.
 # Usage: scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
 # CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time.
 # MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
@@ -12,9 +14,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 targets=("$@")
-# assimp is left out unless named: its COLLADA parser allocates 3 GB for an 800-byte file
-# (an open finding, docs/reliability.md) until that reader runs in a child process of its own.
-((${#targets[@]} > 0)) || targets=(obj ply off glb gltf npz bvh morph_target model_file rig_json pair_manifest)
+((${#targets[@]} > 0)) || targets=(obj ply off glb gltf assimp npz bvh morph_target mhskel mhw model_file rig_json pair_manifest)
 mkdir -p build-fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
@@ -26,13 +26,14 @@ failed=()
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
   rm -rf "$corpus"  # every run starts from the same seeds
+  rm -rf "$findings"  # a finding is a file written by this run
   mkdir -p "$corpus" "$findings" "fuzz/corpus/$target"
   cp -n fuzz/corpus/"$target"/* build-fuzz/seeds/"$target"/* "$corpus"/ 2> /dev/null || true
   log=build-fuzz/findings/$target.log
   # A fixed seed makes the run a fixed sequence of inputs: a shorter run (CI's) is a prefix
   # of a longer one, so a clean long run here means a clean smoke there.
   if build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-       -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; then
+       -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 && [[ -z $(ls -A "$findings") ]]; then
     echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding"
     if [[ ${MERGE:-0} == 1 ]]; then
       rm -rf "fuzz/corpus/$target.new" && mkdir -p "fuzz/corpus/$target.new"

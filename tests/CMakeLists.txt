@@ -9,7 +9,7 @@ function(skinpose_add_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-skinpose_add_tests(util_tests util/atomic_file_test.cpp util/npz_test.cpp util/random_test.cpp)
+skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/npz_test.cpp util/random_test.cpp)
 
 skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
@@ -36,6 +36,7 @@ skinpose_add_tests(io_tests
   io/gltf_animation_test.cpp
   io/gltf_io_test.cpp
   io/makehuman_mesh_test.cpp
+  io/mesh_bytes_test.cpp
   io/mesh_io_test.cpp
   io/obj_io_test.cpp
   io/off_io_test.cpp
@@ -50,6 +51,7 @@ skinpose_add_tests(body_tests
   body/lbs_test.cpp
   body/anatomical_poses_test.cpp
   body/makehuman_body_test.cpp
+  body/makehuman_rig_files_test.cpp
   body/makehuman_native_skinning_test.cpp
   body/makehuman_shape_test.cpp
   body/pose_test.cpp

@@ -7,6 +7,7 @@ add_library(skinpose_util
   util/atomic_file.cpp
   util/file_extension.cpp
   util/gzip_file.cpp
+  util/isolated_call.cpp
   util/json_file.cpp
   util/notice.cpp
   util/npz.cpp
@@ -48,6 +49,7 @@ add_library(skinpose_io
   io/gltf_animation.cpp
   io/gltf_document.cpp
   io/gltf_io.cpp
+  io/mesh_bytes.cpp
   io/mesh_io.cpp
   io/obj_io.cpp
   io/off_io.cpp
@@ -69,6 +71,7 @@ add_library(skinpose_body
   body/makehuman_data.cpp
   body/makehuman_native_skinning.cpp
   body/makehuman_poses.cpp
+  body/makehuman_rig_files.cpp
   body/makehuman_shape.cpp
   body/makehuman_target.cpp
   body/pose.cpp

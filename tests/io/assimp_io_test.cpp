@@ -1,5 +1,6 @@
 #include "skinpose/io/assimp_io.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -64,6 +65,22 @@ TEST(AssimpIo, BrokenFileIsParseErrorNamingIt) {
   const std::string message = test::error_message<ParseError>([&] { read_with_assimp(path); });
   EXPECT_TRUE(test::starts_with(message, path.string() + ": not a readable mesh file")) << message;
   EXPECT_THROW(read_with_assimp(dir.path("missing.fbx")), IoError);
+}
+
+// Assimp runs in a child process: its runaway allocations (this 700-byte file makes its
+// COLLADA parser reserve 3.6 GB for the declared float count) stop at the memory limit
+// there, and the caller gets one line.
+TEST(AssimpIo, AReaderRunningPastItsMemoryLimitIsAOneLineErrorAndTheCallerGoesOn) {
+  test::ScratchDir dir;
+  std::string collada = kQuadCollada;
+  const std::string declared = "count=\"12\">";
+  collada.replace(collada.find(declared), declared.size(), "count=\"900000000\">");
+  const auto path = dir.write("greedy.dae", collada);
+  ::setenv("SKINPOSE_READER_MEMORY_MB", "256", 1);
+  const std::string message = test::error_message<ParseError>([&] { read_with_assimp(path); });
+  ::unsetenv("SKINPOSE_READER_MEMORY_MB");
+  EXPECT_EQ(message, path.string() + ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
+  EXPECT_EQ(read_with_assimp(dir.write("quad.dae", kQuadCollada)).triangle_count(), 2);
 }
 
 // minetest_game's player (player_api/models/character.b3d; model by MirceaKitsune and others,

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "skinpose/body/makehuman_rig_files.h"
 #include "skinpose/body/makehuman_target.h"
 #include "skinpose/mesh/mesh.h"
 
@@ -20,15 +21,6 @@ namespace skinpose {
 /// helper geometry (joint cubes, eyes, clothes helpers) that only the joints use.
 inline constexpr int kMakeHumanBodyVertexCount = 13380;
 inline constexpr int kMakeHumanBodyTriangleCount = 2 * 13378;
-
-struct MakeHumanBone {
-  std::string name;
-  std::string parent;  ///< "" for the root
-  std::string head;    ///< joint names; a joint's position is the mean of its vertices
-  std::string tail;
-  /// the rotation plane's three joints (p1, p2, p3): they orient the bone's rest frame
-  std::array<std::string, 3> plane;
-};
 
 class MakeHumanData {
  public:
@@ -44,12 +36,12 @@ class MakeHumanData {
   const Vertices& base_vertices() const { return base_vertices_; }
   /// body_triangles  [26756,3] over vertices 0..13379
   const Triangles& body_triangles() const { return body_triangles_; }
-  const std::vector<MakeHumanBone>& bones() const { return bones_; }
+  const std::vector<MakeHumanBone>& bones() const { return skeleton_.bones; }
   const MakeHumanBone& bone(const std::string& name) const;
   /// The vertices whose mean is the joint's position.
   const std::vector<std::int32_t>& joint_vertices(const std::string& joint) const;
   /// weights of each bone: (vertex, weight) pairs, not normalised per vertex
-  const std::map<std::string, std::vector<std::pair<std::int32_t, float>>>& bone_weights() const { return bone_weights_; }
+  const MakeHumanWeights& bone_weights() const { return bone_weights_; }
   /// Every target file under targets/, as relative names without ".target.gz"
   /// ("macrodetails/height/female-young-…-maxheight"), sorted.
   const std::vector<std::string>& target_names() const { return target_names_; }
@@ -61,10 +53,8 @@ class MakeHumanData {
   std::filesystem::path directory_;
   Vertices base_vertices_;
   Triangles body_triangles_;
-  std::vector<MakeHumanBone> bones_;
-  std::map<std::string, std::size_t> bone_index_;
-  std::map<std::string, std::vector<std::int32_t>> joints_;
-  std::map<std::string, std::vector<std::pair<std::int32_t, float>>> bone_weights_;
+  MakeHumanSkeleton skeleton_;
+  MakeHumanWeights bone_weights_;
   std::vector<std::string> target_names_;
   std::vector<std::filesystem::path> pose_files_;
 };

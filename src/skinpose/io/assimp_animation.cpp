@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/io/assimp_scene.h"
+#include "skinpose/io/mesh_bytes.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
 
@@ -59,10 +60,7 @@ Eigen::Matrix4d channel_local(const aiNodeAnim& channel, const aiNode& node, dou
   return local;
 }
 
-}  // namespace
-
-AnimationFrames sample_assimp_animation(const std::filesystem::path& path, double frames_per_second, int animation, int max_frames) {
-  const AssimpScene scene = load_assimp_scene(path);
+AnimationFrames play(const AssimpScene& scene, double frames_per_second, int animation, int max_frames) {
   const aiScene& ai = *scene.scene;
   const auto fail = [&](const std::string& problem) { throw InvalidInputError(fmt::format("{}: {}", scene.source, problem)); };
   if (animation < 0 || animation >= static_cast<int>(ai.mNumAnimations)) {
@@ -95,11 +93,20 @@ AnimationFrames sample_assimp_animation(const std::filesystem::path& path, doubl
     const double t = first / ticks_per_second + static_cast<double>(f) / frames_per_second;
     NodePose pose;
     for (const auto& [channel, node] : channels) pose[node] = channel_local(*channel, *node, t * ticks_per_second);
-    Mesh frame = assimp_scene_mesh(scene, pose, /*with_skin=*/false);
-    if (f == 0) validate_mesh(frame, scene.source);
     out.times.push_back(t);
-    out.frames.push_back(std::move(frame));
+    out.frames.push_back(assimp_scene_mesh(scene, pose, /*with_skin=*/false));
   }
+  return out;
+}
+
+}  // namespace
+
+AnimationFrames sample_assimp_animation(const std::filesystem::path& path, double frames_per_second, int animation, int max_frames) {
+  AnimationFrames out;
+  read_assimp_isolated(
+      path, [&](const AssimpScene& scene, ByteWriter& bytes) { put_animation(bytes, play(scene, frames_per_second, animation, max_frames)); },
+      [&](ByteReader& bytes) { out = get_animation(bytes); });
+  if (!out.frames.empty()) validate_mesh(out.frames.front(), path.string());  // the frames share its triangles
   return out;
 }
 

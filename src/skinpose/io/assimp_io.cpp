@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 
 #include "skinpose/io/assimp_scene.h"
+#include "skinpose/io/mesh_bytes.h"
 #include "skinpose/mesh/validate.h"
 
 namespace skinpose {
@@ -37,9 +38,10 @@ const std::set<std::string>& assimp_extensions() {
 bool is_assimp_extension(std::string_view extension) { return assimp_extensions().contains(std::string(extension)); }
 
 Mesh read_with_assimp(const std::filesystem::path& path) {
-  const AssimpScene scene = load_assimp_scene(path);
-  Mesh mesh = assimp_scene_mesh(scene);
-  validate_mesh(mesh, scene.source);
+  Mesh mesh;
+  read_assimp_isolated(
+      path, [](const AssimpScene& scene, ByteWriter& out) { put_mesh(out, assimp_scene_mesh(scene)); }, [&](ByteReader& in) { mesh = get_mesh(in); });
+  validate_mesh(mesh, path.string());
   return mesh;
 }
 

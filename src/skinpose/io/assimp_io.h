@@ -5,7 +5,8 @@
 /// node's world transform, or when skinned by their bones' nodes (bone world × offset).
 /// Vertices come as assimp gives them (split per corner by some importers: weld_vertices
 /// merges them on request). Bones become a Skin: names, parents from the node tree, inverse
-/// bind matrices of the pose shown, in world space.
+/// bind matrices of the pose shown, in world space. Assimp runs in a child process under
+/// memory and time limits (assimp_scene.h), so a crash inside it is a one-line ParseError.
 
 #include <filesystem>
 #include <set>

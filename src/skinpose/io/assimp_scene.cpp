@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <new>
 #include <vector>
 
 #include <Eigen/LU>
@@ -10,6 +11,7 @@
 
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/isolated_call.h"
 #include "skinpose/util/notice.h"
 #include "skinpose/util/read_file.h"
 
@@ -166,7 +168,7 @@ long long clamp_keys_past_the_end(aiScene& scene) {
 }  // namespace
 
 AssimpScene load_assimp_scene(const std::filesystem::path& path) {
-  AssimpScene out{std::make_unique<Assimp::Importer>(), nullptr, path.string()};
+  AssimpScene out{std::make_unique<Assimp::Importer>(), nullptr, path.string(), {}};
   const std::string& source = out.source;
   require_readable_file(path);  // the same errors as every other format
   Assimp::Importer& importer = *out.importer;
@@ -174,6 +176,7 @@ AssimpScene load_assimp_scene(const std::filesystem::path& path) {
   const auto refuse = [&] {
     std::string reason = importer.GetErrorString();
     reason = reason.substr(0, reason.find('\n'));
+    if (reason == "std::bad_alloc") throw std::bad_alloc();  // assimp caught it: the memory limit's error says more
     throw ParseError(fmt::format("{}: not a readable mesh file: {}", source, reason.empty() ? "incomplete scene" : reason));
   };
   const aiScene* scene = importer.ReadFile(source, aiProcess_Triangulate);
@@ -181,11 +184,31 @@ AssimpScene load_assimp_scene(const std::filesystem::path& path) {
   // The scene stays the importer's; mending its key times before validation is what
   // assimp's own post-processing steps do to it in place.
   if (const long long clamped = clamp_keys_past_the_end(const_cast<aiScene&>(*scene)); clamped > 0) {
-    notice(fmt::format("{}: {} animation key{} past the animation's end moved to its end", source, clamped, clamped == 1 ? "" : "s"));
+    out.notes.push_back(fmt::format("{}: {} animation key{} past the animation's end moved to its end", source, clamped, clamped == 1 ? "" : "s"));
   }
   out.scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
   if (out.scene == nullptr) refuse();
   return out;
+}
+
+void read_assimp_isolated(const std::filesystem::path& path, const std::function<void(const AssimpScene&, ByteWriter&)>& convert,
+                          const std::function<void(ByteReader&)>& receive) {
+  require_readable_file(path);  // the same errors as every other format, without a child
+  const std::string bytes = isolated_call(
+      [&] {
+        const AssimpScene scene = load_assimp_scene(path);
+        ByteWriter out;
+        out.put<std::uint64_t>(scene.notes.size());
+        for (const std::string& note : scene.notes) out.put_string(note);
+        convert(scene, out);
+        return out.take();
+      },
+      reader_limits(), path.string(), "assimp");
+  ByteReader in(bytes, path.string());
+  const std::uint64_t notes = in.get_count(sizeof(std::uint64_t));
+  for (std::uint64_t n = 0; n < notes; ++n) notice(in.get_string());
+  receive(in);
+  if (!in.at_end()) throw ParseError(path.string() + ": its reader's reply has bytes left over");
 }
 
 Mesh assimp_scene_mesh(const AssimpScene& scene, const NodePose& pose, bool with_skin) {
