@@ -185,6 +185,25 @@ TEST(GltfIo, TruncatedGlbIsParseError) {
   EXPECT_TRUE(test::starts_with(message, dir.path("cut.glb").string() + ": ")) << message;
 }
 
+// A declared count is checked before anything is allocated, and products of declared
+// numbers cannot wrap round: 2^62 elements of 12 bytes is 0 modulo 2^64.
+TEST(GltfIo, AnAccessorClaimingMoreThanItsBufferHoldsIsRefusedBeforeAnythingIsAllocated) {
+  test::ScratchDir dir;
+  const test::HandWrittenSkin skin;
+  const std::string positions = R"("count": 4, "type": "VEC3")";
+  const auto with_positions = [&](const std::string& replacement) {
+    std::string json = skin.json();
+    json.replace(json.find(positions), positions.size(), replacement);
+    return json;
+  };
+  const auto wrapping = dir.write("wrapping.gltf", with_positions(R"("count": 4611686018427387904, "type": "VEC3")"));
+  EXPECT_EQ(test::error_message<ParseError>([&] { read_gltf(wrapping); }), wrapping.string() + ": accessor 0 reads past the end of its buffer (truncated file?)");
+  std::string no_data = with_positions(R"("count": 1000000000000, "type": "VEC3")");
+  no_data.replace(no_data.find(R"("bufferView": 0, )"), std::strlen(R"("bufferView": 0, )"), "");
+  const auto zeros = dir.write("zeros.gltf", no_data);
+  EXPECT_NE(test::error_message<InvalidInputError>([&] { read_gltf(zeros); }).find("accessor 0 declares 1000000000000 elements without data"), std::string::npos);
+}
+
 TEST(GltfIo, NotJsonIsParseError) {
   test::ScratchDir dir;
   EXPECT_THROW(read_gltf(dir.write("junk.gltf", "{ not json")), ParseError);

@@ -18,6 +18,10 @@
 namespace skinpose {
 namespace {
 
+/// The most elements an accessor without data may declare: the indices of the largest
+/// mesh skinpose reads (two triangles a vertex).
+constexpr std::size_t kMaxZeroAccessorElements = 6 * static_cast<std::size_t>(kMaxVertexCount);
+
 /// Images are irrelevant to pose transfer: accept them without decoding.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
 
@@ -52,8 +56,14 @@ std::vector<double> GltfDocument::read_accessor(int index, int components) const
   const int actual = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(acc.type));
   if (actual != components) fail(fmt::format("accessor {} has {} components per element, expected {}", index, actual, components));
   if (acc.sparse.isSparse) fail(fmt::format("accessor {} is sparse, which is not supported", index));
-  std::vector<double> values(acc.count * static_cast<std::size_t>(components), 0.0);
-  if (acc.bufferView < 0) return values;  // all zeros by the spec
+  // Every size the file declares is checked before anything is allocated: a header may
+  // claim anything, and unchecked products of its numbers can wrap around.
+  if (acc.bufferView < 0) {  // all zeros by the spec: nothing in the file bounds the count
+    if (acc.count > kMaxZeroAccessorElements) {
+      fail(fmt::format("accessor {} declares {} elements without data (at most {})", index, acc.count, kMaxZeroAccessorElements));
+    }
+    return std::vector<double>(acc.count * static_cast<std::size_t>(components), 0.0);
+  }
   if (acc.bufferView >= static_cast<int>(model.bufferViews.size())) fail(fmt::format("accessor {} references missing buffer view", index));
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) fail(fmt::format("buffer view {} references missing buffer", acc.bufferView));
@@ -62,11 +72,16 @@ std::vector<double> GltfDocument::read_accessor(int index, int components) const
   if (component_size <= 0) fail(fmt::format("accessor {} has unknown component type {}", index, acc.componentType));
   const std::size_t element_size = static_cast<std::size_t>(component_size * components);
   const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_size;
-  const std::size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count > 0 && (start + stride * (acc.count - 1) + element_size > data.size() ||
-                        acc.byteOffset + stride * (acc.count - 1) + element_size > view.byteLength)) {
+  // `count` elements `stride` apart from `offset` fit in `size` bytes, without overflow.
+  const auto fits = [&](std::size_t offset, std::size_t size) {
+    return acc.count == 0 || (offset <= size && element_size <= size - offset && acc.count - 1 <= (size - offset - element_size) / stride);
+  };
+  if (view.byteOffset > data.size() || acc.byteOffset > data.size() || !fits(view.byteOffset + acc.byteOffset, data.size()) ||
+      !fits(acc.byteOffset, view.byteLength)) {
     throw ParseError(fmt::format("{}: accessor {} reads past the end of its buffer (truncated file?)", source, index));
   }
+  const std::size_t start = view.byteOffset + acc.byteOffset;
+  std::vector<double> values(acc.count * static_cast<std::size_t>(components), 0.0);
   for (std::size_t e = 0; e < acc.count; ++e) {
     const unsigned char* element = data.data() + start + e * stride;
     for (int c = 0; c < components; ++c) values[e * components + c] = decode(element + c * component_size, acc.componentType, acc.normalized);
