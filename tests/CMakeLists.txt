@@ -52,6 +52,7 @@ skinpose_add_tests(body_tests
   body/anatomical_poses_test.cpp
   body/makehuman_body_test.cpp
   body/makehuman_rig_files_test.cpp
+  body/proportions_test.cpp
   body/makehuman_native_skinning_test.cpp
   body/makehuman_shape_test.cpp
   body/pose_test.cpp

@@ -24,6 +24,7 @@ void add_generate_command(CLI::App& app) {
     float noise = 0.0f;
     float yaw = 0.0f;
     double library = 0.15;
+    double stylised = 0.0;
     int subdivisions = 0;
     int motion_frames = 0;
     std::string protocol = "generated";
@@ -45,6 +46,8 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(0, 3));
   auto* library = command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
                       ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
+      ->check(CLI::Range(0.0, 1.0));
   command->add_option("--protocol", options->protocol,
                       "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
                       "poses, per-bone perturbations, another vertex subset; docs/training_data.md)")
@@ -60,6 +63,7 @@ void add_generate_command(CLI::App& app) {
     generator_options.input_noise = options->noise;
     generator_options.poses.max_yaw_degrees = options->yaw;
     if (!native) generator_options.library_probability = options->library;
+    generator_options.stylised_probability = options->stylised;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {
       write_motion(options->out, generator.generate_motion(options->seed, options->motion_frames));

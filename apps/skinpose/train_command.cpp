@@ -56,6 +56,8 @@ void add_train_command(CLI::App& app) {
     float yaw = 0.0f;
     float tilt = 0.0f;
     double turn_around = 0.0;
+    double stylised = 0.0;
+    float stylised_scale = 1.6f;
     // Data-parallel training (docs/distributed_training.md); unset: from the environment.
     int world_size = -1;
     int rank = -1;
@@ -102,6 +104,10 @@ void add_train_command(CLI::App& app) {
   command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
   command->add_option("--turn-around", options->turn_around, "probability that a body is turned round 180° about the vertical (faces away)")
       ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S], the head up to S²")
+      ->check(CLI::Range(1.0f, 3.0f));
   command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
       ->check(CLI::Range(1, 65536));
   command->add_option("--rank", options->rank, "this process's rank, 0 to world size - 1 (default: RANK or SLURM_PROCID, else 0)")
@@ -135,6 +141,8 @@ void add_train_command(CLI::App& app) {
     generator_options.poses.max_yaw_degrees = options->yaw;
     generator_options.max_tilt_degrees = options->tilt;
     generator_options.turn_around_probability = options->turn_around;
+    generator_options.stylised_probability = options->stylised;
+    generator_options.stylised_max_scale = options->stylised_scale;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
     TrainingData data;
@@ -194,7 +202,9 @@ void add_train_command(CLI::App& app) {
                                       {"self_pairs", options->self_pairs},
                                       {"yaw_degrees", options->yaw},
                                       {"tilt_degrees", options->tilt},
-                                      {"turn_around", options->turn_around}};
+                                      {"turn_around", options->turn_around},
+                                      {"stylised", options->stylised},
+                                      {"stylised_scale", options->stylised_scale}};
     train_options.parallel = parallel.get();
     train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);

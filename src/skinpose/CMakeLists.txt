@@ -76,6 +76,7 @@ add_library(skinpose_body
   body/makehuman_target.cpp
   body/pose.cpp
   body/pose_sampler.cpp
+  body/proportions.cpp
   body/skeleton.cpp
   body/skinning_fit.cpp
   body/smpl_body.cpp)

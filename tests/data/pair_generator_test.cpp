@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/body/proportions.h"
 #include "skinpose/body/smpl_body.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
@@ -48,6 +49,29 @@ TEST_F(PairGeneratorTest, TargetVertexIsTheSourceVertexInTheReferencePose) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(pair.source_order[pair.source.triangles(f, c)], body->triangles()(f, c));
   }
   EXPECT_EQ(pair.target.triangles, pair.source.triangles);
+}
+
+TEST_F(PairGeneratorTest, RestyledBodiesArePosedAsTheirOwnShapeAndRecorded) {
+  PairGeneratorOptions options;
+  options.stylised_probability = 1.0;
+  const PairGenerator generator(body, options);
+  const TrainingPair pair = generator.generate(/*seed=*/3, /*index=*/5);
+  ASSERT_EQ(pair.source_parameters.proportions.size(), static_cast<std::size_t>(kJointCount));
+  ASSERT_EQ(pair.reference_parameters.proportions.size(), static_cast<std::size_t>(kJointCount));
+  EXPECT_NE(pair.source_parameters.proportions, pair.reference_parameters.proportions);
+  Proportions proportions;
+  std::copy(pair.source_parameters.proportions.begin(), pair.source_parameters.proportions.end(), proportions.scales.begin());
+  const ShapedBody shape_a = restyled(body->shaped(pair.source_parameters.shape), proportions, body->vertex_joints(), body->vertex_weights());
+  const Vertices source = grounded(*body, shape_a, pair.source_parameters.pose);
+  const Vertices target = grounded(*body, shape_a, pair.reference_parameters.pose);
+  for (int i = 0; i < body->vertex_count(); ++i) {
+    EXPECT_EQ(pair.source.vertices.row(i), source.row(pair.source_order[i]));
+    EXPECT_EQ(pair.target.vertices.row(i), target.row(pair.source_order[i]));
+  }
+  // Without the option nothing is drawn: the pair is the one older sets hold.
+  const TrainingPair plain = PairGenerator(body).generate(3, 5);
+  EXPECT_TRUE(plain.source_parameters.proportions.empty());
+  EXPECT_EQ(plain.source_parameters.pose.rotations[0], pair.source_parameters.pose.rotations[0]);
 }
 
 TEST_F(PairGeneratorTest, GroundTruthJointsArePosed) {

@@ -83,6 +83,35 @@ TEST(AssimpIo, AReaderRunningPastItsMemoryLimitIsAOneLineErrorAndTheCallerGoesOn
   EXPECT_EQ(read_with_assimp(dir.write("quad.dae", kQuadCollada)).triangle_count(), 2);
 }
 
+// Two inputs the assimp fuzz target found (fuzz/corpus/assimp/regression-*), each one edit
+// of its seed triangle: Debian's assimp 5.2.5 dereferences null on a float_array count of
+// "`", and allocates without end (3 GB in 18 s when let) on the index "L".
+constexpr const char* kTriangleCollada =
+    R"(<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1"><library_geometries>)"
+    R"(<geometry id="g"><mesh><source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array><technique_common>)"
+    R"(<accessor source="#pa" count="3" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>)"
+    R"(</accessor></technique_common></source><vertices id="v"><input semantic="POSITION" source="#p"/></vertices><triangles count="1">)"
+    R"(<input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles></mesh></geometry></library_geometries>)"
+    R"(<library_visual_scenes><visual_scene id="s"><node><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>)"
+    R"(<scene><instance_visual_scene url="#s"/></scene></COLLADA>)";
+
+TEST(AssimpIo, FilesThatCrashAssimpOrExhaustItsMemoryAreOneLineErrors) {
+  test::ScratchDir dir;
+  const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = kTriangleCollada;
+    text.replace(text.find(from), from.size(), to);
+    return dir.write(name, text);
+  };
+  EXPECT_EQ(read_with_assimp(dir.write("triangle.dae", kTriangleCollada)).triangle_count(), 1);
+  const auto crashing = edited("crashing.dae", R"(count="9")", R"(count="`")");
+  EXPECT_EQ(test::error_message<ParseError>([&] { read_with_assimp(crashing); }), crashing.string() + ": assimp crashed reading it (Segmentation fault)");
+  const auto greedy = edited("greedy.dae", "<p>0 1 2</p>", "<p>L 1 2</p>");
+  ::setenv("SKINPOSE_READER_MEMORY_MB", "256", 1);
+  const std::string message = test::error_message<ParseError>([&] { read_with_assimp(greedy); });
+  ::unsetenv("SKINPOSE_READER_MEMORY_MB");
+  EXPECT_EQ(message, greedy.string() + ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
+}
+
 // minetest_game's player (player_api/models/character.b3d; model by MirceaKitsune and others,
 // CC BY-SA 3.0), read where Debian's minetest-data puts it: a blocky figure of boxes whose
 // animation has keys at frame 221 of 220, which assimp's validation alone would refuse.

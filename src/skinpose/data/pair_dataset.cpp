@@ -25,7 +25,9 @@ constexpr int kManifestVersion = 1;
 std::string stem(long long index) { return fmt::format("{:05}", index); }
 
 nlohmann::json parameters_json(const BodyModel& body, const BodyParameters& parameters) {
-  return {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}, {"pose_source", parameters.pose_source}};
+  nlohmann::json json = {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}, {"pose_source", parameters.pose_source}};
+  if (!parameters.proportions.empty()) json["proportions"] = parameters.proportions;
+  return json;
 }
 
 /// The pair with source, target and reference (and rigs) subdivided once; the target

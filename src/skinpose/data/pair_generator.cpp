@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "skinpose/body/anatomical_poses.h"
+#include "skinpose/body/proportions.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"
@@ -104,6 +105,13 @@ PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pos
   return posed;
 }
 
+ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const {
+  if (options_.stylised_probability <= 0.0 || !random.chance(options_.stylised_probability)) return body;
+  const Proportions proportions = sample_proportions(random, options_.stylised_max_scale);
+  parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
+  return restyled(body, proportions, body_->vertex_joints(), body_->vertex_weights());
+}
+
 Pose PairGenerator::library_pose(Random& random) const {
   const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
   const Pose& pose = library[random.below(library.size())];
@@ -166,8 +174,10 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   Random reference_turns = identical ? source_turns : Random(random.next_u64());
   Random target_turns = reference_turns;
 
-  const ShapedBody source_body = body_->shaped(pair.source_parameters.shape);
-  const ShapedBody reference_body = same_body ? source_body : body_->shaped(pair.reference_parameters.shape);
+  const ShapedBody source_body = restyled_at_times(body_->shaped(pair.source_parameters.shape), random, pair.source_parameters);
+  if (same_body) pair.reference_parameters.proportions = pair.source_parameters.proportions;
+  const ShapedBody reference_body =
+      same_body ? source_body : restyled_at_times(body_->shaped(pair.reference_parameters.shape), random, pair.reference_parameters);
   const PosedBody source = posed_on_ground(source_body, pair.source_parameters.pose, pair.native ? &source_turns : nullptr);
   const PosedBody reference = posed_on_ground(reference_body, pair.reference_parameters.pose, pair.native ? &reference_turns : nullptr);
   const PosedBody target = posed_on_ground(source_body, pair.reference_parameters.pose, pair.native ? &target_turns : nullptr);

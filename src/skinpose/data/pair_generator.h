@@ -53,6 +53,11 @@ struct PairGeneratorOptions {
   bool permute_vertices = true;
   /// Standard deviation (meters) of Gaussian noise added to source and reference vertices.
   float input_noise = 0.0f;
+  /// Probability that a body is restyled (body/proportions.h: its parts scaled by up to
+  /// `stylised_max_scale`, its head by up to its square), as stylised characters are built.
+  /// 0 draws nothing, so older sets keep their bytes.
+  double stylised_probability = 0.0;
+  float stylised_max_scale = 1.6f;
 };
 
 /// The two ways pairs are made (DESIGN §12): our generator's training distribution, and the
@@ -67,6 +72,8 @@ struct BodyParameters {
   /// where the pose came from: "sampler", "library", "library, recombined" or an
   /// anatomical class ("lying", …), for breakdowns of the error by pose
   std::string pose_source;
+  /// the 24 joint scales of a restyled body (body/proportions.h); empty for the model's own
+  std::vector<float> proportions;
 };
 
 struct TrainingPair {
@@ -114,6 +121,8 @@ class PairGenerator {
   /// A pose from the sampler, the library or an anatomical class; `source` names which.
   Pose sample_pose(Random& random, std::string* source = nullptr) const;
   Pose library_pose(Random& random) const;
+  /// The body restyled with probability stylised_probability (its scales kept in `parameters`).
+  ShapedBody restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const;
 
   std::shared_ptr<const BodyModel> body_;
   PairGeneratorOptions options_;

@@ -1,0 +1,70 @@
+#include "skinpose/body/proportions.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "skinpose/body/smpl_body.h"
+#include "support/synthetic_smpl.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+class ProportionsTest : public ::testing::Test {
+ protected:
+  test::ScratchDir dir;
+  SmplBody model{test::write_synthetic_smpl(dir.path("smpl.npz"))};
+  ShapedBody body = model.shaped(std::vector<float>(test::kSyntheticSmplBetas, 0.0f));
+};
+
+TEST_F(ProportionsTest, NaturalProportionsKeepTheBody) {
+  const ShapedBody same = restyled(body, Proportions::natural(), model.vertex_joints(), model.vertex_weights());
+  EXPECT_TRUE(same.vertices.isApprox(body.vertices, 1e-6f));
+  EXPECT_TRUE(same.joints.isApprox(body.joints, 1e-6f));
+}
+
+TEST_F(ProportionsTest, EachRegionScalesAboutItsJointAndChildrenFollowTheScaledBone) {
+  Proportions proportions = Proportions::natural();
+  const int left_hip = skeleton_joint_index("left_hip"), left_knee = skeleton_joint_index("left_knee");
+  const int left_ankle = skeleton_joint_index("left_ankle"), head = skeleton_joint_index("head");
+  proportions.scales[left_hip] = 0.5f;  // a thigh of half the length and girth
+  proportions.scales[head] = 2.0f;
+  // Every vertex weighted wholly to one joint, so each moves exactly as its joint's region.
+  const JointIndices joints = JointIndices::NullaryExpr(model.vertex_count(), 1, [](Eigen::Index v, Eigen::Index) { return static_cast<std::int32_t>(v % kJointCount); });
+  const JointWeights weights = JointWeights::Ones(model.vertex_count(), 1);
+  const ShapedBody out = restyled(body, proportions, joints, weights);
+  const Eigen::RowVector3f thigh = body.joints.row(left_knee) - body.joints.row(left_hip);
+  EXPECT_TRUE(out.joints.row(left_knee).isApprox(body.joints.row(left_hip) + 0.5f * thigh, 1e-6f));
+  // The shin keeps its length and moves with the knee.
+  EXPECT_TRUE((out.joints.row(left_ankle) - out.joints.row(left_knee)).isApprox(body.joints.row(left_ankle) - body.joints.row(left_knee), 1e-5f));
+  for (Eigen::Index v = 0; v < model.vertex_count(); ++v) {
+    const int j = joints(v, 0);
+    const Eigen::RowVector3f expected = out.joints.row(j) + proportions.scales[j] * (body.vertices.row(v) - body.joints.row(j));
+    EXPECT_TRUE(out.vertices.row(v).isApprox(expected, 1e-5f)) << v;
+  }
+  // The head's region doubles about the head joint, which stays where the neck puts it.
+  EXPECT_TRUE(out.joints.row(head).isApprox(body.joints.row(head), 1e-6f));
+}
+
+TEST(Proportions, DrawsStayInTheirRangesAndBothSidesAlike) {
+  Random random(7);
+  const float max = 1.6f;
+  for (int draw = 0; draw < 300; ++draw) {
+    const Proportions p = sample_proportions(random, max);
+    for (int j = 0; j < kJointCount; ++j) {
+      if (j == skeleton_joint_index("head")) {
+        EXPECT_GE(p.scales[j], 1.0f / std::sqrt(max) - 1e-6f);
+        EXPECT_LE(p.scales[j], max * max + 1e-6f);
+      } else {
+        EXPECT_GE(p.scales[j], 1.0f / (max * 1.05f) - 1e-6f);
+        EXPECT_LE(p.scales[j], max * 1.05f + 1e-6f);
+      }
+      const int other = mirrored_joint(j);
+      EXPECT_LE(std::abs(std::log(p.scales[j] / p.scales[other])), 2 * std::log(1.05) + 1e-6) << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skinpose
