@@ -19,6 +19,7 @@
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
+#include "skinpose/util/folder_listing.h"
 
 namespace skinpose::cli {
 
@@ -70,12 +71,8 @@ std::vector<std::filesystem::path> animated_files(const std::vector<std::string>
       files.push_back(path);
       continue;
     }
-    std::vector<std::filesystem::path> inside;
-    for (const auto& entry : std::filesystem::directory_iterator(path)) {
-      if (entry.is_regular_file() && is_animation_extension(lowercase_extension(entry.path()))) inside.push_back(entry.path());
-    }
+    const std::vector<std::filesystem::path> inside = files_in_folder(path, is_animation_extension);
     if (inside.empty()) throw InvalidInputError(fmt::format("{}: no animated files in the folder", path.string()));
-    std::sort(inside.begin(), inside.end());
     files.insert(files.end(), inside.begin(), inside.end());
   }
   return files;

@@ -17,6 +17,7 @@
 #include "skinpose/render/mesh_renderer.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
+#include "skinpose/util/folder_listing.h"
 
 namespace skinpose::cli {
 
@@ -39,11 +40,7 @@ void run_sequence(const Options& options) {
     references = std::move(animation.frames);
   } else {
     if (!std::filesystem::is_directory(sequence_path)) throw IoError(fmt::format("{}: not a folder or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …)", sequence_path.string()));
-    std::vector<std::filesystem::path> paths;
-    for (const auto& entry : std::filesystem::directory_iterator(sequence_path)) {
-      if (entry.is_regular_file() && is_readable_mesh_extension(lowercase_extension(entry.path()))) paths.push_back(entry.path());
-    }
-    std::sort(paths.begin(), paths.end());
+    const std::vector<std::filesystem::path> paths = files_in_folder(sequence_path, is_readable_mesh_extension);
     if (paths.empty()) throw InvalidInputError(fmt::format("{}: no mesh files in the folder", sequence_path.string()));
     for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string()), stems.push_back(path.stem().string());
   }

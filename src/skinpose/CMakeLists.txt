@@ -6,6 +6,7 @@ add_library(skinpose_util
   util/allocator.cpp
   util/atomic_file.cpp
   util/file_extension.cpp
+  util/folder_listing.cpp
   util/gzip_file.cpp
   util/isolated_call.cpp
   util/json_file.cpp
