@@ -9,11 +9,12 @@
 # Every stretch validates on the same pairs (--validation-seed 11), so the curve is one run's;
 # give each stretch its own SEED for new training pairs.
 # TURN_AROUND=F sets the share of bodies turned round (default 0.3); STYLISED=F the share
-# of bodies restyled to other proportions (default 0; docs/training_data.md, "Bodies").
+# of bodies restyled to other proportions (default 0; docs/training_data.md, "Bodies");
+# BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters).
 # RANKS=N trains data-parallel in N local processes (scripts/train_distributed.sh), each with
 # batch 4/N, so the pairs and the result are those of one process; on 2 cores, RANKS=2 makes
 # twice the steps per second (docs/distributed_training.md). A run may resume at another N.
-# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [BOXES=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=./build/apps/skinpose/skinpose
@@ -25,12 +26,13 @@ seed=${5:-11}
 ranks=${RANKS:-1}
 turn_around=${TURN_AROUND:-0.3}
 stylised=${STYLISED:-0}
+boxes=${BOXES:-0}
 batch=4
 (( batch % ranks == 0 )) || { echo "train_wide: RANKS must divide the batch of $batch" >&2; exit 2; }
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --turn-around "$turn_around" --tilt 8 --noise 0.002
-      --stylised "$stylised")
+      --stylised "$stylised" --box-figures "$boxes")
 common=(--batch $(( batch / ranks )) --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 

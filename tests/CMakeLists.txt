@@ -7,6 +7,7 @@ function(skinpose_add_tests name)
   target_link_libraries(${name} PRIVATE skinpose_test_meshes GTest::gtest_main)
   skinpose_enable_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set_property(GLOBAL APPEND PROPERTY skinpose_test_executables ${name})
 endfunction()
 
 skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/npz_test.cpp util/random_test.cpp)
@@ -47,6 +48,7 @@ target_compile_definitions(io_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJEC
 
 skinpose_add_tests(body_tests
   body/bone_alignment_test.cpp
+  body/box_figure_test.cpp
   body/bvh_test.cpp
   body/lbs_test.cpp
   body/anatomical_poses_test.cpp
@@ -106,7 +108,7 @@ skinpose_add_tests(render_tests render/line_plot_test.cpp render/mesh_renderer_t
 target_link_libraries(render_tests PRIVATE skinpose_render)
 
 skinpose_add_tests(cli_tests apps/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE skinpose_forward nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>" SKINPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests skinpose_cli)
 
@@ -138,3 +140,8 @@ if(NODE_EXECUTABLE)
                                  ${CMAKE_CURRENT_BINARY_DIR}/web_work)
   set_tests_properties(Web.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# One target that builds every test executable (scripts/sanitize.sh builds only these).
+get_property(test_executables GLOBAL PROPERTY skinpose_test_executables)
+add_custom_target(skinpose_tests)
+add_dependencies(skinpose_tests ${test_executables})

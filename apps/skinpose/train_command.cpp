@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "libtorch_commands.h"
 #include "skinpose/body/body_model.h"
+#include "skinpose/body/box_figure.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/train/data_parallel.h"
@@ -58,6 +59,7 @@ void add_train_command(CLI::App& app) {
     double turn_around = 0.0;
     double stylised = 0.0;
     float stylised_scale = 1.6f;
+    double box_figures = 0.0;
     // Data-parallel training (docs/distributed_training.md); unset: from the environment.
     int world_size = -1;
     int rank = -1;
@@ -108,6 +110,9 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S], the head up to S²")
       ->check(CLI::Range(1.0f, 3.0f));
+  command->add_option("--box-figures", options->box_figures,
+                      "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike")
+      ->check(CLI::Range(0.0, 0.9));
   command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
       ->check(CLI::Range(1, 65536));
   command->add_option("--rank", options->rank, "this process's rank, 0 to world size - 1 (default: RANK or SLURM_PROCID, else 0)")
@@ -154,6 +159,19 @@ void add_train_command(CLI::App& app) {
       const int vertices = low + (high - low) * s / (options->subsets - 1);
       data.generators.push_back(std::make_shared<const PairGenerator>(
           std::shared_ptr<const BodyModel>(open_body_model(options->body, vertices, mix_seed(options->seed + static_cast<std::uint64_t>(s)) | 1u)),
+          generator_options));
+    }
+    // Box figures (body/box_figure.h) join as generators of their own, coarse and fine by turns,
+    // as many as make their share of the draws `--box-figures` (the trainer draws a generator
+    // per batch, uniformly).
+    const auto body_generators = static_cast<double>(data.generators.size());
+    const auto box_generators = static_cast<int>(std::lround(options->box_figures * body_generators / (1.0 - options->box_figures)));
+    for (int b = 0; b < box_generators; ++b) {
+      const int low = options->subset_vertices[0], high = options->subset_vertices[1];
+      const int vertices = box_generators == 1 ? (low + high) / 2 : low + (high - low) * b / (box_generators - 1);
+      const std::string spec = fmt::format("{}:{}", box_layout_name(b % 2 == 0 ? BoxLayout::coarse : BoxLayout::fine), options->body);
+      data.generators.push_back(std::make_shared<const PairGenerator>(
+          std::shared_ptr<const BodyModel>(open_body_model(spec, vertices, mix_seed(options->seed + 0x626f78ull + static_cast<std::uint64_t>(b)) | 1u)),
           generator_options));
     }
     if (body->has_native_skinning()) {
@@ -204,7 +222,8 @@ void add_train_command(CLI::App& app) {
                                       {"tilt_degrees", options->tilt},
                                       {"turn_around", options->turn_around},
                                       {"stylised", options->stylised},
-                                      {"stylised_scale", options->stylised_scale}};
+                                      {"stylised_scale", options->stylised_scale},
+                                      {"box_figures", options->box_figures}};
     train_options.parallel = parallel.get();
     train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);

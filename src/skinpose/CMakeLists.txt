@@ -78,6 +78,7 @@ add_library(skinpose_body
   body/pose.cpp
   body/pose_sampler.cpp
   body/proportions.cpp
+  body/box_figure.cpp
   body/skeleton.cpp
   body/skinning_fit.cpp
   body/smpl_body.cpp)

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.h"
+#include "skinpose/forward/model_file.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/io/ply_io.h"
 #include "skinpose/util/read_file.h"
@@ -167,6 +168,19 @@ TEST(Cli, TrainWritesModelCheckpointAndLog) {
                         "--device cuda");
   expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --resume --steps 1", dir.path("none.pt").string(), smpl.string())),
                         "no checkpoint to resume from");
+}
+
+TEST(Cli, TrainOnBoxFiguresRecordsTheirShareAndRefusesAllBoxes) {
+  test::ScratchDir dir;
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  // Half the draws box figures: the synthetic body's own generator and one of boxes.
+  const CliRun run = run_cli(dir, fmt::format("--threads 1 train --out '{}' --body 'smpl:{}' --stage 1 --steps 4 --batch 1 "
+                                              "--validation-pairs 1 --validate-every 4 --box-figures 0.5",
+                                              dir.path("m.pt").string(), smpl.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_DOUBLE_EQ(read_model_file(dir.path("m.pt")).metadata["data"]["box_figures"].get<double>(), 0.5);
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --box-figures 1 --steps 1", dir.path("b.pt").string(), smpl.string())),
+                        "--box-figures");
 }
 
 TEST(Cli, DistributedLauncherTrainsTwoRanks) {

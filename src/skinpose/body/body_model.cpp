@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "skinpose/body/box_figure.h"
 #include "skinpose/body/makehuman_body.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/body/smpl_body.h"
@@ -79,11 +80,16 @@ std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices
     SimplifiedMesh simplified = simplify_to_vertex_count(rest, vertices);
     return std::make_unique<MakeHumanBody>(data, std::move(simplified.kept_vertices), std::move(simplified.mesh.triangles));
   }
+  if (kind == "boxes" || kind == "fine-boxes") {
+    // The base body only lends its parts' extents, so its network resolution is enough.
+    std::shared_ptr<const BodyModel> base = open_body_model(argument.empty() ? "makehuman" : argument, kDefaultNetworkVertexCount, subset_seed);
+    return std::make_unique<BoxFigureBody>(std::move(base), kind == "boxes" ? BoxLayout::coarse : BoxLayout::fine, vertices);
+  }
   if (kind == "smpl") {
     if (argument.empty()) throw InvalidInputError("--body smpl:FILE.npz: the SMPL model file is missing");
     return std::make_unique<SmplBody>(argument, vertices);
   }
-  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR or smpl:FILE.npz", spec));
+  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
 }
 
 }  // namespace skinpose

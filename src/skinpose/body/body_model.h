@@ -80,8 +80,8 @@ inline constexpr int kDefaultNetworkVertexCount = 2000;
 /// (0: the model's full resolution). `subset_seed` 0 simplifies the rest mesh as it is (the
 /// networks' own subset); any other seed simplifies a copy jittered by that seed, so each
 /// seed gives another vertex subset of about the same count (MakeHuman; SMPL keeps its one
-/// subset). Throws InvalidInputError for
-/// an unknown kind.
+/// subset). `boxes:BODY` and `fine-boxes:BODY` rebuild BODY (default makehuman) from boxes
+/// (box_figure.h), about `vertices` in all. Throws InvalidInputError for an unknown kind.
 std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices, std::uint64_t subset_seed = 0);
 
 }  // namespace skinpose
