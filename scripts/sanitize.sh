@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Issue 14 §2: builds the test suite with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-sanitize/, GCC: clang 14 cannot compile LibTorch 1.13's headers) and runs it. Any
+# report fails the test that caused it: UBSan stops at its first finding, ASan at any memory
+# error, LeakSanitizer at exit.
+# Usage: scripts/sanitize.sh [ctest arguments, e.g. -R Mesh]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-sanitize
+mkdir -p "$build"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+  -DSKINPOSE_BUILD_TESTS=ON -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > "$build/configure.log"
+cmake --build "$build" --parallel "$(nproc)" --target skinpose_tests > "$build/build.log" \
+  || { grep -m 20 -E "error|FAILED" "$build/build.log" >&2; exit 1; }
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
