@@ -76,7 +76,7 @@ void add_train_command(CLI::App& app) {
   command->add_flag("--resume", options->resume, "continue exactly from OUT.ckpt");
   command->add_option("--init", options->init, "start from this model's weights (e.g. stage 1's result for --stage 2)");
   command->add_option("--device", options->device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
-  command->add_option("--body", options->body, "makehuman, makehuman:DIR or smpl:FILE.npz");
+  command->add_option("--body", options->body, "makehuman, makehuman:DIR, smpl:FILE.npz, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)");
   command->add_option("--vertices", options->vertices, "network resolution")->check(CLI::Range(100, 100'000));
   command->add_option("--seed", options->seed, "seed of the training and validation pairs");
   command->add_option("--validation-seed", options->validation_seed, "seed of the validation pairs alone (default: from --seed)");
@@ -111,7 +111,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S], the head up to S²")
       ->check(CLI::Range(1.0f, 3.0f));
   command->add_option("--box-figures", options->box_figures,
-                      "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike")
+                      "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike, never restyled")
       ->check(CLI::Range(0.0, 0.9));
   command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
       ->check(CLI::Range(1, 65536));
@@ -149,6 +149,10 @@ void add_train_command(CLI::App& app) {
     generator_options.stylised_probability = options->stylised;
     generator_options.stylised_max_scale = options->stylised_scale;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
+    // Box figures are not restyled: restyling scales a box about its part's first joint but
+    // the joints inside it by their own parts, which would leave those joints outside it.
+    PairGeneratorOptions box_options = generator_options;
+    box_options.stylised_probability = 0.0;
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
     TrainingData data;
     data.validation = std::make_shared<const PairGenerator>(body, generator_options);
@@ -161,18 +165,22 @@ void add_train_command(CLI::App& app) {
           std::shared_ptr<const BodyModel>(open_body_model(options->body, vertices, mix_seed(options->seed + static_cast<std::uint64_t>(s)) | 1u)),
           generator_options));
     }
-    // Box figures (body/box_figure.h) join as generators of their own, coarse and fine by turns,
-    // as many as make their share of the draws `--box-figures` (the trainer draws a generator
-    // per batch, uniformly).
-    const auto body_generators = static_cast<double>(data.generators.size());
-    const auto box_generators = static_cast<int>(std::lround(options->box_figures * body_generators / (1.0 - options->box_figures)));
-    for (int b = 0; b < box_generators; ++b) {
-      const int low = options->subset_vertices[0], high = options->subset_vertices[1];
-      const int vertices = box_generators == 1 ? (low + high) / 2 : low + (high - low) * b / (box_generators - 1);
-      const std::string spec = fmt::format("{}:{}", box_layout_name(b % 2 == 0 ? BoxLayout::coarse : BoxLayout::fine), options->body);
-      data.generators.push_back(std::make_shared<const PairGenerator>(
-          std::shared_ptr<const BodyModel>(open_body_model(spec, vertices, mix_seed(options->seed + 0x626f78ull + static_cast<std::uint64_t>(b)) | 1u)),
-          generator_options));
+    // Box figures (body/box_figure.h): a coarse and a fine one at each end of the subsets'
+    // vertex range, drawn for a share `--box-figures` of the batches.
+    if (options->box_figures > 0.0) {
+      if (options->body.starts_with("boxes") || options->body.starts_with("fine-boxes")) {
+        throw InvalidInputError("--box-figures: --body is already made of boxes");
+      }
+      int index = 0;
+      for (const BoxLayout layout : {BoxLayout::coarse, BoxLayout::fine}) {
+        for (const int vertices : options->subset_vertices) {
+          const std::string spec = fmt::format("{}:{}", box_layout_name(layout), options->body);
+          const std::uint64_t subset_seed = mix_seed(options->seed + 0x626f78ull + static_cast<std::uint64_t>(index++)) | 1u;
+          data.box_generators.push_back(
+              std::make_shared<const PairGenerator>(std::shared_ptr<const BodyModel>(open_body_model(spec, vertices, subset_seed)), box_options));
+        }
+      }
+      data.box_share = options->box_figures;
     }
     if (body->has_native_skinning()) {
       // Tuning pairs of the native protocol at a subset of their own (never a test seed's).

@@ -173,7 +173,7 @@ TEST(Cli, TrainWritesModelCheckpointAndLog) {
 TEST(Cli, TrainOnBoxFiguresRecordsTheirShareAndRefusesAllBoxes) {
   test::ScratchDir dir;
   const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
-  // Half the draws box figures: the synthetic body's own generator and one of boxes.
+  // Half the batches box figures (train/trainer.h, batch_generator).
   const CliRun run = run_cli(dir, fmt::format("--threads 1 train --out '{}' --body 'smpl:{}' --stage 1 --steps 4 --batch 1 "
                                               "--validation-pairs 1 --validate-every 4 --box-figures 0.5",
                                               dir.path("m.pt").string(), smpl.string()));
@@ -181,6 +181,8 @@ TEST(Cli, TrainOnBoxFiguresRecordsTheirShareAndRefusesAllBoxes) {
   EXPECT_DOUBLE_EQ(read_model_file(dir.path("m.pt")).metadata["data"]["box_figures"].get<double>(), 0.5);
   expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'smpl:{}' --box-figures 1 --steps 1", dir.path("b.pt").string(), smpl.string())),
                         "--box-figures");
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'boxes:smpl:{}' --box-figures 0.2 --steps 1", dir.path("b.pt").string(), smpl.string())),
+                        "already made of boxes");
 }
 
 TEST(Cli, DistributedLauncherTrainsTwoRanks) {

@@ -33,6 +33,22 @@ class BoxFigureTest : public ::testing::Test {
     const int size = 6 * figure.box_subdivisions() * figure.box_subdivisions() + 2;
     return vertices.middleRows(static_cast<Eigen::Index>(part) * size, size);
   }
+  /// The triangles of box `part`, indexed into box(figure, ·, part).
+  static Triangles box_triangles(const BoxFigureBody& figure, int part) {
+    const int size = 6 * figure.box_subdivisions() * figure.box_subdivisions() + 2;
+    const Eigen::Index count = figure.triangles().rows() / (figure.vertex_count() / size);
+    return figure.triangles().middleRows(count * part, count).array() - size * part;
+  }
+  /// Whether `point` lies inside the convex closed mesh (all its triangles facing out).
+  static bool inside(const Eigen::Vector3f& point, const Vertices& vertices, const Triangles& triangles) {
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+      const Eigen::Vector3f a = vertices.row(triangles(t, 0)).transpose(), b = vertices.row(triangles(t, 1)).transpose(),
+                            c = vertices.row(triangles(t, 2)).transpose();
+      const Eigen::Vector3f normal = (b - a).cross(c - a);
+      if (normal.norm() > 0.0f && normal.normalized().dot(point - a) > 1e-5f) return false;
+    }
+    return true;
+  }
   static double signed_volume(const Vertices& vertices, const Triangles& triangles) {
     double volume = 0.0;
     for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
@@ -58,7 +74,8 @@ TEST_F(BoxFigureTest, EachPartIsOneClosedBoxFacingOutAndRigidToItsFirstJoint) {
     EXPECT_EQ(incidence.non_manifold_edges, 0);
     EXPECT_EQ(euler_characteristic(figure.triangles()), 2 * parts);
     const ShapedBody body = figure.shaped(shape);
-    EXPECT_GT(signed_volume(body.vertices, figure.triangles()), 0.0);  // outward normals
+    // Each box on its own faces out (a positive volume); summed, one inverted box could hide.
+    for (int p = 0; p < parts; ++p) EXPECT_GT(signed_volume(box(figure, body.vertices, p), box_triangles(figure, p)), 0.0) << "box " << p;
     for (int v = 0; v < figure.vertex_count(); ++v) {
       const int part = v / (6 * n * n + 2);
       EXPECT_EQ(figure.vertex_joints()(v, 0), box_layout_parts(layout)[static_cast<std::size_t>(part)][0]);
@@ -69,25 +86,23 @@ TEST_F(BoxFigureTest, EachPartIsOneClosedBoxFacingOutAndRigidToItsFirstJoint) {
 }
 
 TEST_F(BoxFigureTest, EveryBaseVertexOfAPartLiesInsideItsBox) {
-  const BoxFigureBody figure(base, BoxLayout::coarse);
   const ShapedBody base_body = base->shaped(shape);
-  const ShapedBody body = figure.shaped(shape);
-  const auto& parts = box_layout_parts(BoxLayout::coarse);
-  for (int v = 0; v < base->vertex_count(); ++v) {
-    Eigen::Index heaviest = 0;
-    base->vertex_weights().row(v).maxCoeff(&heaviest);
-    const int joint = base->vertex_joints()(v, heaviest);
-    for (std::size_t p = 0; p < parts.size(); ++p) {
-      if (std::find(parts[p].begin(), parts[p].end(), joint) == parts[p].end()) continue;
-      // The box's own bounding box holds the box, which holds the part.
-      const Vertices corners = box(figure, body.vertices, static_cast<int>(p));
-      const Eigen::RowVector3f point = base_body.vertices.row(v);
-      EXPECT_TRUE((point.array() >= corners.colwise().minCoeff().array() - 1e-5f).all() &&
-                  (point.array() <= corners.colwise().maxCoeff().array() + 1e-5f).all())
-          << "base vertex " << v << " outside box " << p;
+  for (const BoxLayout layout : {BoxLayout::coarse, BoxLayout::fine}) {
+    const BoxFigureBody figure(base, layout);
+    const ShapedBody body = figure.shaped(shape);
+    const auto& parts = box_layout_parts(layout);
+    for (int v = 0; v < base->vertex_count(); ++v) {
+      Eigen::Index heaviest = 0;
+      base->vertex_weights().row(v).maxCoeff(&heaviest);
+      const int joint = base->vertex_joints()(v, heaviest);
+      for (std::size_t p = 0; p < parts.size(); ++p) {
+        if (std::find(parts[p].begin(), parts[p].end(), joint) == parts[p].end()) continue;
+        EXPECT_TRUE(inside(base_body.vertices.row(v).transpose(), box(figure, body.vertices, static_cast<int>(p)), box_triangles(figure, static_cast<int>(p))))
+            << box_layout_name(layout) << ": base vertex " << v << " outside box " << p;
+      }
     }
+    EXPECT_TRUE(body.joints.isApprox(base_body.joints));
   }
-  EXPECT_TRUE(body.joints.isApprox(base_body.joints));
 }
 
 TEST_F(BoxFigureTest, PartsMoveRigidlyAndOnlyAtTheJointThatStartsThem) {
@@ -114,6 +129,30 @@ TEST_F(BoxFigureTest, PartsMoveRigidlyAndOnlyAtTheJointThatStartsThem) {
   for (int part = 0; part < 15; ++part) {
     const bool moves = part == 5 || part == 7;  // left forearm, left hand
     EXPECT_EQ(!box(fine, fine_elbow.vertices, part).isApprox(box(fine, fine_body.vertices, part), 1e-6f), moves) << "part " << part;
+  }
+}
+
+TEST_F(BoxFigureTest, EveryJointOfAPartMovesWithItsBox) {
+  Pose pose = Pose::rest();
+  int turn = 0;
+  for (const char* name : {"neck", "head", "spine2", "left_shoulder", "left_elbow", "right_hip", "right_knee", "left_ankle"}) {
+    pose.rotations[static_cast<std::size_t>(skeleton_joint_index(name))] =
+        Eigen::AngleAxisf(0.3f + 0.1f * static_cast<float>(turn++), Eigen::Vector3f(1.0f, 2.0f, 0.5f).normalized()).toRotationMatrix();
+  }
+  for (const BoxLayout layout : {BoxLayout::coarse, BoxLayout::fine}) {
+    const BoxFigureBody figure(base, layout);
+    const ShapedBody body = figure.shaped(shape);
+    const PosedBody posed = figure.posed(body, pose);
+    const auto& parts = box_layout_parts(layout);
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const Vertices rest_box = box(figure, body.vertices, static_cast<int>(p)), posed_box = box(figure, posed.vertices, static_cast<int>(p));
+      for (const int joint : parts[p]) {
+        for (const Eigen::Index corner : {Eigen::Index{0}, rest_box.rows() / 2, rest_box.rows() - 1}) {
+          EXPECT_NEAR((body.joints.row(joint) - rest_box.row(corner)).norm(), (posed.joints.row(joint) - posed_box.row(corner)).norm(), 1e-5f)
+              << box_layout_name(layout) << ": joint " << skeleton_joint_names()[static_cast<std::size_t>(joint)] << " leaves box " << p;
+        }
+      }
+    }
   }
 }
 

@@ -66,7 +66,7 @@ inline Validation train_rank(const DistributedRun& run) {
     parallel = std::make_unique<DataParallel>(distributed);
   }
   options.parallel = parallel.get();
-  return train(options, {{generator}, generator, nullptr});
+  return train(options, {{generator}, generator, nullptr, {}, 0.0});
 }
 
 }  // namespace skinpose::test

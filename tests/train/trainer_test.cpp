@@ -1,5 +1,7 @@
 #include "skinpose/train/trainer.h"
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <numbers>
 
@@ -62,6 +64,35 @@ class SyntheticTraining : public ::testing::Test {
       std::make_shared<const PairGenerator>(std::make_shared<SmplBody>(test::write_synthetic_smpl(dir.path("smpl.npz"))));
 };
 
+TEST_F(SyntheticTraining, BoxFiguresAreDrawnForTheirShareOfTheBatches) {
+  // Generators told apart by identity: which one a batch draws is all that is tested.
+  const std::shared_ptr<const BodyModel> body = std::make_shared<SmplBody>(dir.path("smpl.npz"));
+  TrainingData data;
+  for (int g = 0; g < 3; ++g) data.generators.push_back(std::make_shared<const PairGenerator>(body));
+  std::vector<const PairGenerator*> plain_picks;
+  for (long long step = 0; step < 4000; ++step) plain_picks.push_back(&batch_generator(data, 7, step));
+  for (int g = 0; g < 2; ++g) data.box_generators.push_back(std::make_shared<const PairGenerator>(body));
+  data.box_share = 0.25;
+  int box = 0, unchanged = 0;
+  std::array<int, 2> per_box{};
+  for (long long step = 0; step < 4000; ++step) {
+    const PairGenerator* picked = &batch_generator(data, 7, step);
+    for (int g = 0; g < 2; ++g) {
+      if (picked == data.box_generators[static_cast<std::size_t>(g)].get()) ++per_box[static_cast<std::size_t>(g)];
+    }
+    if (picked == data.box_generators[0].get() || picked == data.box_generators[1].get()) {
+      ++box;
+    } else {
+      unchanged += picked == plain_picks[static_cast<std::size_t>(step)] ? 1 : 0;
+    }
+  }
+  EXPECT_NEAR(box / 4000.0, 0.25, 0.03);
+  EXPECT_GT(std::min(per_box[0], per_box[1]), 350);  // both layouts drawn
+  EXPECT_EQ(unchanged, 4000 - box);                  // the other batches keep the picks they had
+  data.box_share = 0.0;
+  for (long long step = 0; step < 200; ++step) EXPECT_NE(&batch_generator(data, 7, step), data.box_generators[0].get());
+}
+
 TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
   torch::manual_seed(0);
   at::set_num_threads(2);
@@ -110,18 +141,18 @@ TEST_F(SyntheticTraining, ResumeReproducesTheUninterruptedLossCurve) {
   options.network = test::tiny_network();
   torch::manual_seed(5);
   options.out = dir.path("straight.pt");
-  train(options, {{generator}, generator, nullptr});
+  train(options, {{generator}, generator, nullptr, {}, 0.0});
   const std::vector<double> straight = test::logged_losses(dir.path("straight.pt.log.jsonl"));
   ASSERT_EQ(straight.size(), 8u);
 
   torch::manual_seed(5);
   options.out = dir.path("resumed.pt");
   options.stop_after = 6;  // stops inside stage 3, after its second step
-  train(options, {{generator}, generator, nullptr});
+  train(options, {{generator}, generator, nullptr, {}, 0.0});
   options.stop_after = -1;
   options.resume = true;
   torch::manual_seed(99);  // resuming must not depend on the initial weights
-  train(options, {{generator}, generator, nullptr});
+  train(options, {{generator}, generator, nullptr, {}, 0.0});
   const std::vector<double> resumed = test::logged_losses(dir.path("resumed.pt.log.jsonl"));
   ASSERT_EQ(resumed.size(), 8u);
   for (std::size_t i = 0; i < straight.size(); ++i) EXPECT_DOUBLE_EQ(resumed[i], straight[i]) << "step " << i;
@@ -145,7 +176,7 @@ TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransfer
   options.network.transfer_prior = "skeleton_lbs";
   options.init_rigging = dir.path("rig.pt");
   options.out = dir.path("prior.pt");
-  train(options, {{generator}, generator, nullptr});
+  train(options, {{generator}, generator, nullptr, {}, 0.0});
   const LoadedModel trained = load_model(dir.path("prior.pt"));
   EXPECT_EQ(trained.model->config().transfer_prior, "skeleton_lbs");
   auto expected = rigged->rigging->named_parameters();
@@ -153,7 +184,7 @@ TEST_F(SyntheticTraining, InitRiggingCopiesTheRigIntoANetworkWithAnotherTransfer
 
   options.network.rig_head_width = 7;  // another rigging shape is refused, naming the file
   options.out = dir.path("bad.pt");
-  EXPECT_THROW(train(options, {{generator}, generator, nullptr}), InvalidInputError);
+  EXPECT_THROW(train(options, {{generator}, generator, nullptr, {}, 0.0}), InvalidInputError);
 }
 
 TEST_F(SyntheticTraining, InitGoesOnAtAnotherNetworkResolutionButNotAnotherShape) {
@@ -173,14 +204,14 @@ TEST_F(SyntheticTraining, InitGoesOnAtAnotherNetworkResolutionButNotAnotherShape
   options.network.network_vertices = 144;
   options.init = dir.path("coarse.pt");
   options.out = dir.path("fine.pt");
-  train(options, {{generator}, generator, nullptr});
+  train(options, {{generator}, generator, nullptr, {}, 0.0});
   const LoadedModel trained = load_model(dir.path("fine.pt"));
   EXPECT_EQ(trained.model->config().network_vertices, 144);
   auto expected = initial->rigging->named_parameters();
   for (const auto& item : trained.model->rigging->named_parameters()) EXPECT_TRUE(torch::equal(item.value(), *expected.find(item.key()))) << item.key();
   options.network.decoder_width = 32;
   options.out = dir.path("other.pt");
-  EXPECT_THROW(train(options, {{generator}, generator, nullptr}), InvalidInputError);
+  EXPECT_THROW(train(options, {{generator}, generator, nullptr, {}, 0.0}), InvalidInputError);
 }
 
 }  // namespace

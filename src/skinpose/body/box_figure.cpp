@@ -96,7 +96,7 @@ std::string_view box_layout_name(BoxLayout layout) { return layout == BoxLayout:
 
 const std::vector<std::vector<int>>& box_layout_parts(BoxLayout layout) {
   static const std::vector<std::vector<int>> coarse = parts_by_name({
-      {"head", "neck"},
+      {"neck", "head"},
       {"pelvis", "spine1", "spine2", "spine3", "left_collar", "right_collar"},
       {"left_shoulder", "left_elbow", "left_wrist", "left_hand"},
       {"right_shoulder", "right_elbow", "right_wrist", "right_hand"},
@@ -104,7 +104,7 @@ const std::vector<std::vector<int>>& box_layout_parts(BoxLayout layout) {
       {"right_hip", "right_knee", "right_ankle", "right_foot"},
   });
   static const std::vector<std::vector<int>> fine = parts_by_name({
-      {"head", "neck"},
+      {"neck", "head"},
       {"spine2", "spine3", "left_collar", "right_collar"},
       {"pelvis", "spine1"},
       {"left_shoulder"}, {"right_shoulder"}, {"left_elbow"}, {"right_elbow"},

@@ -23,14 +23,15 @@ enum class BoxLayout {
 /// "boxes" or "fine-boxes", as body specs name them.
 std::string_view box_layout_name(BoxLayout layout);
 
-/// The parts of a layout: each a list of joints, its first the one that moves it.
+/// The parts of a layout: each a list of joints, its first (the part's top-most) the one
+/// that moves it.
 const std::vector<std::vector<int>>& box_layout_parts(BoxLayout layout);
 
 class BoxFigureBody final : public BodyModel {
  public:
   /// Boxes fitted to `base`'s parts (a base vertex belongs to the part of its heaviest joint),
-  /// each a cube subdivided so that the figure has about `vertices` vertices (0: 6 per box
-  /// side). Throws InvalidInputError when a part has no base vertex.
+  /// each a cube subdivided so that the figure has about `vertices` vertices (0: n = 6,
+  /// 218 vertices a box). Throws InvalidInputError when a part has no base vertex.
   BoxFigureBody(std::shared_ptr<const BodyModel> base, BoxLayout layout, int vertices = 0);
 
   std::string description() const override;
@@ -47,7 +48,7 @@ class BoxFigureBody final : public BodyModel {
   const std::vector<Pose>& pose_library() const override { return base_->pose_library(); }
   const std::vector<Pose>& held_out_poses() const override { return base_->held_out_poses(); }
 
-  /// Vertices of each box side's grid: a box has 6·n² + 2 vertices.
+  /// n, the quads along each edge of a box side: a box has 6·n² + 2 vertices.
   int box_subdivisions() const { return subdivisions_; }
 
  private:

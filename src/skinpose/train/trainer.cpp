@@ -33,14 +33,14 @@ namespace {
 class BatchPrefetcher {
  public:
   /// `shard` of `shards`: this rank's part of each step's pairs (TrainOptions::parallel).
-  BatchPrefetcher(const std::vector<std::shared_ptr<const PairGenerator>>& generators, std::uint64_t seed, int batch, int shard, int shards,
-                  int joints, int knn, long long first, long long last)
-      : worker_([this, &generators, seed, batch, shard, shards, joints, knn, first, last] {
+  BatchPrefetcher(const TrainingData& data, std::uint64_t seed, int batch, int shard, int shards, int joints, int knn, long long first,
+                  long long last)
+      : worker_([this, &data, seed, batch, shard, shards, joints, knn, first, last] {
           for (long long step = first; step < last; ++step) {
             TrainingBatch made;
             try {
               // The subset depends on the step alone: every rank's shard has the same vertex count.
-              const PairGenerator& generator = *generators[item_seed(seed ^ 0x737562736574ull, static_cast<std::uint64_t>(step)) % generators.size()];
+              const PairGenerator& generator = batch_generator(data, seed, step);
               const auto first_pair = static_cast<std::uint64_t>((step * shards + shard) * batch);
               made = make_training_batch(generator.generate_batch(seed, first_pair, batch, 1), joints, knn);
             } catch (...) {
@@ -158,6 +158,17 @@ void copy_parameters(const torch::nn::Module& from, torch::nn::Module& to, const
 
 }  // namespace
 
+const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step) {
+  // The pick depends on the step alone (every rank's shard has the same vertex count), and
+  // without box figures it is what it always was, so older runs resume onto the same pairs.
+  const std::uint64_t draw = item_seed(seed ^ 0x737562736574ull, static_cast<std::uint64_t>(step));
+  if (!data.box_generators.empty()) {
+    const double uniform = static_cast<double>(item_seed(seed ^ 0x626f78ull, static_cast<std::uint64_t>(step)) >> 11) * 0x1.0p-53;
+    if (uniform < data.box_share) return *data.box_generators[draw % data.box_generators.size()];
+  }
+  return *data.generators[draw % data.generators.size()];
+}
+
 Validation train(const TrainOptions& options, const TrainingData& data) {
   if (options.stages.empty() || options.stages.size() != options.steps.size()) throw InvalidInputError("train: one step count per stage");
   if (data.generators.empty() || !data.validation) throw InvalidInputError("train: no training data");
@@ -241,7 +252,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     }
     const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
-    BatchPrefetcher batches(data.generators, stage_seed, options.batch, shard, shards, joints, options.network.knn, step, steps);
+    BatchPrefetcher batches(data, stage_seed, options.batch, shard, shards, joints, options.network.knn, step, steps);
     ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress && leader ? stderr : nullptr, step);
     for (; step < steps; ++step) {
       schedule.apply(optimizer, step);

@@ -70,7 +70,15 @@ struct TrainingData {
   std::vector<std::shared_ptr<const PairGenerator>> generators;
   std::shared_ptr<const PairGenerator> validation;         ///< the training distribution at the network's own subset
   std::shared_ptr<const PairGenerator> native_validation;  ///< optional: the native protocol (tuning pairs, never a test seed)
+  /// Generators of box figures (body/box_figure.h), drawn for a share `box_share` of the
+  /// batches; empty: every batch comes from `generators`.
+  std::vector<std::shared_ptr<const PairGenerator>> box_generators;
+  double box_share = 0.0;
 };
+
+/// The generator batch `step` of the stage stream `seed` draws from: a box figure's with
+/// probability `box_share`, otherwise one of `generators`, each uniformly.
+const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step);
 
 /// Runs the stages; returns the last validation. Throws skinpose errors for bad options or
 /// an unreadable checkpoint.
