@@ -70,11 +70,13 @@ TEST_F(TurnedBodies, ABodyTurnedRoundIsRiggedAsTheSameBody) {
     const Mesh body = pair(index).source;
     const Rig rig = predict_rig(*networks_, body, "body", meters);
     const double mismatch = joint_mismatch(rig, predict_rig(*networks_, turned_round(body), "turned", meters), body.vertices);
-    // Without facing detection the turned body is rigged mirrored: joints swap sides.
-    const double mirrored = joint_mismatch(rig, predict_rig(*networks_, turned_round(body), "turned", as_given), body.vertices);
-    std::printf("body %d: joints %.1f mm from the turned body's (%.1f mm without facing detection)\n", static_cast<int>(index), 1000 * mismatch, 1000 * mirrored);
+    // Without facing detection: models before stretch 14 rigged the turned body mirrored
+    // (joints swapped sides, > 5 cm); stretch 14, trained on bodies turned round, comes
+    // within about 2 cm. Detection must never make it worse.
+    const double undetected = joint_mismatch(rig, predict_rig(*networks_, turned_round(body), "turned", as_given), body.vertices);
+    std::printf("body %d: joints %.1f mm from the turned body's (%.1f mm without facing detection)\n", static_cast<int>(index), 1000 * mismatch, 1000 * undetected);
     EXPECT_LT(mismatch, 0.01) << "body " << index;
-    EXPECT_GT(mirrored, 0.05) << "body " << index;
+    EXPECT_LE(mismatch, undetected + 1e-4) << "body " << index;
     EXPECT_GT(rig.joints(skeleton_joint_index("left_hip"), 0), rig.joints(skeleton_joint_index("right_hip"), 0));
   }
 }
