@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Each method's PMD on a generated test set, split by whether a mesh of the pair faces away.
+"""Each method's PMD and torn edges on a generated test set, split by whether a mesh of the
+pair faces away.
 
 A pair is "away" when its source's or reference's root is upright (its up axis within ~45°
 of +Y) and turned more than 90° from +Z; a lying root's facing is not a yaw, so it counts as
@@ -35,12 +36,15 @@ def main(set_dir, eval_json):
     with open(eval_json) as f:
         rows = json.load(f)["rows"]
     print(f"{away.sum()} of {len(away)} pairs have a mesh facing away")
-    print(f"{'method':<28} {'all':>8} {'front':>8} {'fr.med':>8} {'away':>8} {'aw.med':>8}")
+    print(f"{'method':<28} {'all':>8} {'front':>8} {'fr.med':>8} {'away':>8} {'aw.med':>8} {'torn.fr':>8} {'torn.aw':>8}")
     for row in rows:
         pmd = np.array(row["pair_pmd_1e4"][:len(away)])
         a = away[:len(pmd)]
         away_mean, away_median = (pmd[a].mean(), np.median(pmd[a])) if a.any() else (0.0, 0.0)
-        print(f"{row['method']:<28} {pmd.mean():8.1f} {pmd[~a].mean():8.1f} {np.median(pmd[~a]):8.1f} {away_mean:8.1f} {away_median:8.1f}")
+        torn = np.array(row["pair_torn_percent"][:len(pmd)])
+        away_torn = torn[a].mean() if a.any() else 0.0
+        print(f"{row['method']:<28} {pmd.mean():8.1f} {pmd[~a].mean():8.1f} {np.median(pmd[~a]):8.1f} {away_mean:8.1f} {away_median:8.1f}"
+              f" {torn[~a].mean():8.2f} {away_torn:8.2f}")
 
 
 if __name__ == "__main__":

@@ -190,6 +190,11 @@ TEST(CliModel, EvalPrintsEveryRowAndWritesJson) {
   EXPECT_EQ(report["protocol"], "generated");
   EXPECT_EQ(report["rows"].size(), 4u);
   EXPECT_TRUE(report["rows"][3].contains("torn_percent"));
+  // Per pair, the mean of the pairs' torn edges is the row's.
+  for (const auto& row : report["rows"]) {
+    ASSERT_EQ(row["pair_torn_percent"].size(), 2u) << row["method"];
+    EXPECT_NEAR(0.5 * (row["pair_torn_percent"][0].get<double>() + row["pair_torn_percent"][1].get<double>()), row["torn_percent"].get<double>(), 1e-9);
+  }
   // Diffused weights change the model's row and leave the identity's alone.
   const CliRun diffused = run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{}' --model '{}' --weight-diffusion 5 --json '{}'",
                                                      f.dir.path("pairs").string(), f.model, f.dir.path("diffused.json").string()));

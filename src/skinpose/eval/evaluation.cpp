@@ -29,7 +29,7 @@ struct Pair {
 /// Sums of a method's per-pair scores; divided by the pair count at the end.
 struct Accumulator {
   MethodScores sum;
-  std::vector<double> pmds;
+  std::vector<double> pmds, torns;
   int rigged = 0;
 
   Accumulator() { sum.joint_error_mm = sum.weight_l1 = 0; }  // sums, not the "no rig" marker
@@ -37,7 +37,8 @@ struct Accumulator {
   void add(const Vertices& predicted, const Pair& pair, double seconds, const Rig* rig) {
     pmds.push_back(point_mean_squared_distance(predicted, pair.target.vertices));
     sum.pmd += pmds.back();
-    sum.torn += torn_edge_fraction(predicted, pair.target.vertices, pair.source.triangles);
+    torns.push_back(torn_edge_fraction(predicted, pair.target.vertices, pair.source.triangles));
+    sum.torn += torns.back();
     sum.edge_length += edge_length_error(predicted, pair.target.vertices, pair.source.triangles);
     sum.chamfer += chamfer_distance(predicted, pair.target.vertices);
     sum.max_distance += max_vertex_distance(predicted, pair.target.vertices);
@@ -58,6 +59,7 @@ struct Accumulator {
     const std::size_t half = sorted.size() / 2;
     m.median_pmd = sorted.empty() ? 0.0 : sorted.size() % 2 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
     m.pair_pmd = pmds;
+    m.pair_torn = torns;
     m.joint_error_mm = rigged > 0 ? sum.joint_error_mm / rigged : -1;
     m.weight_l1 = rigged > 0 ? sum.weight_l1 / rigged : -1;
     return m;
@@ -217,6 +219,9 @@ nlohmann::json report_json(const EvaluationReport& report) {
     nlohmann::json per_pair = nlohmann::json::array();
     for (const double pmd : row.pair_pmd) per_pair.push_back(pmd * 1e4);
     item["pair_pmd_1e4"] = per_pair;
+    nlohmann::json per_pair_torn = nlohmann::json::array();
+    for (const double torn : row.pair_torn) per_pair_torn.push_back(100.0 * torn);
+    item["pair_torn_percent"] = per_pair_torn;
     rows.push_back(item);
   }
   return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs},

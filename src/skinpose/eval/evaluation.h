@@ -28,6 +28,7 @@ struct MethodScores {
   double weight_l1 = -1;
   double seconds_per_pair = 0;
   std::vector<double> pair_pmd;  ///< [pairs] each pair's PMD, in the manifest's order
+  std::vector<double> pair_torn; ///< [pairs] each pair's torn fraction, in the same order
 };
 
 struct EvaluationOptions {
