@@ -149,10 +149,6 @@ void add_train_command(CLI::App& app) {
     generator_options.stylised_probability = options->stylised;
     generator_options.stylised_max_scale = options->stylised_scale;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
-    // Box figures are not restyled: restyling scales a box about its part's first joint but
-    // the joints inside it by their own parts, which would leave those joints outside it.
-    PairGeneratorOptions box_options = generator_options;
-    box_options.stylised_probability = 0.0;
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
     TrainingData data;
     data.validation = std::make_shared<const PairGenerator>(body, generator_options);
@@ -177,7 +173,7 @@ void add_train_command(CLI::App& app) {
           const std::string spec = fmt::format("{}:{}", box_layout_name(layout), options->body);
           const std::uint64_t subset_seed = mix_seed(options->seed + 0x626f78ull + static_cast<std::uint64_t>(index++)) | 1u;
           data.box_generators.push_back(
-              std::make_shared<const PairGenerator>(std::shared_ptr<const BodyModel>(open_body_model(spec, vertices, subset_seed)), box_options));
+              std::make_shared<const PairGenerator>(std::shared_ptr<const BodyModel>(open_body_model(spec, vertices, subset_seed)), generator_options));
         }
       }
       data.box_share = options->box_figures;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/body/box_figure.h"
 #include "skinpose/body/proportions.h"
 #include "skinpose/body/smpl_body.h"
 #include "support/synthetic_smpl.h"
@@ -72,6 +73,20 @@ TEST_F(PairGeneratorTest, RestyledBodiesArePosedAsTheirOwnShapeAndRecorded) {
   const TrainingPair plain = PairGenerator(body).generate(3, 5);
   EXPECT_TRUE(plain.source_parameters.proportions.empty());
   EXPECT_EQ(plain.source_parameters.pose.rotations[0], pair.source_parameters.pose.rotations[0]);
+}
+
+TEST_F(PairGeneratorTest, BoxFiguresAreNeverRestyled) {
+  PairGeneratorOptions options;
+  options.stylised_probability = 1.0;
+  const auto figure = std::make_shared<const BoxFigureBody>(body, BoxLayout::coarse);
+  ASSERT_FALSE(figure->restylable());
+  const TrainingPair pair = PairGenerator(figure, options).generate(/*seed=*/3, /*index=*/5);
+  EXPECT_TRUE(pair.source_parameters.proportions.empty());
+  EXPECT_TRUE(pair.reference_parameters.proportions.empty());
+  // The same pair as one generated without restyling: no draw was spent on it.
+  const TrainingPair plain = PairGenerator(figure).generate(3, 5);
+  EXPECT_EQ(pair.source.vertices, plain.source.vertices);
+  EXPECT_EQ(pair.reference.vertices, plain.reference.vertices);
 }
 
 TEST_F(PairGeneratorTest, GroundTruthJointsArePosed) {

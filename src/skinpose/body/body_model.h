@@ -59,6 +59,8 @@ class BodyModel {
   /// `perturbation_degrees`; a model without one poses by posed().
   virtual PosedBody posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const;
   virtual bool has_native_skinning() const { return false; }
+  /// Whether the body may be restyled (body/proportions.h: its parts scaled about their joints).
+  virtual bool restylable() const { return true; }
 
   /// Poses that come with the model for training (MakeHuman's BVH files less the held-out
   /// ones); empty when it has none.

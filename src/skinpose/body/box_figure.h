@@ -45,6 +45,9 @@ class BoxFigureBody final : public BodyModel {
   ShapedBody shaped(const std::vector<float>& shape) const override;
   /// Rigid parts: the rotations of joints inside a part are dropped, then LBS.
   PosedBody posed(const ShapedBody& body, const Pose& pose) const override;
+  /// Restyling scales a box about its part's first joint but the joints inside it by their
+  /// own parts, which would leave those joints outside the box.
+  bool restylable() const override { return false; }
   const std::vector<Pose>& pose_library() const override { return base_->pose_library(); }
   const std::vector<Pose>& held_out_poses() const override { return base_->held_out_poses(); }
 

@@ -106,7 +106,7 @@ PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pos
 }
 
 ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const {
-  if (options_.stylised_probability <= 0.0 || !random.chance(options_.stylised_probability)) return body;
+  if (options_.stylised_probability <= 0.0 || !body_->restylable() || !random.chance(options_.stylised_probability)) return body;
   const Proportions proportions = sample_proportions(random, options_.stylised_max_scale);
   parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
   return restyled(body, proportions, body_->vertex_joints(), body_->vertex_weights());

@@ -121,7 +121,8 @@ class PairGenerator {
   /// A pose from the sampler, the library or an anatomical class; `source` names which.
   Pose sample_pose(Random& random, std::string* source = nullptr) const;
   Pose library_pose(Random& random) const;
-  /// The body restyled with probability stylised_probability (its scales kept in `parameters`).
+  /// The body restyled with probability stylised_probability where it is restylable (its
+  /// scales kept in `parameters`).
   ShapedBody restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const;
 
   std::shared_ptr<const BodyModel> body_;
