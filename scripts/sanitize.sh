@@ -12,7 +12,7 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 # The options apply while building too: test discovery runs every instrumented executable.
 # allocator_may_return_null: tests that cap memory expect std::bad_alloc, not an ASan abort.
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS="$flags" \
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$(command -v g++)" -DCMAKE_CXX_FLAGS="$flags" \
   -DSKINPOSE_BUILD_TESTS=ON -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > "$build/configure.log"
 cmake --build "$build" --parallel "$(nproc)" --target skinpose_tests > "$build/build.log" \
   || { grep -m 20 -E "error|FAILED" "$build/build.log" >&2; exit 1; }
