@@ -11,10 +11,13 @@
 # TURN_AROUND=F sets the share of bodies turned round (default 0.3); STYLISED=F the share
 # of bodies restyled to other proportions (default 0; docs/training_data.md, "Bodies");
 # BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters).
+# JOINT_STEPS=N adds a third run: stage 3, both networks end to end from the transfer run's
+# model, at the gentler JOINT_LR_SCALE (default 1; the others run at 5): the rig then learns
+# from the posed result too, not only from the true rigs.
 # RANKS=N trains data-parallel in N local processes (scripts/train_distributed.sh), each with
 # batch 4/N, so the pairs and the result are those of one process; on 2 cores, RANKS=2 makes
 # twice the steps per second (docs/distributed_training.md). A run may resume at another N.
-# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [BOXES=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [BOXES=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=./build/apps/skinpose/skinpose
@@ -27,13 +30,15 @@ ranks=${RANKS:-1}
 turn_around=${TURN_AROUND:-0.3}
 stylised=${STYLISED:-0}
 boxes=${BOXES:-0}
+joint_steps=${JOINT_STEPS:-0}
+joint_lr_scale=${JOINT_LR_SCALE:-1}
 batch=4
 (( batch % ranks == 0 )) || { echo "train_wide: RANKS must divide the batch of $batch" >&2; exit 2; }
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --turn-around "$turn_around" --tilt 8 --noise 0.002
       --stylised "$stylised" --box-figures "$boxes")
-common=(--batch $(( batch / ranks )) --vertices 1000 --lr-scale 5 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
+common=(--batch $(( batch / ranks )) --vertices 1000 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 
 # run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
@@ -48,8 +53,10 @@ run() {
   "${launcher[@]}" --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
 }
 
-run "$out/rig.pt" 1 "$rig_steps" --init "$from"
+run "$out/rig.pt" 1 "$rig_steps" --lr-scale 5 --init "$from"
 # The rig run's best on the native tuning pairs feeds the transfer run; TRANSFER_STEPS=0 skips it
 # (the rig run's model file holds every weight).
 (( transfer_steps > 0 )) || exit 0
-run "$out/model.pt" 2 "$transfer_steps" --init "$from" --init-rigging "$out/rig.pt.best"
+run "$out/model.pt" 2 "$transfer_steps" --lr-scale 5 --init "$from" --init-rigging "$out/rig.pt.best"
+(( joint_steps > 0 )) || exit 0
+run "$out/joint.pt" 3 "$joint_steps" --lr-scale "$joint_lr_scale" --init "$out/model.pt"
