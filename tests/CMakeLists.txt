@@ -28,6 +28,7 @@ skinpose_add_tests(mesh_tests
   mesh/topology_test.cpp
   mesh/validate_test.cpp
   mesh/weight_diffusion_test.cpp
+  mesh/weight_support_test.cpp
   mesh/weld_test.cpp)
 target_link_libraries(mesh_tests PRIVATE nlohmann_json::nlohmann_json)
 

@@ -17,7 +17,7 @@ void add_rig_command(CLI::App& app) {
   struct Options {
     std::string mesh, out, model;
     FrameFlags frame;
-    float weight_diffusion = 0.0f;  // the rig as predicted; transfer diffuses before skinning
+    float weight_diffusion = 0.0f;  // not diffused; transfer diffuses before skinning
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
@@ -26,7 +26,7 @@ void add_rig_command(CLI::App& app) {
   add_model_option(command, options->model);
   add_frame_options(command, options->frame);
   add_facing_option(command, options->frame);
-  command->add_option("--weight-diffusion", options->weight_diffusion, "λ of the implicit diffusion of the predicted weights (default 0: as predicted; transfer skins with 10)")
+  command->add_option("--weight-diffusion", options->weight_diffusion, "λ of the implicit diffusion of the predicted weights (default 0: none; transfer skins with 10). Each joint's weight is kept to its part of the surface either way")
       ->check(CLI::Range(0.0f, 1e4f));
   command->callback([options] {
     const std::string extension = lowercase_extension(options->out);

@@ -35,6 +35,7 @@ add_library(skinpose_mesh
   mesh/triangulate.cpp
   mesh/validate.cpp
   mesh/weight_diffusion.cpp
+  mesh/weight_support.cpp
   mesh/weld.cpp)
 target_link_libraries(skinpose_mesh
   PUBLIC skinpose_util Eigen3::Eigen

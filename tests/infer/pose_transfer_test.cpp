@@ -70,10 +70,10 @@ TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {
   EXPECT_TRUE(result.posed.vertices.allFinite());
   expect_valid_rig(result.source_rig, source.vertex_count());
 
-  // The full-resolution rig is the network's (diffused) rig wherever a vertex was kept.
+  // The full-resolution rig is the network's skinning rig wherever a vertex was kept.
   const NetworkMesh s = prepare_network_mesh(source, model.config(), "s");
   EXPECT_LT(std::abs(s.vertex_count() - 300), 30);
-  const Rig kept = network_resolution_rig(model.config(), s, diffused(run_rigging_net(model, s), s, kDefaultWeightDiffusion));
+  const Rig kept = network_resolution_rig(model.config(), s, skinning_rig(run_rigging_net(model, s), s, kDefaultWeightDiffusion));
   for (int k = 0; k < s.vertex_count(); k += 17) {
     const int v = s.simplified.kept_vertices[static_cast<std::size_t>(k)];
     EXPECT_EQ(result.source_rig.vertex_joints.row(v), kept.vertex_joints.row(k));

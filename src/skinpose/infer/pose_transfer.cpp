@@ -132,11 +132,11 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.welded = std::move(prepared.welded);
   s.network = std::move(prepared.network);
   s.turned = prepared.turned;
-  // The transfer network reads the raw prediction; skinning uses the diffused weights.
-  const NetworkRig skinning_rig = diffused(s.network_rig, s.network, weight_diffusion);
-  s.kept_rig = network_resolution_rig(s.config, s.network, skinning_rig);
+  // The transfer network reads the raw prediction; skinning uses the kept and diffused weights.
+  const NetworkRig skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
+  s.kept_rig = network_resolution_rig(s.config, s.network, skinning);
   s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
-  s.rig = full_resolution_rig(s.config, s.network, skinning_rig, *s.interpolator);
+  s.rig = full_resolution_rig(s.config, s.network, skinning, *s.interpolator);
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
   s.rigid_parts = small_parts(s.welded.mesh);
 }

@@ -1,11 +1,14 @@
 #include "skinpose/infer/rig_prediction.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "skinpose/infer/facing.h"
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weight_diffusion.h"
+#include "skinpose/mesh/weight_support.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
@@ -46,9 +49,12 @@ void set_sparse_weights(Rig& rig, const VertexValues& dense, int k) {
   }
 }
 
-NetworkRig diffused(const NetworkRig& rig, const NetworkMesh& mesh, float lambda) {
-  if (lambda == 0.0f) return rig;
-  return {diffuse_vertex_values(rig.weights, mesh.simplified.mesh.triangles, lambda), rig.joints};
+NetworkRig skinning_rig(const NetworkRig& rig, const NetworkMesh& mesh, float lambda) {
+  const Mesh& surface = mesh.simplified.mesh;
+  const float radius = kWeightSupportRadius * static_cast<float>(std::sqrt(surface_area(surface)));
+  NetworkRig out{restrict_to_surface_support(rig.weights, surface, radius), rig.joints};
+  if (lambda != 0.0f) out.weights = diffuse_vertex_values(out.weights, surface.triangles, lambda);
+  return out;
 }
 
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig) {
@@ -68,7 +74,7 @@ Rig predict_rig(PoseNetworks& networks, const Mesh& file_mesh, const std::string
   PreparedMesh prepared = prepare_mesh(file_mesh, frame_options, networks.config(), name);
   const NetworkRig network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame_options.detect_facing).front());
   const SubsetInterpolator interpolator(prepared.welded.mesh, prepared.network.simplified.kept_vertices);
-  const Rig rig = full_resolution_rig(networks.config(), prepared.network, diffused(network_rig, prepared.network, weight_diffusion), interpolator);
+  const Rig rig = full_resolution_rig(networks.config(), prepared.network, skinning_rig(network_rig, prepared.network, weight_diffusion), interpolator);
   return from_canonical(prepared.frame, unweld(rig, prepared.welded.original_to_welded));
 }
 

@@ -20,9 +20,16 @@ NetworkRig run_rigging_net(PoseNetworks& networks, const NetworkMesh& mesh);
 /// interpolation never makes, fall back to the root joint).
 void set_sparse_weights(Rig& rig, const VertexValues& dense, int k);
 
-/// The rig with its weights diffused over the network mesh (mesh/weight_diffusion.h, λ =
-/// `lambda`; 0 returns it as it is). Rows keep summing to 1; the top-k cut comes later.
-NetworkRig diffused(const NetworkRig& rig, const NetworkMesh& mesh, float lambda);
+/// The radius, over the square root of the surface's area (a size its pose does not change),
+/// within which a joint's weight is kept around the vertices it dominates
+/// (mesh/weight_support.h): about 3 cm on an adult. Chosen on native tuning pairs
+/// (docs/inference.md, "Weights kept to their part").
+inline constexpr float kWeightSupportRadius = 0.025f;
+
+/// The rig whose weights skin the mesh: each joint's weight kept to its support on the
+/// network mesh (kWeightSupportRadius), then diffused over it (mesh/weight_diffusion.h,
+/// λ = `lambda`; 0: not diffused). Rows keep summing to 1; the top-k cut comes later.
+NetworkRig skinning_rig(const NetworkRig& rig, const NetworkMesh& mesh, float lambda);
 
 /// The rig at the network's resolution (the kept vertices), in the user's frame.
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig);
@@ -33,7 +40,8 @@ Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared
 
 /// All of it for one mesh: into the networks' frame (user_frame.h), prepare, run, carry
 /// back, and the joints back into the file's frame. `name` prefixes errors.
-/// `weight_diffusion`: λ of the weights' diffusion before they are carried back.
+/// The weights are those that skin (skinning_rig: kept to their support, diffused by
+/// `weight_diffusion`) before they are carried back.
 Rig predict_rig(PoseNetworks& networks, const Mesh& mesh, const std::string& name, const FrameOptions& frame = {}, float weight_diffusion = 0.0f);
 
 }  // namespace skinpose
