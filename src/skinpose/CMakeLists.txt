@@ -130,6 +130,7 @@ skinpose_enable_warnings(skinpose_nn)
 
 # train/: losses, the three stages, checkpoints, data-parallel training.
 add_library(skinpose_train
+  train/batch_prefetcher.cpp
   train/checkpoint.cpp
   train/cosine_schedule.cpp
   train/data_parallel.cpp

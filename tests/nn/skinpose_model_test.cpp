@@ -50,6 +50,35 @@ TEST(SkinposeModel, OutputShapesAndSparseWeights) {
   EXPECT_EQ(model->transfer->forward(input).sizes(), (std::vector<int64_t>{1, v, 3}));
 }
 
+TEST(SkinposeModel, PoseRigsBothMeshesInOnePassAndTransfersWithThoseRigs) {
+  torch::manual_seed(0);
+  SkinposeModel model(test::tiny_network());
+  const Sphere s;
+  const torch::Tensor reference = s.vertices.flip(1) * 1.1;
+  TransferInput input{s.vertices, s.rings, torch::Tensor(), torch::Tensor(), reference, s.rings, torch::Tensor(), torch::Tensor()};
+  const PosePrediction posed = model->pose(input);
+  // The same as rigging each mesh apart and handing those rigs to the transfer net.
+  const RigPrediction source_rig = model->rigging->forward(s.vertices, s.rings), reference_rig = model->rigging->forward(reference, s.rings);
+  EXPECT_TRUE(torch::allclose(posed.rigs.joints, torch::cat({source_rig.joints, reference_rig.joints}), 1e-5, 1e-6));
+  TransferInput apart = input;
+  apart.source_weights = source_rig.weights, apart.source_joints = source_rig.joints;
+  apart.reference_weights = reference_rig.weights, apart.reference_joints = reference_rig.joints;
+  EXPECT_TRUE(torch::allclose(posed.posed, model->transfer->forward(apart), 1e-4, 1e-5));
+  EXPECT_TRUE(posed.posed.requires_grad());
+  EXPECT_TRUE(posed.rigs.joints.requires_grad());
+  // Frozen rigs carry no gradient; without the transfer only the rigs come back.
+  const PosePrediction frozen = model->pose(input, {.rigs = RigSource::frozen, .transfer = false});
+  EXPECT_FALSE(frozen.rigs.joints.requires_grad());
+  EXPECT_FALSE(frozen.posed.defined());
+  // Ground-truth rigs: the input's own, and no rigging pass.
+  const PosePrediction truth = model->pose(apart, {.rigs = RigSource::ground_truth});
+  EXPECT_FALSE(truth.rigs.joints.defined());
+  EXPECT_TRUE(torch::equal(truth.posed, model->transfer->forward(apart)));
+  // A batch rigs its sources and references together: they must share a vertex count.
+  input.reference_vertices = reference.narrow(1, 0, 10);
+  EXPECT_THROW(model->pose(input), InvalidInputError);
+}
+
 TEST(SkinposeModel, InvariantToVertexPermutation) {
   torch::manual_seed(0);
   SkinposeModel model(test::tiny_network());

@@ -12,8 +12,6 @@
 
 namespace skinpose {
 
-using Transforms = std::vector<Eigen::Matrix4f>;
-
 /// The skinning matrices A_j [J] that take rest-pose points to posed ones (accumulated in
 /// double, so the rest pose gives exact identities).
 ///   joints  [J,3] rest positions;  parents [J] with parents before children

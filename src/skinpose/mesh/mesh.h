@@ -18,6 +18,12 @@ using Triangles = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3, Eigen::RowMajor
 using TexCoords = Eigen::Matrix<float, Eigen::Dynamic, 2, Eigen::RowMajor>;
 using JointIndices = Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using JointWeights = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// [J,3] joint positions of a rig.
+using JointPositions = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+/// [J] one rigid transform per joint (column vectors), rest → posed: what LBS blends.
+using Transforms = std::vector<Eigen::Matrix4f>;
+/// [V,C] values per vertex (dense skinning weights, residuals, features).
+using VertexValues = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// A skeleton bound to a mesh, as glTF and FBX store it.
 struct Skin {

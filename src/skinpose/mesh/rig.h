@@ -12,8 +12,6 @@
 
 namespace skinpose {
 
-using JointPositions = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
-
 struct Rig {
   std::vector<std::string> joint_names;  ///< [J]
   std::vector<int> joint_parents;        ///< [J], -1 for the root; parents precede children

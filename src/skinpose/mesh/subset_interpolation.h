@@ -18,8 +18,6 @@
 
 namespace skinpose {
 
-using VertexValues = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 class SubsetInterpolator {
  public:
   /// known  [K] distinct indices into `mesh`'s vertices, in the order of the values' rows.

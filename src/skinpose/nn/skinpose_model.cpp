@@ -1,6 +1,7 @@
 #include "skinpose/nn/skinpose_model.h"
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include <torch/serialize/input-archive.h>
 #include <torch/utils.h>
 
+#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/nn/tensor_fingerprint.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
@@ -29,6 +31,29 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 SkinposeModelImpl::SkinposeModelImpl(NetworkConfig config) : config_(std::move(config)) {
   rigging = register_module("rigging", RiggingNet(config_));
   transfer = register_module("transfer", TransferNet(config_));
+}
+
+PosePrediction SkinposeModelImpl::pose(const TransferInput& input, const PoseOptions& options) {
+  PosePrediction out;
+  TransferInput posed_input = input;
+  if (options.rigs != RigSource::ground_truth) {
+    if (input.source_vertices.size(1) != input.reference_vertices.size(1)) {
+      throw InvalidInputError(fmt::format("pose: a batch's sources and references must have one vertex count, got {} and {}",
+                                          input.source_vertices.size(1), input.reference_vertices.size(1)));
+    }
+    std::optional<torch::NoGradGuard> frozen;
+    if (options.rigs == RigSource::frozen) frozen.emplace();
+    const auto both = [](const torch::Tensor& s, const torch::Tensor& r) { return s.defined() ? torch::cat({s, r}) : torch::Tensor(); };
+    out.rigs = rigging->forward(both(input.source_vertices, input.reference_vertices), concat_rings(input.source_rings, input.reference_rings),
+                                both(input.source_knn, input.reference_knn), options.support);
+    const int64_t b = input.source_vertices.size(0);
+    posed_input.source_weights = out.rigs.weights.narrow(0, 0, b);
+    posed_input.reference_weights = out.rigs.weights.narrow(0, b, b);
+    posed_input.source_joints = out.rigs.joints.narrow(0, 0, b);
+    posed_input.reference_joints = out.rigs.joints.narrow(0, b, b);
+  }
+  if (options.transfer) out.posed = transfer->forward(posed_input);
+  return out;
 }
 
 void load_weights(SkinposeModel& model, torch::serialize::InputArchive& weights, const std::string& file) {

@@ -24,9 +24,35 @@ inline constexpr int kFingerprintedLibTorchFormatVersion = 2;
 /// Format 1 is format 2 without the weights' fingerprint; it still loads, unchecked.
 inline constexpr int kUnfingerprintedModelFormatVersion = 1;
 
+/// Where a pose pass takes the rigs that the transfer net reads.
+enum class RigSource {
+  predicted,     ///< the rigging net's, with gradients (stages 1 and 3)
+  frozen,        ///< the rigging net's, without gradients (stage 2)
+  ground_truth,  ///< the input's own weights and joints (oracle runs); no rigging pass
+};
+
+struct PoseOptions {
+  RigSource rigs = RigSource::predicted;
+  bool transfer = true;  ///< run the transfer net (stage 1 needs only the rigs)
+  /// Optional [2B,V,J], the sources' then the references': Sparse-Softmax keeps these
+  /// weights' top K (the GT-index variant; RiggingNetImpl::forward's support_weights).
+  torch::Tensor support;
+};
+
+struct PosePrediction {
+  RigPrediction rigs;  ///< [2B,…]: the B sources', then the B references'; empty for ground_truth
+  torch::Tensor posed; ///< [B,Vs,3] the source in the reference's pose; undefined without transfer
+};
+
 class SkinposeModelImpl : public torch::nn::Module {
  public:
   explicit SkinposeModelImpl(NetworkConfig config);
+
+  /// The sequence training and validation share: rig both meshes (one batched pass where
+  /// they have the same vertex count, as training pairs do), hand the rigs to the transfer
+  /// net with the input's meshes, pose the source. `input`'s weights and joints are read
+  /// only for RigSource::ground_truth.
+  PosePrediction pose(const TransferInput& input, const PoseOptions& options = {});
 
   const NetworkConfig& config() const { return config_; }
   RiggingNet rigging{nullptr};

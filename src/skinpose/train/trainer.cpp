@@ -1,11 +1,7 @@
 #include "skinpose/train/trainer.h"
 
 #include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <fstream>
-#include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 #include <torch/cuda.h>
@@ -14,6 +10,7 @@
 
 #include "skinpose/nn/mesh_topology.h"
 #include "skinpose/nn/skinpose_model.h"
+#include "skinpose/train/batch_prefetcher.h"
 #include "skinpose/train/checkpoint.h"
 #include "skinpose/train/cosine_schedule.h"
 #include "skinpose/train/training_log.h"
@@ -26,63 +23,6 @@ namespace skinpose {
 
 namespace {
 
-/// Makes the batches of one stage in order on a background thread, a few steps ahead.
-/// Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
-/// data-parallel), so the data never depends on timing, and resuming at step s sees exactly
-/// what an uninterrupted run would.
-class BatchPrefetcher {
- public:
-  /// `shard` of `shards`: this rank's part of each step's pairs (TrainOptions::parallel).
-  BatchPrefetcher(const TrainingData& data, std::uint64_t seed, int batch, int shard, int shards, int joints, int knn, long long first,
-                  long long last)
-      : worker_([this, &data, seed, batch, shard, shards, joints, knn, first, last] {
-          for (long long step = first; step < last; ++step) {
-            TrainingBatch made;
-            try {
-              // The subset depends on the step alone: every rank's shard has the same vertex count.
-              const PairGenerator& generator = batch_generator(data, seed, step);
-              const auto first_pair = static_cast<std::uint64_t>((step * shards + shard) * batch);
-              made = make_training_batch(generator.generate_batch(seed, first_pair, batch, 1), joints, knn);
-            } catch (...) {
-              const std::lock_guard<std::mutex> lock(mutex_);
-              error_ = std::current_exception();
-              ready_.notify_all();
-              return;
-            }
-            std::unique_lock<std::mutex> lock(mutex_);
-            space_.wait(lock, [this] { return queue_.size() < 3 || stop_; });
-            if (stop_) return;
-            queue_.push_back(std::move(made));
-            ready_.notify_all();
-          }
-        }) {}
-  ~BatchPrefetcher() {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-      space_.notify_all();
-    }
-    worker_.join();
-  }
-  TrainingBatch next() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    ready_.wait(lock, [this] { return !queue_.empty() || error_; });
-    if (queue_.empty()) std::rethrow_exception(error_);
-    TrainingBatch batch = std::move(queue_.front());
-    queue_.pop_front();
-    space_.notify_all();
-    return batch;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable ready_, space_;
-  std::deque<TrainingBatch> queue_;
-  std::exception_ptr error_;
-  bool stop_ = false;
-  std::thread worker_;  // last: starts after the members it uses exist
-};
-
 /// PMD, joint error and weight error on the fixed validation batches (DESIGN §6).
 ValidationResult validate(SkinposeModel& model, const std::vector<TrainingBatch>& batches) {
   const torch::NoGradGuard no_grad;
@@ -90,20 +30,15 @@ ValidationResult validate(SkinposeModel& model, const std::vector<TrainingBatch>
   long long samples = 0;
   for (const TrainingBatch& batch : batches) {
     const int b = batch.size();
-    const RigPrediction rig = model->rigging->forward(batch.input.source_vertices, batch.input.source_rings, batch.input.source_knn);
-    const RigPrediction reference_rig = model->rigging->forward(batch.input.reference_vertices, batch.input.reference_rings, batch.input.reference_knn);
-    TransferInput input = batch.input;
-    input.source_weights = rig.weights;
-    input.source_joints = rig.joints;
-    input.reference_weights = reference_rig.weights;
-    input.reference_joints = reference_rig.joints;
-    torch::Tensor predicted = model->transfer->forward(input);
+    const PosePrediction posed = model->pose(batch.input, {.rigs = RigSource::frozen});
+    const torch::Tensor source_joints = posed.rigs.joints.narrow(0, 0, b), source_weights = posed.rigs.weights.narrow(0, 0, b);
+    torch::Tensor predicted = posed.posed;
     // Metrics compare bbox-centred meshes.
     predicted = predicted - 0.5 * (std::get<0>(predicted.max(1, true)) + std::get<0>(predicted.min(1, true)));
     pmd += (predicted - batch.target).pow(2).mean({1, 2}).sum().item<double>();
     identity += (batch.input.source_vertices - batch.target).pow(2).mean({1, 2}).sum().item<double>();
-    joints += (rig.joints - batch.source_joints).norm(2, -1).mean(1).sum().item<double>();
-    weights += (rig.weights - batch.source_weights).abs().sum(-1).mean(1).sum().item<double>();
+    joints += (source_joints - batch.source_joints).norm(2, -1).mean(1).sum().item<double>();
+    weights += (source_weights - batch.source_weights).abs().sum(-1).mean(1).sum().item<double>();
     samples += b;
   }
   const double n = static_cast<double>(std::max(samples, 1LL));
@@ -252,7 +187,17 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     }
     const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
     const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
-    BatchPrefetcher batches(data, stage_seed, options.batch, shard, shards, joints, options.network.knn, step, steps);
+    // Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
+    // data-parallel); its vertex subset depends on the step alone, so every rank's shard
+    // has the same vertex count.
+    const int batch = options.batch, knn = options.network.knn;
+    BatchPrefetcher batches(
+        [&data, stage_seed, batch, shard, shards, joints, knn](long long s) {
+          const PairGenerator& generator = batch_generator(data, stage_seed, s);
+          const auto first_pair = static_cast<std::uint64_t>((s * shards + shard) * batch);
+          return make_training_batch(generator.generate_batch(stage_seed, first_pair, batch, 1), joints, knn);
+        },
+        step, steps);
     ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress && leader ? stderr : nullptr, step);
     for (; step < steps; ++step) {
       schedule.apply(optimizer, step);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <torch/nn/utils/clip_grad.h>
 
-#include "skinpose/nn/mesh_topology.h"
 #include "skinpose/train/losses.h"
 #include "skinpose/util/error.h"
 
@@ -26,37 +25,22 @@ StageLosses stage_losses(SkinposeModel& model, const TrainingBatch& batch, const
   StageLosses losses;
   const torch::Tensor zero = torch::zeros({}, batch.target.options());
   losses.weights = losses.joints = losses.vertices = losses.edges = zero;
-  // Source and reference have the same resolution in training: one rigging pass for both.
-  auto rig_both = [&] {
-    const torch::Tensor vertices = torch::cat({batch.input.source_vertices, batch.input.reference_vertices});
-    const torch::Tensor rings = concat_rings(batch.input.source_rings, batch.input.reference_rings);
-    const torch::Tensor support = stage.ground_truth_top_k && stage.train_rigging ? torch::cat({batch.source_weights, batch.reference_weights}) : torch::Tensor();
-    return model->rigging->forward(vertices, rings, torch::cat({batch.input.source_knn, batch.input.reference_knn}), support);
-  };
-  RigPrediction rig;
-  if (stage.train_rigging) {
-    rig = rig_both();
-  } else {
-    const torch::NoGradGuard frozen;
-    rig = rig_both();
-  }
+  PoseOptions pose;
+  pose.rigs = stage.train_rigging ? RigSource::predicted : RigSource::frozen;
+  pose.transfer = stage.gamma > 0 || stage.delta > 0;
+  if (stage.ground_truth_top_k && stage.train_rigging) pose.support = torch::cat({batch.source_weights, batch.reference_weights});
+  const PosePrediction predicted = model->pose(batch.input, pose);
   if (stage.alpha > 0 || stage.beta > 0) {
+    const RigPrediction& rig = predicted.rigs;
     const torch::Tensor truth_weights = torch::cat({batch.source_weights, batch.reference_weights});
     const torch::Tensor truth_joints = torch::cat({batch.source_joints, batch.reference_joints});
     losses.weights = skinning_weight_loss(rig.weights, truth_weights, config.sparse_top_k, config.ablation.cross_entropy);  // eq. (17)
     if (stage.weight_support) losses.weights = losses.weights + weight_support_loss(rig.confidences, truth_weights);
     losses.joints = joint_loss(rig.joints, truth_joints);                                                                 // eq. (18)
   }
-  if (stage.gamma > 0 || stage.delta > 0) {
-    const int b = batch.size();
-    TransferInput input = batch.input;
-    input.source_weights = rig.weights.narrow(0, 0, b);
-    input.reference_weights = rig.weights.narrow(0, b, b);
-    input.source_joints = rig.joints.narrow(0, 0, b);
-    input.reference_joints = rig.joints.narrow(0, b, b);
-    const torch::Tensor predicted = model->transfer->forward(input);
-    losses.vertices = vertex_loss(predicted, batch.target);                         // eq. (19)
-    losses.edges = edge_length_loss(predicted, batch.target, batch.source_edges);  // eq. (20)
+  if (pose.transfer) {
+    losses.vertices = vertex_loss(predicted.posed, batch.target);                         // eq. (19)
+    losses.edges = edge_length_loss(predicted.posed, batch.target, batch.source_edges);  // eq. (20)
   }
   losses.total = stage.alpha * losses.weights + stage.beta * losses.joints + stage.gamma * losses.vertices + stage.delta * losses.edges;
   return losses;
