@@ -48,10 +48,10 @@ class SkinposeModelImpl : public torch::nn::Module {
  public:
   explicit SkinposeModelImpl(NetworkConfig config);
 
-  /// The sequence training and validation share: rig both meshes (one batched pass where
-  /// they have the same vertex count, as training pairs do), hand the rigs to the transfer
-  /// net with the input's meshes, pose the source. `input`'s weights and joints are read
-  /// only for RigSource::ground_truth.
+  /// The sequence training and validation share: rig both meshes in one batched pass (so
+  /// sources and references must share a vertex count, as training pairs do; InvalidInputError
+  /// otherwise), hand the rigs to the transfer net with the input's meshes, pose the source.
+  /// `input`'s weights and joints are read only for RigSource::ground_truth.
   PosePrediction pose(const TransferInput& input, const PoseOptions& options = {});
 
   const NetworkConfig& config() const { return config_; }
