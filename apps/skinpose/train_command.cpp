@@ -208,7 +208,7 @@ void add_train_command(CLI::App& app) {
     train_options.warmup_steps = options->warmup;
     train_options.paper_weight_loss = options->paper_weight_loss;
     train_options.ground_truth_top_k = options->gt_top_k_index;
-    train_options.network = NetworkConfig::standard();
+    train_options.network = NetworkConfig::standard(body->skeleton());
     train_options.network.network_vertices = body->vertex_count();
     train_options.network.ablation = options->ablation;
     train_options.network.transfer_prior = options->transfer_prior;

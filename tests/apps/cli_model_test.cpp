@@ -52,7 +52,7 @@ TEST(CliModel, RigWritesJsonAndAGlbSkinThatAssimpReads) {
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const Rig rig = read_rig(f.dir.path("r.json"));
   EXPECT_EQ(rig.vertex_count(), 2562);
-  EXPECT_EQ(rig.joint_names, skeleton_joint_name_list());
+  EXPECT_EQ(rig.joint_names, human_skeleton().joint_names());
 
   const CliRun glb = run_cli(f.dir, fmt::format("--threads 1 rig '{}' -o '{}' --model '{}'", mesh, f.dir.path("r.glb").string(), f.model));
   ASSERT_EQ(glb.exit_code, 0) << glb.err;
@@ -65,7 +65,7 @@ TEST(CliModel, RigWritesJsonAndAGlbSkinThatAssimpReads) {
   EXPECT_EQ(out->mNumBones, 24u);  // assimp lists every joint the skin names
   std::vector<float> total(out->mNumVertices, 0.0f);
   for (unsigned b = 0; b < out->mNumBones; ++b) {
-    EXPECT_GE(skeleton_joint_index(out->mBones[b]->mName.C_Str()), 0) << out->mBones[b]->mName.C_Str();
+    EXPECT_GE(human_skeleton().index(out->mBones[b]->mName.C_Str()), 0) << out->mBones[b]->mName.C_Str();
     for (unsigned w = 0; w < out->mBones[b]->mNumWeights; ++w) total[out->mBones[b]->mWeights[w].mVertexId] += out->mBones[b]->mWeights[w].mWeight;
   }
   for (const float t : total) EXPECT_NEAR(t, 1.0f, 1e-5f);

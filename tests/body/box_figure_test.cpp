@@ -24,7 +24,7 @@ class BoxFigureTest : public ::testing::Test {
   std::vector<float> shape = std::vector<float>(test::kSyntheticSmplBetas, 0.0f);
 
   static Pose turned(int joint, float degrees) {
-    Pose pose = Pose::rest();
+    Pose pose = Pose::rest(human_skeleton());
     pose.rotations[static_cast<std::size_t>(joint)] = Eigen::AngleAxisf(degrees * static_cast<float>(EIGEN_PI) / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
     return pose;
   }
@@ -108,13 +108,13 @@ TEST_F(BoxFigureTest, EveryBaseVertexOfAPartLiesInsideItsBox) {
 TEST_F(BoxFigureTest, PartsMoveRigidlyAndOnlyAtTheJointThatStartsThem) {
   const BoxFigureBody coarse(base, BoxLayout::coarse);
   const ShapedBody body = coarse.shaped(shape);
-  const PosedBody rest = coarse.posed(body, Pose::rest());
+  const PosedBody rest = coarse.posed(body, Pose::rest(human_skeleton()));
   EXPECT_TRUE(rest.vertices.isApprox(body.vertices, 1e-6f));
   // The elbow is inside the coarse arm: turning it changes nothing.
-  const PosedBody elbow = coarse.posed(body, turned(skeleton_joint_index("left_elbow"), 60.0f));
+  const PosedBody elbow = coarse.posed(body, turned(human_skeleton().index("left_elbow"), 60.0f));
   EXPECT_TRUE(elbow.vertices.isApprox(body.vertices, 1e-6f));
   // The shoulder starts the arm: the arm box turns whole (its shape kept), the others stay.
-  const PosedBody shoulder = coarse.posed(body, turned(skeleton_joint_index("left_shoulder"), 60.0f));
+  const PosedBody shoulder = coarse.posed(body, turned(human_skeleton().index("left_shoulder"), 60.0f));
   const Vertices arm_before = box(coarse, body.vertices, 2), arm_after = box(coarse, shoulder.vertices, 2);
   EXPECT_GT((arm_after - arm_before).rowwise().norm().maxCoeff(), 0.01f);
   for (Eigen::Index i = 1; i < arm_before.rows(); ++i) {
@@ -125,7 +125,7 @@ TEST_F(BoxFigureTest, PartsMoveRigidlyAndOnlyAtTheJointThatStartsThem) {
   // In the fine layout the elbow starts the forearm: it moves the forearm and the hand only.
   const BoxFigureBody fine(base, BoxLayout::fine);
   const ShapedBody fine_body = fine.shaped(shape);
-  const PosedBody fine_elbow = fine.posed(fine_body, turned(skeleton_joint_index("left_elbow"), 60.0f));
+  const PosedBody fine_elbow = fine.posed(fine_body, turned(human_skeleton().index("left_elbow"), 60.0f));
   for (int part = 0; part < 15; ++part) {
     const bool moves = part == 5 || part == 7;  // left forearm, left hand
     EXPECT_EQ(!box(fine, fine_elbow.vertices, part).isApprox(box(fine, fine_body.vertices, part), 1e-6f), moves) << "part " << part;
@@ -133,10 +133,10 @@ TEST_F(BoxFigureTest, PartsMoveRigidlyAndOnlyAtTheJointThatStartsThem) {
 }
 
 TEST_F(BoxFigureTest, EveryJointOfAPartMovesWithItsBox) {
-  Pose pose = Pose::rest();
+  Pose pose = Pose::rest(human_skeleton());
   int turn = 0;
   for (const char* name : {"neck", "head", "spine2", "left_shoulder", "left_elbow", "right_hip", "right_knee", "left_ankle"}) {
-    pose.rotations[static_cast<std::size_t>(skeleton_joint_index(name))] =
+    pose.rotations[static_cast<std::size_t>(human_skeleton().index(name))] =
         Eigen::AngleAxisf(0.3f + 0.1f * static_cast<float>(turn++), Eigen::Vector3f(1.0f, 2.0f, 0.5f).normalized()).toRotationMatrix();
   }
   for (const BoxLayout layout : {BoxLayout::coarse, BoxLayout::fine}) {
@@ -149,7 +149,7 @@ TEST_F(BoxFigureTest, EveryJointOfAPartMovesWithItsBox) {
       for (const int joint : parts[p]) {
         for (const Eigen::Index corner : {Eigen::Index{0}, rest_box.rows() / 2, rest_box.rows() - 1}) {
           EXPECT_NEAR((body.joints.row(joint) - rest_box.row(corner)).norm(), (posed.joints.row(joint) - posed_box.row(corner)).norm(), 1e-5f)
-              << box_layout_name(layout) << ": joint " << skeleton_joint_names()[static_cast<std::size_t>(joint)] << " leaves box " << p;
+              << box_layout_name(layout) << ": joint " << human_skeleton().name(static_cast<std::size_t>(joint)) << " leaves box " << p;
         }
       }
     }

@@ -38,7 +38,7 @@ TEST_F(MakeHumanBodyTest, HeightsMatchTheReadmeMeasurements) {
 TEST_F(MakeHumanBodyTest, RestPoseReproducesTheShapedMeshExactly) {
   Random random(1);
   const ShapedBody shaped = body_->shaped(body_->sample_shape(random));
-  const PosedBody posed = body_->posed(shaped, Pose::rest());
+  const PosedBody posed = body_->posed(shaped, Pose::rest(human_skeleton()));
   EXPECT_EQ(posed.vertices, shaped.vertices);
   EXPECT_EQ(posed.joints, shaped.joints);
 }
@@ -58,12 +58,12 @@ TEST_F(MakeHumanBodyTest, WeightsSumToOneWithAtMostFourInfluences) {
 
 TEST_F(MakeHumanBodyTest, LeftAndRightJointsMirrorOnTheSymmetricBody) {
   const ShapedBody body = body_->shaped(shape_with({}));
-  for (int j = 0; j < kJointCount; ++j) {
-    const Eigen::RowVector3f mirrored_position = body.joints.row(mirrored_joint(j)).cwiseProduct(Eigen::RowVector3f(-1, 1, 1));
-    EXPECT_LT((body.joints.row(j) - mirrored_position).norm(), 0.01f) << skeleton_joint_names()[j];
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+    const Eigen::RowVector3f mirrored_position = body.joints.row(human_skeleton().mirrored(j)).cwiseProduct(Eigen::RowVector3f(-1, 1, 1));
+    EXPECT_LT((body.joints.row(j) - mirrored_position).norm(), 0.01f) << human_skeleton().name(j);
   }
   // Left is +X (the character's left, facing +Z).
-  EXPECT_GT(body.joints(skeleton_joint_index("left_hand"), 0), 0.4f);
+  EXPECT_GT(body.joints(human_skeleton().index("left_hand"), 0), 0.4f);
 }
 
 /// Generalised winding number of a closed mesh around a point: 1 inside, 0 outside.
@@ -83,24 +83,24 @@ TEST_F(MakeHumanBodyTest, JointsLieInsideTheBody) {
   Random random(7);
   for (int sample = 0; sample < 3; ++sample) {
     const ShapedBody body = body_->shaped(body_->sample_shape(random));
-    for (int j = 0; j < kJointCount; ++j) {
-      EXPECT_GT(winding_number(body.vertices, body_->triangles(), body.joints.row(j).transpose()), 0.5) << skeleton_joint_names()[j];
+    for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+      EXPECT_GT(winding_number(body.vertices, body_->triangles(), body.joints.row(j).transpose()), 0.5) << human_skeleton().name(j);
     }
   }
 }
 
 TEST_F(MakeHumanBodyTest, NinetyDegreeElbowMovesTheHandAndNotTheFeet) {
   const ShapedBody body = body_->shaped(shape_with({}));
-  const int elbow = skeleton_joint_index("left_elbow"), wrist = skeleton_joint_index("left_wrist");
+  const int elbow = human_skeleton().index("left_elbow"), wrist = human_skeleton().index("left_wrist");
   const Eigen::Vector3f forearm = body.joints.row(wrist) - body.joints.row(elbow);
-  Pose pose = Pose::rest();
+  Pose pose = Pose::rest(human_skeleton());
   const Eigen::Vector3f axis = forearm.cross(Eigen::Vector3f::UnitZ()).normalized();  // a hinge across the forearm
   pose.rotations[elbow] = Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, axis).toRotationMatrix();
   const PosedBody posed = body_->posed(body, pose);
   const float moved = (posed.joints.row(wrist) - body.joints.row(wrist)).norm();
   EXPECT_NEAR(moved, std::sqrt(2.0f) * forearm.norm(), 1e-4f);  // the chord of a quarter turn
   EXPECT_NEAR((posed.joints.row(wrist) - posed.joints.row(elbow)).norm(), forearm.norm(), 1e-5f);
-  const int left_foot = skeleton_joint_index("left_foot"), right_ankle = skeleton_joint_index("right_ankle");
+  const int left_foot = human_skeleton().index("left_foot"), right_ankle = human_skeleton().index("right_ankle");
   EXPECT_EQ(posed.joints.row(left_foot), body.joints.row(left_foot));
   int foot_vertices = 0;
   for (int v = 0; v < body_->vertex_count(); ++v) {
@@ -121,14 +121,14 @@ TEST_F(MakeHumanBodyTest, TPoseFromTheLibraryLiftsWristsToShoulderHeight) {
   const ShapedBody body = body_->shaped(shape_with({}));
   const PosedBody posed = body_->posed(body, tpose);
   for (const char* side : {"left", "right"}) {
-    const int shoulder = skeleton_joint_index(std::string(side) + "_shoulder"), wrist = skeleton_joint_index(std::string(side) + "_wrist");
+    const int shoulder = human_skeleton().index(std::string(side) + "_shoulder"), wrist = human_skeleton().index(std::string(side) + "_wrist");
     EXPECT_LT(body.joints(wrist, 1), body.joints(shoulder, 1) - 0.3f) << side;  // A-pose at rest: wrists well below
     EXPECT_NEAR(posed.joints(wrist, 1), posed.joints(shoulder, 1), 0.05f) << side;
   }
   // Upright: the head stays above the pelvis in every library pose.
   for (const Pose& pose : body_->pose_library()) {
     const PosedBody p = body_->posed(body, pose);
-    EXPECT_GT(p.joints(skeleton_joint_index("head"), 1), p.joints(0, 1));
+    EXPECT_GT(p.joints(human_skeleton().index("head"), 1), p.joints(0, 1));
   }
 }
 

@@ -19,21 +19,21 @@ class ProportionsTest : public ::testing::Test {
 };
 
 TEST_F(ProportionsTest, NaturalProportionsKeepTheBody) {
-  const ShapedBody same = restyled(body, Proportions::natural(), model.vertex_joints(), model.vertex_weights());
+  const ShapedBody same = restyled(body, Proportions::natural(human_skeleton().joint_count()), human_skeleton().joint_parents(), model.vertex_joints(), model.vertex_weights());
   EXPECT_TRUE(same.vertices.isApprox(body.vertices, 1e-6f));
   EXPECT_TRUE(same.joints.isApprox(body.joints, 1e-6f));
 }
 
 TEST_F(ProportionsTest, EachRegionScalesAboutItsJointAndChildrenFollowTheScaledBone) {
-  Proportions proportions = Proportions::natural();
-  const int left_hip = skeleton_joint_index("left_hip"), left_knee = skeleton_joint_index("left_knee");
-  const int left_ankle = skeleton_joint_index("left_ankle"), head = skeleton_joint_index("head");
+  Proportions proportions = Proportions::natural(human_skeleton().joint_count());
+  const int left_hip = human_skeleton().index("left_hip"), left_knee = human_skeleton().index("left_knee");
+  const int left_ankle = human_skeleton().index("left_ankle"), head = human_skeleton().index("head");
   proportions.scales[left_hip] = 0.5f;  // a thigh of half the length and girth
   proportions.scales[head] = 2.0f;
   // Every vertex weighted wholly to one joint, so each moves exactly as its joint's region.
-  const JointIndices joints = JointIndices::NullaryExpr(model.vertex_count(), 1, [](Eigen::Index v, Eigen::Index) { return static_cast<std::int32_t>(v % kJointCount); });
+  const JointIndices joints = JointIndices::NullaryExpr(model.vertex_count(), 1, [](Eigen::Index v, Eigen::Index) { return static_cast<std::int32_t>(v % human_skeleton().joint_count()); });
   const JointWeights weights = JointWeights::Ones(model.vertex_count(), 1);
-  const ShapedBody out = restyled(body, proportions, joints, weights);
+  const ShapedBody out = restyled(body, proportions, human_skeleton().joint_parents(), joints, weights);
   const Eigen::RowVector3f thigh = body.joints.row(left_knee) - body.joints.row(left_hip);
   EXPECT_TRUE(out.joints.row(left_knee).isApprox(body.joints.row(left_hip) + 0.5f * thigh, 1e-6f));
   // The shin keeps its length and moves with the knee.
@@ -52,15 +52,15 @@ TEST(Proportions, DrawsStayInTheirRangesAndBothSidesAlike) {
   const float max = 1.6f;
   for (int draw = 0; draw < 300; ++draw) {
     const Proportions p = sample_proportions(random, max);
-    for (int j = 0; j < kJointCount; ++j) {
-      if (j == skeleton_joint_index("head")) {
+    for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+      if (j == human_skeleton().index("head")) {
         EXPECT_GE(p.scales[j], 1.0f / std::sqrt(max) - 1e-6f);
         EXPECT_LE(p.scales[j], max * max + 1e-6f);
       } else {
         EXPECT_GE(p.scales[j], 1.0f / (max * 1.05f) - 1e-6f);
         EXPECT_LE(p.scales[j], max * 1.05f + 1e-6f);
       }
-      const int other = mirrored_joint(j);
+      const int other = human_skeleton().mirrored(j);
       EXPECT_LE(std::abs(std::log(p.scales[j] / p.scales[other])), 2 * std::log(1.05) + 1e-6) << j;
     }
   }

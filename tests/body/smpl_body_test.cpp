@@ -49,7 +49,7 @@ TEST_F(SyntheticSmpl, ShapeAndJointsMatchHandComputation) {
 TEST_F(SyntheticSmpl, RestPoseReproducesTheShapedMesh) {
   const SmplBody body(path);
   const ShapedBody shaped = body.shaped({0.3f, 0.1f, -0.2f, 0.0f});
-  const PosedBody posed = body.posed(shaped, Pose::rest());
+  const PosedBody posed = body.posed(shaped, Pose::rest(human_skeleton()));
   EXPECT_TRUE(posed.vertices.isApprox(shaped.vertices, 1e-6f));
   EXPECT_TRUE(posed.joints.isApprox(shaped.joints, 1e-6f));
 }
@@ -57,9 +57,9 @@ TEST_F(SyntheticSmpl, RestPoseReproducesTheShapedMesh) {
 TEST_F(SyntheticSmpl, ElbowRotationWithPoseBlendShapesMatchesHandComputation) {
   const SmplBody body(path);
   const ShapedBody shaped = body.shaped({0, 0, 0, 0});
-  const int elbow = skeleton_joint_index("left_elbow");
-  const int wrist = skeleton_joint_index("left_wrist");
-  Pose pose = Pose::rest();
+  const int elbow = human_skeleton().index("left_elbow");
+  const int wrist = human_skeleton().index("left_wrist");
+  Pose pose = Pose::rest(human_skeleton());
   const Eigen::Matrix3f r = Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitZ()).toRotationMatrix();
   pose.rotations[elbow] = r;
   const PosedBody posed = body.posed(shaped, pose);
@@ -84,7 +84,7 @@ TEST_F(SyntheticSmpl, ElbowRotationWithPoseBlendShapesMatchesHandComputation) {
     EXPECT_TRUE(posed.vertices.row(v).transpose().isApprox(expected, 1e-5f)) << v;
   }
   // The other arm is not rotated: only its pose blend shape applies.
-  const int right_wrist = skeleton_joint_index("right_wrist");
+  const int right_wrist = human_skeleton().index("right_wrist");
   EXPECT_TRUE(posed.vertices.row(6 * right_wrist).transpose().isApprox(corrected(6 * right_wrist), 1e-6f));
   EXPECT_TRUE(posed.joints.row(wrist).isApprox((r * (shaped.joints.row(wrist).transpose() - pivot) + pivot).transpose(), 1e-5f));
 }

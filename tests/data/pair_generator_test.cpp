@@ -57,12 +57,11 @@ TEST_F(PairGeneratorTest, RestyledBodiesArePosedAsTheirOwnShapeAndRecorded) {
   options.stylised_probability = 1.0;
   const PairGenerator generator(body, options);
   const TrainingPair pair = generator.generate(/*seed=*/3, /*index=*/5);
-  ASSERT_EQ(pair.source_parameters.proportions.size(), static_cast<std::size_t>(kJointCount));
-  ASSERT_EQ(pair.reference_parameters.proportions.size(), static_cast<std::size_t>(kJointCount));
+  ASSERT_EQ(pair.source_parameters.proportions.size(), static_cast<std::size_t>(human_skeleton().joint_count()));
+  ASSERT_EQ(pair.reference_parameters.proportions.size(), static_cast<std::size_t>(human_skeleton().joint_count()));
   EXPECT_NE(pair.source_parameters.proportions, pair.reference_parameters.proportions);
-  Proportions proportions;
-  std::copy(pair.source_parameters.proportions.begin(), pair.source_parameters.proportions.end(), proportions.scales.begin());
-  const ShapedBody shape_a = restyled(body->shaped(pair.source_parameters.shape), proportions, body->vertex_joints(), body->vertex_weights());
+  const Proportions proportions{pair.source_parameters.proportions};
+  const ShapedBody shape_a = restyled(body->shaped(pair.source_parameters.shape), proportions, body->skeleton().joint_parents(), body->vertex_joints(), body->vertex_weights());
   const Vertices source = grounded(*body, shape_a, pair.source_parameters.pose);
   const Vertices target = grounded(*body, shape_a, pair.reference_parameters.pose);
   for (int i = 0; i < body->vertex_count(); ++i) {

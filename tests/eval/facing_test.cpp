@@ -77,7 +77,7 @@ TEST_F(TurnedBodies, ABodyTurnedRoundIsRiggedAsTheSameBody) {
     std::printf("body %d: joints %.1f mm from the turned body's (%.1f mm without facing detection)\n", static_cast<int>(index), 1000 * mismatch, 1000 * undetected);
     EXPECT_LT(mismatch, 0.01) << "body " << index;
     EXPECT_LE(mismatch, undetected + 1e-4) << "body " << index;
-    EXPECT_GT(rig.joints(skeleton_joint_index("left_hip"), 0), rig.joints(skeleton_joint_index("right_hip"), 0));
+    EXPECT_GT(rig.joints(human_skeleton().index("left_hip"), 0), rig.joints(human_skeleton().index("right_hip"), 0));
   }
 }
 

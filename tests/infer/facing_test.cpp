@@ -11,8 +11,8 @@ namespace {
 /// A stick body facing +Z, in meters: knees a little ahead of the hip-ankle line, elbows a
 /// little behind the shoulder-wrist line, toes ahead of the ankles.
 JointPositions front_facing_joints() {
-  JointPositions j(kJointCount, 3);
-  auto set = [&](const char* name, float x, float y, float z) { j.row(skeleton_joint_index(name)) << x, y, z; };
+  JointPositions j(human_skeleton().joint_count(), 3);
+  auto set = [&](const char* name, float x, float y, float z) { j.row(human_skeleton().index(name)) << x, y, z; };
   auto pair = [&](const char* side_joint, float x, float y, float z) {
     set((std::string("left_") + side_joint).c_str(), x, y, z);
     set((std::string("right_") + side_joint).c_str(), -x, y, z);
@@ -32,12 +32,12 @@ struct StickBody {
 };
 
 StickBody stick_body(const JointPositions& joints) {
-  const auto& parents = skeleton_joint_parents();
+  const auto& parents = human_skeleton().joint_parents();
   constexpr int kPerBone = 8;
   StickBody body;
-  body.points.resize((kJointCount - 1) * kPerBone, 3);
+  body.points.resize((human_skeleton().joint_count() - 1) * kPerBone, 3);
   int row = 0;
-  for (int j = 1; j < kJointCount; ++j) {
+  for (int j = 1; j < human_skeleton().joint_count(); ++j) {
     for (int k = 1; k <= kPerBone; ++k) {
       const float t = static_cast<float>(k) / kPerBone;
       body.points.row(row++) = (1 - t) * joints.row(parents[static_cast<std::size_t>(j)]) + t * joints.row(j);
@@ -50,7 +50,7 @@ StickBody stick_body(const JointPositions& joints) {
 Eigen::Matrix3f turn() { return Eigen::Vector3f(-1, 1, -1).asDiagonal(); }
 
 NetworkRig one_hot_rig(const JointPositions& joints, const std::vector<int>& owner) {
-  NetworkRig rig{FeatureMatrix::Zero(static_cast<Eigen::Index>(owner.size()), kJointCount), joints};
+  NetworkRig rig{FeatureMatrix::Zero(static_cast<Eigen::Index>(owner.size()), human_skeleton().joint_count()), joints};
   for (std::size_t v = 0; v < owner.size(); ++v) rig.weights(static_cast<Eigen::Index>(v), owner[v]) = 1.0f;
   return rig;
 }
@@ -70,10 +70,10 @@ class MirroringRigger : public PoseNetworks {
         rigs.push_back(one_hot_rig(joints_, body_.owner));
         continue;
       }
-      JointPositions believed(kJointCount, 3);
-      for (int j = 0; j < kJointCount; ++j) believed.row(j) = joints_.row(mirrored_joint(j)) * turn();
+      JointPositions believed(human_skeleton().joint_count(), 3);
+      for (int j = 0; j < human_skeleton().joint_count(); ++j) believed.row(j) = joints_.row(human_skeleton().mirrored(j)) * turn();
       std::vector<int> owner;
-      for (int j : body_.owner) owner.push_back(mirrored_joint(j));
+      for (int j : body_.owner) owner.push_back(human_skeleton().mirrored(j));
       rigs.push_back(one_hot_rig(believed, owner));
     }
     return rigs;
@@ -109,7 +109,7 @@ TEST(Facing, TheCuesTellAFrontFacingRigFromAMirroredOne) {
   front.vertices = body.points;
   away.vertices = body.points * turn();
   const std::vector<NetworkRig> rigs = rigger.rig({&front, &away});
-  const auto& names = rigger.config().joint_names;
+  const auto& names = rigger.config().skeleton.joint_names();
   const FacingCues as_read = facing_cues(front, rigs[0], names), mirrored = facing_cues(away, rigs[1], names);
   ASSERT_TRUE(as_read.found && mirrored.found);
   for (int side = 0; side < 2; ++side) {
@@ -121,7 +121,7 @@ TEST(Facing, TheCuesTellAFrontFacingRigFromAMirroredOne) {
   EXPECT_FALSE(faces_away(as_read, mirrored));  // a front-facing body stays
   EXPECT_TRUE(faces_away(mirrored, as_read));   // one facing away is turned
   // A skeleton without the joints the cues need gives no evidence either way.
-  EXPECT_FALSE(facing_cues(front, rigs[0], std::vector<std::string>(kJointCount, "bone")).found);
+  EXPECT_FALSE(facing_cues(front, rigs[0], std::vector<std::string>(human_skeleton().joint_count(), "bone")).found);
   EXPECT_FALSE(faces_away(FacingCues{}, as_read));
 }
 
@@ -148,7 +148,7 @@ TEST(Facing, ABodyFacingAwayIsTurnedAndGetsTheRigOfItsTurn) {
   EXPECT_TRUE(away.welded.mesh.vertices.isApprox(rigger.body().points));
   EXPECT_TRUE(rigs[0].joints.isApprox(rigger.joints()));
   // The left hip is the body's own left: at +X once turned to face +Z.
-  EXPECT_GT(rigs[0].joints(skeleton_joint_index("left_hip"), 0), 0.0f);
+  EXPECT_GT(rigs[0].joints(human_skeleton().index("left_hip"), 0), 0.0f);
 }
 
 TEST(Facing, AFrontFacingBodyStaysAndDetectionCanBeOff) {

@@ -20,11 +20,11 @@ namespace {
 PoseFitProblem tube_problem() {
   PoseFitProblem problem;
   problem.source_rest = test::standing_skeleton();
-  problem.parents = skeleton_joint_parent_list();
+  problem.parents = human_skeleton().joint_parents();
   std::vector<Eigen::RowVector3f> points;
   std::vector<std::array<int, 2>> joints;
   std::vector<std::array<float, 2>> weights;
-  for (int c = 1; c < kJointCount; ++c) {
+  for (int c = 1; c < human_skeleton().joint_count(); ++c) {
     const int p = problem.parents[static_cast<std::size_t>(c)];
     const Eigen::Vector3f a = problem.source_rest.row(p), b = problem.source_rest.row(c);
     const Eigen::Vector3f axis = (b - a).normalized();
@@ -53,8 +53,8 @@ PoseFitProblem tube_problem() {
 
 Transforms random_pose(const PoseFitProblem& problem, double degrees, std::uint64_t seed) {
   Random random(seed);
-  std::vector<Eigen::Matrix3f> rotations(kJointCount, Eigen::Matrix3f::Identity());
-  for (int j = 1; j < kJointCount; ++j) {
+  std::vector<Eigen::Matrix3f> rotations(human_skeleton().joint_count(), Eigen::Matrix3f::Identity());
+  for (int j = 1; j < human_skeleton().joint_count(); ++j) {
     rotations[static_cast<std::size_t>(j)] =
         rotation_from_euler_degrees({static_cast<float>(random.uniform(-degrees, degrees)), static_cast<float>(random.uniform(-degrees, degrees)),
                                      static_cast<float>(random.uniform(-degrees, degrees))});
@@ -71,7 +71,7 @@ TEST(PoseFitting, JacobianMatchesFiniteDifferences) {
   const Transforms at = random_pose(problem, 30.0, 1);
   const Eigen::MatrixXd jacobian = skinned_jacobian(problem, at);
   ASSERT_EQ(jacobian.rows(), 3 * problem.source.rows());
-  ASSERT_EQ(jacobian.cols(), 3 * kJointCount + 3);
+  ASSERT_EQ(jacobian.cols(), 3 * human_skeleton().joint_count() + 3);
   const double h = 1e-3;
   const Vertices base = skinned(problem, at);
   double worst = 0.0;
@@ -98,7 +98,7 @@ TEST(PoseFitting, RecoversAPerturbedPoseFromTheReferenceSurface) {
   problem.reference_joints = posed_joints(problem.source_rest, truth);
   // The networks' guess: every joint off by up to ~8°, the body shifted by 2 cm.
   Random random(3);
-  Eigen::VectorXd offset(3 * kJointCount + 3);
+  Eigen::VectorXd offset(3 * human_skeleton().joint_count() + 3);
   for (Eigen::Index i = 0; i < offset.size(); ++i) offset[i] = random.uniform(-0.08, 0.08);
   offset.tail<3>() << 0.02, 0.0, -0.02;
   const Transforms start = apply_increments(problem, truth, offset);
@@ -154,7 +154,7 @@ TEST(PoseFitting, MismatchedInputIsAnError) {
   problem.reference_joints = problem.source_rest;
   PoseFitOptions options;
   options.iterations = 1;
-  EXPECT_THROW(fit_pose(problem, Transforms(kJointCount, Eigen::Matrix4f::Identity()), options), InvalidInputError);
+  EXPECT_THROW(fit_pose(problem, Transforms(human_skeleton().joint_count(), Eigen::Matrix4f::Identity()), options), InvalidInputError);
   problem.reference_parts.assign(static_cast<std::size_t>(problem.reference.rows()), 0);
   EXPECT_THROW(fit_pose(problem, Transforms(3, Eigen::Matrix4f::Identity()), options), InvalidInputError);
 }

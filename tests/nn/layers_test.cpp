@@ -164,14 +164,14 @@ TEST(MeshTopology, RingsArePaddedOneRingsAndPointCloudsUseKnn) {
 
 TEST(SkeletonEdgeConv, NeighboursAreParentAndChildren) {
   const NetworkConfig config = NetworkConfig::standard();
-  const torch::Tensor neighbors = skeleton_neighbors(config.joint_parents);
+  const torch::Tensor neighbors = skeleton_neighbors(config.skeleton.joint_parents());
   EXPECT_EQ(neighbors.size(0), 24);
   EXPECT_EQ(neighbors.size(1), 4);  // spine3: spine2, neck, both collars
   EXPECT_EQ(neighbors[9][0].item<int64_t>(), 6);
   EXPECT_EQ(neighbors[0][0].item<int64_t>(), 1);
   EXPECT_EQ(neighbors[22][0].item<int64_t>(), 20);  // a leaf: only its parent
   EXPECT_EQ(neighbors[22][3].item<int64_t>(), 20);
-  SkeletonEdgeConv conv(6, 9, config.joint_parents);
+  SkeletonEdgeConv conv(6, 9, config.skeleton.joint_parents());
   EXPECT_EQ(conv->forward(torch::randn({3, 24, 6})).sizes(), (std::vector<int64_t>{3, 24, 9}));
 }
 

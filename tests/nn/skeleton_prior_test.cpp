@@ -19,7 +19,7 @@ JointPositions to_joints(const torch::Tensor& t) {
 
 struct Batch {
   torch::Tensor vertices, weights, source, reference;
-  std::vector<int> parents = NetworkConfig::standard().joint_parents;
+  std::vector<int> parents = NetworkConfig::standard().skeleton.joint_parents();
 
   Batch() {
     torch::manual_seed(7);

@@ -28,12 +28,35 @@ struct Sphere {
 
 TEST(NetworkConfig, MatchesTheBodySkeletonAndRoundTrips) {
   const NetworkConfig config = NetworkConfig::standard();
-  EXPECT_EQ(config.joint_names, skeleton_joint_name_list());
-  EXPECT_EQ(config.joint_parents, skeleton_joint_parent_list());
+  EXPECT_EQ(config.skeleton, human_skeleton());
   EXPECT_EQ(config_to_json(config_from_json(config_to_json(test::tiny_network()))), config_to_json(test::tiny_network()));
   nlohmann::json broken = config_to_json(config);
-  broken["joint_parents"][3] = 7;
+  broken["skeleton"]["joint_parents"][3] = 7;
   EXPECT_THROW(config_from_json(broken), InvalidInputError);
+}
+
+TEST(NetworkConfig, AConfigFromBeforeSkeletonsWereDataIsTheHumanOne) {
+  nlohmann::json old = config_to_json(NetworkConfig::standard());
+  old.erase("skeleton");
+  old["joint_names"] = human_skeleton().joint_names();
+  old["joint_parents"] = human_skeleton().joint_parents();
+  EXPECT_EQ(config_from_json(old).skeleton, human_skeleton());
+  old["joint_names"][0] = "root";  // not the human skeleton, and no family to say what it is
+  EXPECT_THROW(config_from_json(old), InvalidInputError);
+}
+
+TEST(NetworkConfig, AnotherSkeletonSizesTheNetworksAndTravelsWithTheConfig) {
+  const Skeleton tripod("tripod", {"hub", "left_leg", "right_leg", "tail"}, {-1, 0, 0, 0});
+  NetworkConfig config = test::tiny_network();
+  config.skeleton = tripod;
+  config.sparse_top_k = 2;
+  EXPECT_EQ(config_from_json(config_to_json(config)).skeleton, tripod);
+  torch::manual_seed(0);
+  SkinposeModel model(config);
+  const Sphere s;
+  const RigPrediction rig = model->rigging->forward(s.vertices, s.rings);
+  EXPECT_EQ(rig.joints.sizes(), (std::vector<int64_t>{1, 4, 3}));
+  EXPECT_EQ(rig.confidences.sizes(), (std::vector<int64_t>{1, s.mesh.vertex_count(), 4}));
 }
 
 TEST(SkinposeModel, OutputShapesAndSparseWeights) {

@@ -146,8 +146,8 @@ std::filesystem::path ScratchDir::write(std::string_view name, std::string_view 
 }
 
 JointPositions standing_skeleton() {
-  JointPositions joints(kJointCount, 3);
-  const auto set = [&](const char* name, float x, float y, float z) { joints.row(skeleton_joint_index(name)) << x, y, z; };
+  JointPositions joints(human_skeleton().joint_count(), 3);
+  const auto set = [&](const char* name, float x, float y, float z) { joints.row(human_skeleton().index(name)) << x, y, z; };
   set("pelvis", 0, 1.0f, 0);
   set("spine1", 0, 1.1f, 0), set("spine2", 0, 1.25f, 0), set("spine3", 0, 1.4f, 0), set("neck", 0, 1.55f, 0), set("head", 0, 1.65f, 0);
   for (const float side : {1.0f, -1.0f}) {
@@ -191,28 +191,28 @@ Mesh ellipsoid_body() {
 
 Mesh skinned_ellipsoid_body() {
   const JointPositions joints = standing_skeleton();
-  const auto& parents = skeleton_joint_parents();
+  const auto& parents = human_skeleton().joint_parents();
   Mesh body;
   body.vertices.resize(0, 3);
   body.triangles.resize(0, 3);
   std::vector<int> owner;  // the joint each ellipsoid's vertices follow
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     const int parent = parents[static_cast<std::size_t>(j)];
     if (parent < 0) continue;
-    const std::string_view name = skeleton_joint_names()[static_cast<std::size_t>(j)];
+    const std::string_view name = human_skeleton().name(static_cast<std::size_t>(j));
     const bool limb = name.find("knee") != std::string_view::npos || name.find("ankle") != std::string_view::npos ||
                       name.find("elbow") != std::string_view::npos || name.find("wrist") != std::string_view::npos;
     const float radius = name.find("spine") != std::string_view::npos ? 0.12f : name.find("foot") != std::string_view::npos ? 0.04f : limb ? 0.055f : 0.05f;
     append_ellipsoid(body, joints.row(parent).transpose(), joints.row(j).transpose(), radius);
     owner.resize(static_cast<std::size_t>(body.vertices.rows()), parent);
   }
-  const Eigen::Vector3f head = joints.row(skeleton_joint_index("head")).transpose();
+  const Eigen::Vector3f head = joints.row(human_skeleton().index("head")).transpose();
   append_ellipsoid(body, head + Eigen::Vector3f(0, 0.02f, 0.01f), head + Eigen::Vector3f(0, 0.1f, 0.01f), 0.09f);
-  owner.resize(static_cast<std::size_t>(body.vertices.rows()), skeleton_joint_index("head"));
+  owner.resize(static_cast<std::size_t>(body.vertices.rows()), human_skeleton().index("head"));
 
   Skin skin;
-  for (int j = 0; j < kJointCount; ++j) {
-    skin.joint_names.emplace_back(skeleton_joint_names()[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+    skin.joint_names.emplace_back(human_skeleton().name(static_cast<std::size_t>(j)));
     skin.joint_parents.push_back(parents[static_cast<std::size_t>(j)]);
     Eigen::Matrix4f inverse_bind = Eigen::Matrix4f::Identity();
     inverse_bind.block<3, 1>(0, 3) = -joints.row(j).transpose();

@@ -52,21 +52,21 @@ const std::array<KeyPose, kAnatomicalPoseCount>& key_poses() {
 std::string_view anatomical_pose_name(AnatomicalPose pose) { return key_poses()[static_cast<std::size_t>(pose)].name; }
 
 Pose anatomical_pose(AnatomicalPose pose, float jitter_degrees, Random& random) {
-  std::array<Eigen::Vector3f, kJointCount> angles;
-  angles.fill(Eigen::Vector3f::Zero());
+  const Skeleton& skeleton = human_skeleton();
+  std::vector<Eigen::Vector3f> angles(static_cast<std::size_t>(skeleton.joint_count()), Eigen::Vector3f::Zero());
   for (const JointAngles& entry : key_poses()[static_cast<std::size_t>(pose)].angles) {
-    const int joint = skeleton_joint_index(entry.joint);
+    const int joint = skeleton.index(entry.joint);
     angles[joint] = {entry.x, entry.y, entry.z};
-    const int mirror = mirrored_joint(joint);
+    const int mirror = skeleton.mirrored(joint);
     if (mirror != joint) angles[mirror] = {entry.x, -entry.y, -entry.z};  // across x = 0: y and z flip
   }
-  Pose result;
-  for (int j = 0; j < kJointCount; ++j) {
+  Pose result = Pose::rest(skeleton);
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
     Eigen::Vector3f jittered = angles[j];
     for (int axis = 0; axis < 3; ++axis) jittered[axis] += static_cast<float>(random.uniform(-1.0, 1.0)) * jitter_degrees;
     result.rotations[j] = rotation_from_euler_degrees(jittered);
   }
-  return random.chance(0.5) ? mirrored(result) : result;
+  return random.chance(0.5) ? mirrored(result, skeleton) : result;
 }
 
 }  // namespace skinpose

@@ -50,14 +50,16 @@ const std::vector<Pose>& BodyModel::held_out_poses() const {
   return none;
 }
 
+std::optional<Pose> BodyModel::sample_own_pose(Random& /*random*/, bool /*held_out*/, std::string* /*source*/) const { return std::nullopt; }
+
 PosedBody BodyModel::posed_natively(const ShapedBody& body, const Pose& pose, float /*perturbation_degrees*/, Random& /*random*/) const {
   return posed(body, pose);
 }
 
 Rig BodyModel::rig(const JointPositions& joints) const {
   Rig rig;
-  rig.joint_names = skeleton_joint_name_list();
-  rig.joint_parents = skeleton_joint_parent_list();
+  rig.joint_names = skeleton().joint_names();
+  rig.joint_parents = skeleton().joint_parents();
   rig.joints = joints;
   rig.vertex_joints = vertex_joints();
   rig.vertex_weights = vertex_weights();

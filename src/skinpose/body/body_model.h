@@ -1,9 +1,11 @@
 #pragma once
 /// \file body_model.h
-/// What the pair generator needs of a parametric body (MakeHuman, SMPL): shapes to sample,
-/// a rest mesh and skeleton per shape, fixed skinning weights, and posing.
+/// What the pair generator needs of a parametric body (MakeHuman, SMPL, SMAL, the procedural
+/// quadruped): its skeleton, shapes to sample, a rest mesh and joints per shape, fixed
+/// skinning weights, and posing.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,7 @@ namespace skinpose {
 /// One body shape at rest, in meters, Y up, facing +Z.
 struct ShapedBody {
   Vertices vertices;      ///< [V,3] at the model's resolution
-  JointPositions joints;  ///< [24,3] rest joints of this shape
+  JointPositions joints;  ///< [J,3] rest joints of this shape
   /// [B,3] rest heads of the bones of the model's own full rig (MakeHuman: 163), in the
   /// order its native skinning uses; empty for a model without one
   Vertices bone_heads;
@@ -27,7 +29,7 @@ struct ShapedBody {
 /// A shaped body in a pose.
 struct PosedBody {
   Vertices vertices;      ///< [V,3]
-  JointPositions joints;  ///< [24,3] posed joint positions
+  JointPositions joints;  ///< [J,3] posed joint positions
 };
 
 class BodyModel {
@@ -37,9 +39,12 @@ class BodyModel {
   /// "makehuman:DIR (2000 of 13380 vertices)": for manifests and logs.
   virtual std::string description() const = 0;
 
+  /// The skeleton its poses, joints and weights refer to.
+  virtual const Skeleton& skeleton() const = 0;
+
   /// triangles [F,3] over the model's V vertices
   virtual const Triangles& triangles() const = 0;
-  /// Skinning weights over the 24 joints, at most 4 per vertex, rows summing to 1
+  /// Skinning weights over the skeleton's joints, at most 4 per vertex, rows summing to 1
   ///   vertex_joints / vertex_weights [V,4]
   virtual const JointIndices& vertex_joints() const = 0;
   virtual const JointWeights& vertex_weights() const = 0;
@@ -62,6 +67,11 @@ class BodyModel {
   /// Whether the body may be restyled (body/proportions.h: its parts scaled about their joints).
   virtual bool restylable() const { return true; }
 
+  /// A body with a pose space of its own (the quadruped: gaits, lying, rearing, …) draws a
+  /// pose from it here (from its held-out part when `held_out`) and names where it came from
+  /// in `source`; nullopt (the default): the pair generator's human sources.
+  virtual std::optional<Pose> sample_own_pose(Random& random, bool held_out, std::string* source) const;
+
   /// Poses that come with the model for training (MakeHuman's BVH files less the held-out
   /// ones); empty when it has none.
   virtual const std::vector<Pose>& pose_library() const;
@@ -69,7 +79,7 @@ class BodyModel {
   /// protocol's (docs/training_data.md lists them).
   virtual const std::vector<Pose>& held_out_poses() const;
 
-  /// The ground-truth rig: the 24 joints at `joints` [24,3] (rest or posed) with the
+  /// The ground-truth rig: the skeleton's joints at `joints` [J,3] (rest or posed) with the
   /// model's weights.
   Rig rig(const JointPositions& joints) const;
 };

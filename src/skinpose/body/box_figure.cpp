@@ -22,7 +22,7 @@ std::vector<std::vector<int>> parts_by_name(const std::vector<std::vector<std::s
   std::vector<std::vector<int>> parts;
   for (const auto& part : names) {
     std::vector<int>& joints = parts.emplace_back();
-    for (const std::string_view name : part) joints.push_back(skeleton_joint_index(name));
+    for (const std::string_view name : part) joints.push_back(human_skeleton().index(name));
   }
   return parts;
 }
@@ -124,8 +124,8 @@ BoxFigureBody::BoxFigureBody(std::shared_ptr<const BodyModel> base, BoxLayout la
     const double per_box = static_cast<double>(vertices) / part_count;
     subdivisions_ = std::max(1, static_cast<int>(std::lround(std::sqrt(std::max(0.0, per_box - 2.0) / 6.0))));
   }
-  std::vector<int> part_of_joint(kJointCount, -1);
-  bends_.assign(kJointCount, true);
+  std::vector<int> part_of_joint(human_skeleton().joint_count(), -1);
+  bends_.assign(human_skeleton().joint_count(), true);
   for (int p = 0; p < part_count; ++p) {
     for (std::size_t k = 0; k < parts[static_cast<std::size_t>(p)].size(); ++k) {
       const int joint = parts[static_cast<std::size_t>(p)][k];
@@ -145,7 +145,7 @@ BoxFigureBody::BoxFigureBody(std::shared_ptr<const BodyModel> base, BoxLayout la
   for (int p = 0; p < part_count; ++p) {
     if (base_part_vertices_[static_cast<std::size_t>(p)].empty()) {
       throw InvalidInputError(fmt::format("{}: no body vertex belongs to the part of joint '{}'", box_layout_name(layout_),
-                                          skeleton_joint_names()[static_cast<std::size_t>(parts[static_cast<std::size_t>(p)][0])]));
+                                          human_skeleton().name(parts[static_cast<std::size_t>(p)][0])));
     }
   }
 
@@ -201,11 +201,11 @@ ShapedBody BoxFigureBody::shaped(const std::vector<float>& shape) const {
 }
 
 PosedBody BoxFigureBody::posed(const ShapedBody& body, const Pose& pose) const {
-  std::vector<Eigen::Matrix3f> rotations(pose.rotations.begin(), pose.rotations.end());
-  for (int j = 0; j < kJointCount; ++j) {
+  std::vector<Eigen::Matrix3f> rotations = pose.rotations;
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     if (!bends_[static_cast<std::size_t>(j)]) rotations[static_cast<std::size_t>(j)].setIdentity();
   }
-  const Transforms transforms = skinning_transforms(body.joints, skeleton_joint_parent_list(), rotations);
+  const Transforms transforms = skinning_transforms(body.joints, human_skeleton().joint_parents(), rotations);
   return {skin_vertices(body.vertices, vertex_joints_, vertex_weights_, transforms), posed_joints(body.joints, transforms)};
 }
 

@@ -35,6 +35,7 @@ class BoxFigureBody final : public BodyModel {
   BoxFigureBody(std::shared_ptr<const BodyModel> base, BoxLayout layout, int vertices = 0);
 
   std::string description() const override;
+  const Skeleton& skeleton() const override { return human_skeleton(); }
   const Triangles& triangles() const override { return triangles_; }
   const JointIndices& vertex_joints() const override { return vertex_joints_; }
   const JointWeights& vertex_weights() const override { return vertex_weights_; }

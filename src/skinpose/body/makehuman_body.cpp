@@ -33,10 +33,10 @@ std::vector<std::string> sided(const std::vector<std::string>& bones, const char
 const MakeHumanJointMapping& makehuman_joint_mapping() {
   static const MakeHumanJointMapping mapping = [] {
     MakeHumanJointMapping m;
-    m.kept_bones.resize(kJointCount);
-    m.position_bones.resize(kJointCount);
+    m.kept_bones.resize(human_skeleton().joint_count());
+    m.position_bones.resize(human_skeleton().joint_count());
     auto set = [&](const char* joint, std::vector<std::string> kept, std::vector<std::string> position) {
-      const int j = skeleton_joint_index(joint);
+      const int j = human_skeleton().index(joint);
       m.kept_bones[j] = std::move(kept);
       m.position_bones[j] = std::move(position);
     };
@@ -100,11 +100,10 @@ MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vec
   // Skinning weights: every bone's weights go to the joint of its nearest kept ancestor.
   const MakeHumanJointMapping& mapping = makehuman_joint_mapping();
   std::map<std::string, int> joint_of_kept;
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     for (const std::string& bone : mapping.kept_bones[j]) joint_of_kept[data_->bone(bone).name] = j;
   }
-  std::vector<std::array<double, kJointCount>> accumulated(kMakeHumanBodyVertexCount);
-  for (auto& row : accumulated) row.fill(0.0);
+  std::vector<std::vector<double>> accumulated(kMakeHumanBodyVertexCount, std::vector<double>(static_cast<std::size_t>(human_skeleton().joint_count()), 0.0));
   for (const auto& [bone_name, pairs] : data_->bone_weights()) {
     std::string bone = bone_name;
     while (!joint_of_kept.contains(bone)) {
@@ -121,13 +120,13 @@ MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vec
   for (int v = 0; v < kMakeHumanBodyVertexCount; ++v) {
     const double total = std::accumulate(accumulated[v].begin(), accumulated[v].end(), 0.0);
     if (total <= 0.0) throw InvalidInputError(fmt::format("{}: body vertex {} has no skin weight", data_->directory().string(), v));
-    std::array<int, kJointCount> order;
+    std::vector<int> order(static_cast<std::size_t>(human_skeleton().joint_count()));
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + kInfluences, order.end(),
                       [&](int a, int b) { return accumulated[v][a] > accumulated[v][b] || (accumulated[v][a] == accumulated[v][b] && a < b); });
     double kept = 0.0;
     int nonzero = 0;
-    for (int j = 0; j < kJointCount; ++j) nonzero += accumulated[v][j] > 0.0;
+    for (int j = 0; j < human_skeleton().joint_count(); ++j) nonzero += accumulated[v][j] > 0.0;
     for (int k = 0; k < kInfluences; ++k) kept += accumulated[v][order[k]];
     const double dropped = 1.0 - kept / total;
     dropped_sum += dropped;
@@ -150,9 +149,9 @@ MakeHumanBody::MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vec
   morphed_vertices_ = body_vertices_;
   std::map<std::int32_t, std::int32_t> morphed_index;
   for (std::size_t i = 0; i < body_vertices_.size(); ++i) morphed_index[body_vertices_[i]] = static_cast<std::int32_t>(i);
-  joint_sources_.resize(kJointCount);
-  std::vector<std::vector<float>> joint_source_weights(kJointCount);
-  for (int j = 0; j < kJointCount; ++j) {
+  joint_sources_.resize(human_skeleton().joint_count());
+  std::vector<std::vector<float>> joint_source_weights(human_skeleton().joint_count());
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     const auto& bones = mapping.position_bones[j];
     for (const std::string& bone : bones) {
       const auto& vertices = data_->joint_vertices(data_->bone(bone).head);
@@ -216,8 +215,8 @@ ShapedBody MakeHumanBody::shaped(const std::vector<float>& shape) const {
   morphed *= kMetersPerUnit;
   ShapedBody body;
   body.vertices = morphed.topRows(static_cast<Eigen::Index>(body_vertices_.size()));
-  body.joints = JointPositions::Zero(kJointCount, 3);
-  for (int j = 0; j < kJointCount; ++j) {
+  body.joints = JointPositions::Zero(human_skeleton().joint_count(), 3);
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     for (std::size_t s = 0; s < joint_sources_[j].size(); ++s) body.joints.row(j) += joint_source_weights_[j][s] * morphed.row(joint_sources_[j][s]);
   }
   body.bone_heads = Vertices::Zero(static_cast<Eigen::Index>(bone_head_sources_.size()), 3);
@@ -229,8 +228,7 @@ ShapedBody MakeHumanBody::shaped(const std::vector<float>& shape) const {
 }
 
 PosedBody MakeHumanBody::posed(const ShapedBody& body, const Pose& pose) const {
-  const Transforms transforms = skinning_transforms(body.joints, skeleton_joint_parent_list(),
-                                                    std::vector<Eigen::Matrix3f>(pose.rotations.begin(), pose.rotations.end()));
+  const Transforms transforms = skinning_transforms(body.joints, human_skeleton().joint_parents(), pose.rotations);
   return {skin_vertices(body.vertices, vertex_joints_, vertex_weights_, transforms), posed_joints(body.joints, transforms)};
 }
 

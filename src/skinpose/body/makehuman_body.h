@@ -41,6 +41,7 @@ class MakeHumanBody final : public BodyModel {
   MakeHumanBody(std::shared_ptr<const MakeHumanData> data, std::vector<std::int32_t> body_vertices = {}, Triangles triangles = {});
 
   std::string description() const override;
+  const Skeleton& skeleton() const override { return human_skeleton(); }
   const Triangles& triangles() const override { return triangles_; }
   const JointIndices& vertex_joints() const override { return vertex_joints_; }
   const JointWeights& vertex_weights() const override { return vertex_weights_; }

@@ -54,7 +54,7 @@ MakeHumanNativeSkinning::MakeHumanNativeSkinning(const MakeHumanData& data, cons
 
   const MakeHumanJointMapping& mapping = makehuman_joint_mapping();
   std::map<std::string, int> kept_joint;
-  for (int j = 0; j < kJointCount; ++j) {
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     for (const std::string& bone : mapping.kept_bones[j]) kept_joint[bone] = j;
   }
   auto joint_position = [&](const std::string& joint) {
@@ -87,8 +87,8 @@ MakeHumanNativeSkinning::MakeHumanNativeSkinning(const MakeHumanData& data, cons
     twists_.push_back({at("wrist"), at("lowerarm02"), at("lowerarm02")});
     twists_.push_back({at("foot"), at("lowerleg02"), at("lowerleg02")});
   }
-  position_bones_.resize(kJointCount);
-  for (int j = 0; j < kJointCount; ++j) {
+  position_bones_.resize(human_skeleton().joint_count());
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     for (const std::string& bone : mapping.position_bones[j]) position_bones_[j].push_back(index.at(data.bone(bone).name));
   }
 
@@ -116,9 +116,9 @@ MakeHumanNativeSkinning::MakeHumanNativeSkinning(const MakeHumanData& data, cons
 }
 
 std::vector<Eigen::Matrix3d> MakeHumanNativeSkinning::bone_rotations(const Pose& pose, float perturbation_degrees, Random& random) const {
-  std::array<Eigen::Matrix3d, kJointCount> world;  // each region's intended world rotation
-  for (int j = 0; j < kJointCount; ++j) {
-    const int parent = skeleton_joint_parents()[j];
+  std::vector<Eigen::Matrix3d> world(static_cast<std::size_t>(human_skeleton().joint_count()));  // each region's intended world rotation
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+    const int parent = human_skeleton().parent(j);
     const Eigen::Matrix3d local = pose.rotations[j].cast<double>();
     world[j] = parent < 0 ? local : Eigen::Matrix3d(world[parent] * local);
   }
@@ -184,8 +184,8 @@ PosedBody MakeHumanNativeSkinning::posed(const ShapedBody& body, const std::vect
     }
     posed.vertices.row(v) = out.transpose().cast<float>();
   }
-  posed.joints = JointPositions::Zero(kJointCount, 3);
-  for (int j = 0; j < kJointCount; ++j) {
+  posed.joints = JointPositions::Zero(human_skeleton().joint_count(), 3);
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const int b : position_bones_[j]) sum += posed_head[b];
     posed.joints.row(j) = (sum / static_cast<double>(position_bones_[j].size())).transpose().cast<float>();

@@ -73,8 +73,8 @@ Pose makehuman_pose_from_bvh(const MakeHumanData& data, const BvhFrame& frame) {
                                          : Eigen::Matrix3d(global_of(b.parent) * rest.rotation(b.parent).transpose() * rest.rotation(bone) * p);
     return global[bone] = g;
   };
-  std::array<Eigen::Matrix3d, kJointCount> world;
-  for (int j = 0; j < kJointCount; ++j) {
+  std::vector<Eigen::Matrix3d> world(static_cast<std::size_t>(human_skeleton().joint_count()));
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
     const std::string& bone = makehuman_pose_bones()[j];
     world[j] = global_of(bone) * rest.rotation(bone).transpose();
   }
@@ -83,9 +83,9 @@ Pose makehuman_pose_from_bvh(const MakeHumanData& data, const BvhFrame& frame) {
   const Eigen::Vector3d forward = world[0] * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d heading = std::hypot(forward.x(), forward.z()) > 1e-3 ? forward : Eigen::Vector3d(world[0] * Eigen::Vector3d::UnitY());
   const Eigen::Matrix3d upright = Eigen::AngleAxisd(std::atan2(heading.x(), heading.z()), Eigen::Vector3d::UnitY()).toRotationMatrix();
-  Pose pose;
-  for (int j = 0; j < kJointCount; ++j) {
-    const int parent = skeleton_joint_parents()[j];
+  Pose pose = Pose::rest(human_skeleton());
+  for (int j = 0; j < human_skeleton().joint_count(); ++j) {
+    const int parent = human_skeleton().parent(j);
     if (parent < 0) {
       pose.rotations[j] = upright.cast<float>();
       continue;

@@ -10,9 +10,9 @@
 
 namespace skinpose {
 
-Pose Pose::rest() {
+Pose Pose::rest(int joint_count) {
   Pose pose;
-  pose.rotations.fill(Eigen::Matrix3f::Identity());
+  pose.rotations.assign(static_cast<std::size_t>(joint_count), Eigen::Matrix3f::Identity());
   return pose;
 }
 
@@ -23,10 +23,10 @@ Eigen::Matrix3f rotation_from_euler_degrees(const Eigen::Vector3f& degrees) {
       .toRotationMatrix();
 }
 
-Pose mirrored(const Pose& pose) {
+Pose mirrored(const Pose& pose, const Skeleton& skeleton) {
   const Eigen::Matrix3f flip = Eigen::Vector3f(-1, 1, 1).asDiagonal();
-  Pose result;
-  for (int j = 0; j < kJointCount; ++j) result.rotations[mirrored_joint(j)] = flip * pose.rotations[j] * flip;
+  Pose result = Pose::rest(pose.joint_count());
+  for (int j = 0; j < pose.joint_count(); ++j) result.rotations[skeleton.mirrored(j)] = flip * pose.rotations[j] * flip;
   return result;
 }
 
@@ -40,12 +40,12 @@ nlohmann::json pose_to_json(const Pose& pose) {
   return json;
 }
 
-Pose pose_from_json(const nlohmann::json& json) {
-  if (!json.is_array() || json.size() != kJointCount) {
-    throw InvalidInputError(fmt::format("pose: expected {} axis-angle vectors", kJointCount));
+Pose pose_from_json(const nlohmann::json& json, int joint_count) {
+  if (!json.is_array() || json.size() != static_cast<std::size_t>(joint_count)) {
+    throw InvalidInputError(fmt::format("pose: expected {} axis-angle vectors", joint_count));
   }
-  Pose pose;
-  for (int j = 0; j < kJointCount; ++j) {
+  Pose pose = Pose::rest(joint_count);
+  for (int j = 0; j < joint_count; ++j) {
     const auto& entry = json.at(static_cast<std::size_t>(j));
     if (!entry.is_array() || entry.size() != 3) throw InvalidInputError(fmt::format("pose: joint {} is not a 3-vector", j));
     const Eigen::Vector3f vector(entry[0].get<float>(), entry[1].get<float>(), entry[2].get<float>());

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "skinpose/util/error.h"
+
 namespace skinpose {
 namespace {
 
@@ -22,21 +26,24 @@ double log_uniform(Random& random, double low, double high) { return std::exp(ra
 }  // namespace
 
 Proportions sample_proportions(Random& random, float max_scale) {
-  Proportions out = Proportions::natural();
+  Proportions out = Proportions::natural(human_skeleton().joint_count());
   const double max = std::max(1.0f, max_scale);
   for (const std::vector<int>& part : scaled_parts()) {
     const double scale = log_uniform(random, 1.0 / max, max);
     for (const int j : part) out.scales[j] = static_cast<float>(scale * log_uniform(random, 1.0 / 1.05, 1.05));
   }
-  out.scales[skeleton_joint_index("head")] = static_cast<float>(log_uniform(random, 1.0 / std::sqrt(max), max * max));
+  out.scales[human_skeleton().index("head")] = static_cast<float>(log_uniform(random, 1.0 / std::sqrt(max), max * max));
   return out;
 }
 
-ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, const JointIndices& vertex_joints, const JointWeights& vertex_weights) {
-  const auto& parents = skeleton_joint_parents();
+ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, const std::vector<int>& parents, const JointIndices& vertex_joints,
+                    const JointWeights& vertex_weights) {
   const auto& s = proportions.scales;
+  if (s.size() != parents.size() || static_cast<Eigen::Index>(parents.size()) != body.joints.rows()) {
+    throw InvalidInputError(fmt::format("restyled: {} scales, {} parents, {} joints", s.size(), parents.size(), body.joints.rows()));
+  }
   JointPositions joints = body.joints;
-  for (int j = 1; j < kJointCount; ++j) {  // parents precede their children
+  for (std::size_t j = 1; j < parents.size(); ++j) {  // parents precede their children
     const int p = parents[j];
     joints.row(j) = joints.row(p) + s[p] * (body.joints.row(j) - body.joints.row(p));
   }

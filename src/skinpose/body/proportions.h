@@ -7,7 +7,7 @@
 /// two regions meet, and each joint moves with its parent's scaled bone, so the rig stays
 /// the shape's: posing a restyled body by LBS or natively works as for any other shape.
 
-#include <array>
+#include <vector>
 
 #include "skinpose/body/body_model.h"
 #include "skinpose/body/skeleton.h"
@@ -16,16 +16,12 @@
 namespace skinpose {
 
 struct Proportions {
-  /// each joint's region scaled by this about the joint; 1 everywhere is the model's body
-  std::array<float, kJointCount> scales;
-  static Proportions natural() {
-    Proportions out;
-    out.scales.fill(1.0f);
-    return out;
-  }
+  /// [J] each joint's region scaled by this about the joint; 1 everywhere is the model's body
+  std::vector<float> scales;
+  static Proportions natural(int joint_count) { return {std::vector<float>(static_cast<std::size_t>(joint_count), 1.0f)}; }
 };
 
-/// Scales per part (the legs, the feet, the trunk, the neck, the collars, the arms and the
+/// Human scales per part (the legs, the feet, the trunk, the neck, the collars, the arms and the
 /// hands, log-uniform within [1/max_scale, max_scale], both sides alike then each jittered
 /// by up to 5 %), and the head within [1/√max_scale, max_scale²]: stylised figures' heads
 /// are mostly large.
@@ -33,9 +29,10 @@ Proportions sample_proportions(Random& random, float max_scale);
 
 /// `body` with vertex v at Σ_k w_vk (q_j + s_j (v − p_j)) over its joints j = vertex_joints
 /// (v, k): p the rest joints, s the scales, q_j = q_parent + s_parent (p_j − p_parent) the
-/// new joints (the pelvis stays). The bone heads of a full native rig move as their nearest
+/// new joints (the root stays). The bone heads of a full native rig move as their nearest
 /// vertex's blend moves them.
-///   vertex_joints / vertex_weights [V,K] the model's 24-joint skinning
-ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, const JointIndices& vertex_joints, const JointWeights& vertex_weights);
+///   parents [J]; vertex_joints / vertex_weights [V,K] the model's skinning
+ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, const std::vector<int>& parents, const JointIndices& vertex_joints,
+                    const JointWeights& vertex_weights);
 
 }  // namespace skinpose

@@ -1,28 +1,64 @@
 #pragma once
 /// \file skeleton.h
-/// The fixed 24-joint skeleton every skinpose body, rig and network uses: SMPL's joints in
-/// SMPL's order (DESIGN §3). "left" is the character's left, +X when facing +Z.
+/// A skeleton as data: joint names, parents, left/right pairs and the family of bodies it
+/// belongs to. It comes with the body model, is written into the model file, and sizes the
+/// networks. Every skeleton shares the rest conventions of DESIGN §3: meters, Y up, the body
+/// facing +Z (a quadruped's head towards +Z), the character's left at +X; a joint's frame
+/// at rest has the world's axes.
+///
+/// The human skeleton (SMPL's joints in SMPL's order) is the default; body/quadruped_body.h
+/// defines the procedural quadruped's, and SMAL files bring their own tree.
 
-#include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace skinpose {
 
-inline constexpr int kJointCount = 24;
+class Skeleton {
+ public:
+  /// Throws InvalidInputError (message starts with `family`) for an empty or unequal name and
+  /// parent list, a repeated name, or a parent that does not precede its child. Joints named
+  /// `left_X` and `right_X` are each other's mirror; every other joint is its own.
+  Skeleton(std::string family, std::vector<std::string> joint_names, std::vector<int> joint_parents);
 
-/// joint_names  [24] e.g. "pelvis", "left_hip", … "right_hand"
-const std::array<std::string_view, kJointCount>& skeleton_joint_names();
-/// joint_parents  [24], -1 for the pelvis; every parent precedes its children
-const std::array<int, kJointCount>& skeleton_joint_parents();
-/// The joint on the other side (left_hip ↔ right_hip); centre joints map to themselves.
-int mirrored_joint(int joint);
-/// Index of a joint by name; throws InvalidInputError for an unknown name.
-int skeleton_joint_index(std::string_view name);
+  /// "human", "quadruped", "smal": model files record it, so a mismatch can be refused.
+  const std::string& family() const { return family_; }
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  /// [J], −1 for the root; every parent precedes its children
+  const std::vector<int>& joint_parents() const { return joint_parents_; }
+  int joint_count() const { return static_cast<int>(joint_names_.size()); }
+  int parent(int joint) const { return joint_parents_.at(static_cast<std::size_t>(joint)); }
+  const std::string& name(int joint) const { return joint_names_.at(static_cast<std::size_t>(joint)); }
 
-/// The names and parents as vectors, as Rig and the model config store them.
-std::vector<std::string> skeleton_joint_name_list();
-std::vector<int> skeleton_joint_parent_list();
+  /// The joint on the other side (left_hip ↔ right_hip); centre joints map to themselves.
+  int mirrored(int joint) const { return mirror_.at(static_cast<std::size_t>(joint)); }
+  /// Index of a joint by name; throws InvalidInputError for an unknown name.
+  int index(std::string_view name) const;
+  std::optional<int> find(std::string_view name) const;
+
+  /// Same family, names and parents.
+  bool operator==(const Skeleton& other) const;
+
+ private:
+  std::string family_;
+  std::vector<std::string> joint_names_;
+  std::vector<int> joint_parents_;
+  std::vector<int> mirror_;
+};
+
+/// The 24-joint human skeleton every shipped human model uses (DESIGN §3).
+const Skeleton& human_skeleton();
+
+/// {"family", "joint_names", "joint_parents"}
+nlohmann::json skeleton_to_json(const Skeleton& skeleton);
+/// Throws InvalidInputError naming the missing or inconsistent field.
+Skeleton skeleton_from_json(const nlohmann::json& json);
+
+/// "human (24 joints)"
+std::string skeleton_description(const Skeleton& skeleton);
 
 }  // namespace skinpose

@@ -16,8 +16,6 @@ namespace skinpose {
 
 namespace {
 
-constexpr int kPoseFeatures = (kJointCount - 1) * 9;
-
 const NpyArray& require(const std::map<std::string, NpyArray>& arrays, const std::string& name, std::size_t dims,
                         const std::string& source) {
   const auto found = arrays.find(name);
@@ -48,22 +46,24 @@ SmplBody::SmplBody(const std::filesystem::path& path, int vertices, float beta_r
   const NpyArray& posedirs = require(arrays, "posedirs", 3, source);
   require_shape(posedirs, "posedirs", 0, n, source);
   require_shape(posedirs, "posedirs", 1, 3, source);
-  require_shape(posedirs, "posedirs", 2, kPoseFeatures, source);
+  const int joint_count = skeleton().joint_count();
+  const int pose_features = (joint_count - 1) * 9;
+  require_shape(posedirs, "posedirs", 2, pose_features, source);
   const NpyArray& regressor = require(arrays, "J_regressor", 2, source);
-  require_shape(regressor, "J_regressor", 0, kJointCount, source);
+  require_shape(regressor, "J_regressor", 0, joint_count, source);
   require_shape(regressor, "J_regressor", 1, n, source);
   const NpyArray& weights = require(arrays, "weights", 2, source);
   require_shape(weights, "weights", 0, n, source);
-  require_shape(weights, "weights", 1, kJointCount, source);
+  require_shape(weights, "weights", 1, joint_count, source);
   const NpyArray& kintree = require(arrays, "kintree_table", 2, source);
   require_shape(kintree, "kintree_table", 0, 2, source);
-  require_shape(kintree, "kintree_table", 1, kJointCount, source);
+  require_shape(kintree, "kintree_table", 1, joint_count, source);
   const NpyArray& faces = require(arrays, "f", 2, source);
   require_shape(faces, "f", 1, 3, source);
-  for (int j = 1; j < kJointCount; ++j) {
-    if (static_cast<int>(kintree.values[j]) != skeleton_joint_parents()[j]) {
+  for (int j = 1; j < joint_count; ++j) {
+    if (static_cast<int>(kintree.values[j]) != skeleton().parent(j)) {
       throw InvalidInputError(fmt::format("{}: kintree_table gives joint {} parent {}, but the SMPL skeleton has {}", source, j,
-                                          kintree.values[j], skeleton_joint_parents()[j]));
+                                          kintree.values[j], skeleton().parent(j)));
     }
   }
   for (const double value : v_template.values) {
@@ -77,8 +77,8 @@ SmplBody::SmplBody(const std::filesystem::path& path, int vertices, float beta_r
   for (std::int64_t r = 0; r < n * 3; ++r) {
     for (int b = 0; b < beta_count_; ++b) shape_directions_(r, b) = static_cast<float>(shapedirs.values[r * beta_count_ + b]);
   }
-  joint_regressor_.resize(kJointCount, n);
-  for (int j = 0; j < kJointCount; ++j) {
+  joint_regressor_.resize(joint_count, n);
+  for (int j = 0; j < joint_count; ++j) {
     for (std::int64_t v = 0; v < n; ++v) joint_regressor_(j, v) = static_cast<float>(regressor.values[j * n + v]);
   }
 
@@ -101,18 +101,18 @@ SmplBody::SmplBody(const std::filesystem::path& path, int vertices, float beta_r
   }
 
   const auto kept = static_cast<Eigen::Index>(kept_.size());
-  pose_directions_.resize(kept * 3, kPoseFeatures);
-  full_weights_.resize(kept, kJointCount);
+  pose_directions_.resize(kept * 3, pose_features);
+  full_weights_.resize(kept, joint_count);
   vertex_joints_ = JointIndices::Zero(kept, 4);
   vertex_weights_ = JointWeights::Zero(kept, 4);
   for (Eigen::Index i = 0; i < kept; ++i) {
     const std::int64_t v = kept_[i];
     for (int c = 0; c < 3; ++c) {
-      for (int p = 0; p < kPoseFeatures; ++p) pose_directions_(3 * i + c, p) = static_cast<float>(posedirs.values[(v * 3 + c) * kPoseFeatures + p]);
+      for (int p = 0; p < pose_features; ++p) pose_directions_(3 * i + c, p) = static_cast<float>(posedirs.values[(v * 3 + c) * pose_features + p]);
     }
-    std::array<int, kJointCount> order;
+    std::vector<int> order(static_cast<std::size_t>(joint_count));
     std::iota(order.begin(), order.end(), 0);
-    for (int j = 0; j < kJointCount; ++j) full_weights_(i, j) = static_cast<float>(weights.values[v * kJointCount + j]);
+    for (int j = 0; j < joint_count; ++j) full_weights_(i, j) = static_cast<float>(weights.values[v * joint_count + j]);
     std::partial_sort(order.begin(), order.begin() + 4, order.end(),
                       [&](int a, int b) { return full_weights_(i, a) > full_weights_(i, b) || (full_weights_(i, a) == full_weights_(i, b) && a < b); });
     float kept_sum = 0.0f;
@@ -159,8 +159,10 @@ ShapedBody SmplBody::shaped(const std::vector<float>& shape) const {
 }
 
 PosedBody SmplBody::posed(const ShapedBody& body, const Pose& pose) const {
-  Eigen::VectorXf features(kPoseFeatures);
-  for (int j = 1; j < kJointCount; ++j) {
+  const int joint_count = skeleton().joint_count();
+  if (pose.joint_count() != joint_count) throw InvalidInputError(fmt::format("pose: {} rotations for {} joints", pose.joint_count(), joint_count));
+  Eigen::VectorXf features((joint_count - 1) * 9);
+  for (int j = 1; j < joint_count; ++j) {
     const Eigen::Matrix3f delta = pose.rotations[j] - Eigen::Matrix3f::Identity();
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) features[(j - 1) * 9 + r * 3 + c] = delta(r, c);  // row-major, as SMPL flattens
@@ -168,11 +170,10 @@ PosedBody SmplBody::posed(const ShapedBody& body, const Pose& pose) const {
   }
   const Eigen::VectorXf offsets = pose_directions_ * features;
   const Vertices corrected = body.vertices + Eigen::Map<const Vertices>(offsets.data(), body.vertices.rows(), 3);
-  const Transforms transforms = skinning_transforms(body.joints, skeleton_joint_parent_list(),
-                                                    std::vector<Eigen::Matrix3f>(pose.rotations.begin(), pose.rotations.end()));
+  const Transforms transforms = skinning_transforms(body.joints, skeleton().joint_parents(), pose.rotations);
   // SMPL's own full weights: the ground-truth mesh is the model as its authors define it.
-  JointIndices all_joints(corrected.rows(), kJointCount);
-  for (Eigen::Index i = 0; i < corrected.rows(); ++i) all_joints.row(i) = Eigen::RowVectorXi::LinSpaced(kJointCount, 0, kJointCount - 1);
+  JointIndices all_joints(corrected.rows(), joint_count);
+  for (Eigen::Index i = 0; i < corrected.rows(); ++i) all_joints.row(i) = Eigen::RowVectorXi::LinSpaced(joint_count, 0, joint_count - 1);
   return {skin_vertices(corrected, all_joints, JointWeights(full_weights_), transforms), posed_joints(body.joints, transforms)};
 }
 

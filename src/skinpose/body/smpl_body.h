@@ -21,6 +21,7 @@ class SmplBody final : public BodyModel {
   SmplBody(const std::filesystem::path& path, int vertices = 0, float beta_range = 2.0f);
 
   std::string description() const override;
+  const Skeleton& skeleton() const override { return human_skeleton(); }
   const Triangles& triangles() const override { return triangles_; }
   const JointIndices& vertex_joints() const override { return vertex_joints_; }
   const JointWeights& vertex_weights() const override { return vertex_weights_; }
@@ -40,8 +41,8 @@ class SmplBody final : public BodyModel {
   Vertices template_;                   // [N,3] full resolution
   Eigen::MatrixXf shape_directions_;    // [3N, B]  row 3v+c
   Eigen::MatrixXf pose_directions_;     // [3V', 207] over the kept vertices
-  Eigen::MatrixXf joint_regressor_;     // [24, N]
-  Eigen::MatrixXf full_weights_;        // [V', 24] over the kept vertices
+  Eigen::MatrixXf joint_regressor_;     // [J, N]
+  Eigen::MatrixXf full_weights_;        // [V', J] over the kept vertices
   std::vector<std::int32_t> kept_;      // [V'] kept vertex indices into the full model
   Triangles triangles_;
   JointIndices vertex_joints_;

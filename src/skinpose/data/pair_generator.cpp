@@ -57,7 +57,7 @@ const std::vector<std::vector<int>>& limb_groups() {
           {"right_hip", "right_knee", "right_ankle", "right_foot"},
           {"spine1", "spine2", "spine3", "neck", "head"}}) {
       out.emplace_back();
-      for (const char* name : names) out.back().push_back(skeleton_joint_index(name));
+      for (const char* name : names) out.back().push_back(human_skeleton().index(name));
     }
     return out;
   }();
@@ -109,20 +109,22 @@ ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, Bod
   if (options_.stylised_probability <= 0.0 || !body_->restylable() || !random.chance(options_.stylised_probability)) return body;
   const Proportions proportions = sample_proportions(random, options_.stylised_max_scale);
   parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
-  return restyled(body, proportions, body_->vertex_joints(), body_->vertex_weights());
+  return restyled(body, proportions, body_->skeleton().joint_parents(), body_->vertex_joints(), body_->vertex_weights());
 }
 
 Pose PairGenerator::library_pose(Random& random) const {
   const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
   const Pose& pose = library[random.below(library.size())];
-  return random.chance(0.5) ? mirrored(pose) : pose;
+  return random.chance(0.5) ? mirrored(pose, body_->skeleton()) : pose;
 }
 
 Pose PairGenerator::sample_pose(Random& random, std::string* source) const {
   const std::vector<Pose>& library = options_.held_out_library ? body_->held_out_poses() : body_->pose_library();
   Pose pose;
   std::string from = "sampler";
-  if (!library.empty() && random.chance(options_.library_probability)) {
+  if (std::optional<Pose> own = body_->sample_own_pose(random, options_.held_out_library, &from)) {
+    pose = std::move(*own);
+  } else if (!library.empty() && random.chance(options_.library_probability)) {
     pose = library_pose(random);
     from = "library";
     if (random.chance(options_.limb_recombination)) {
@@ -201,7 +203,10 @@ Motion PairGenerator::generate_motion(std::uint64_t seed, int frames, int keys) 
   const Pose source_pose = sample_pose(random);
   const std::vector<float> reference_shape = body_->sample_shape(random);
   std::vector<Pose> key_poses;
-  for (int k = 0; k < keys; ++k) key_poses.push_back(poses_.sample(random));
+  for (int k = 0; k < keys; ++k) {
+    std::optional<Pose> own = body_->sample_own_pose(random, options_.held_out_library, nullptr);
+    key_poses.push_back(own ? std::move(*own) : poses_.sample(random));
+  }
   const ShapedBody source_body = body_->shaped(source_shape);
   const ShapedBody reference_body = body_->shaped(reference_shape);
   const std::vector<std::int32_t> source_order = random_order(body_->vertex_count(), random, options_.permute_vertices);
@@ -212,8 +217,8 @@ Motion PairGenerator::generate_motion(std::uint64_t seed, int frames, int keys) 
     const double along = frames == 1 ? 0.0 : static_cast<double>(t) * (keys - 1) / (frames - 1);
     const int key = std::min(static_cast<int>(along), keys - 2);
     const double u = along - key, eased = u * u * (3 - 2 * u);  // smoothstep: no jolt at the keys
-    Pose pose;
-    for (int j = 0; j < kJointCount; ++j) {
+    Pose pose = Pose::rest(body_->skeleton());
+    for (int j = 0; j < pose.joint_count(); ++j) {
       const Eigen::Quaternionf a(key_poses[static_cast<std::size_t>(key)].rotations[static_cast<std::size_t>(j)]);
       const Eigen::Quaternionf b(key_poses[static_cast<std::size_t>(key) + 1].rotations[static_cast<std::size_t>(j)]);
       pose.rotations[static_cast<std::size_t>(j)] = a.slerp(static_cast<float>(eased), b).toRotationMatrix();

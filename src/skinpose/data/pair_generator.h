@@ -68,7 +68,7 @@ PairGeneratorOptions native_protocol_options();
 /// The parameters of one generated body.
 struct BodyParameters {
   std::vector<float> shape;
-  Pose pose;  ///< the 24-joint pose (before per-bone perturbation, for a natively posed pair)
+  Pose pose;  ///< the skeleton's pose (before per-bone perturbation, for a natively posed pair)
   /// where the pose came from: "sampler", "library", "library, recombined" or an
   /// anatomical class ("lying", …), for breakdowns of the error by pose
   std::string pose_source;

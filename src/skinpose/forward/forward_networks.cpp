@@ -112,11 +112,11 @@ ForwardNetworks::ForwardNetworks(const ModelFile& model, const std::string& file
   head1_ = read.dense("rigging.head1", local + c.rig_global_width, c.rig_head_width);
   head2_ = read.dense("rigging.head2", c.rig_head_width, c.rig_head_width);
   head3_ = read.dense("rigging.head3", c.rig_head_width, joints);
-  joint_skeleton_ = read.skeleton("rigging.joint_skeleton", local + 3, c.joint_skeleton_widths, c.joint_parents);
+  joint_skeleton_ = read.skeleton("rigging.joint_skeleton", local + 3, c.joint_skeleton_widths, c.skeleton.joint_parents());
   joint_offset_ = read.dense("rigging.joint_offset", c.joint_skeleton_widths.back(), 3);
   const int features = total(c.transfer_widths);
   encoder_ = read.encoder("transfer.encoder", c.transfer_widths, c.knn);
-  skeleton_ = read.skeleton("transfer.skeleton", 2 * features + 6, c.transfer_skeleton_widths, c.joint_parents);
+  skeleton_ = read.skeleton("transfer.skeleton", 2 * features + 6, c.transfer_skeleton_widths, c.skeleton.joint_parents());
   const int positions = c.transfer_prior == "skeleton_lbs" ? 6 : 3;
   decoder1_ = read.dense("transfer.decoder1", c.latent_transform_width() + positions, c.decoder_width);
   decoder2_ = read.dense("transfer.decoder2", c.decoder_width, c.decoder_width / 2);
@@ -162,7 +162,7 @@ Vertices ForwardNetworks::transfer_one(const NetworkInput& source, const Network
   const FeatureMatrix per_vertex = skinning_unpool(source_weights, x);        // eq. (13)
   const bool prior_lbs = config_.transfer_prior == "skeleton_lbs";
   // The prior uses the real weights even under N(W): it is the baseline being corrected.
-  const FeatureMatrix prior = prior_lbs ? skeleton_lbs(source.vertices, source_rig.weights, source_rig.joints, reference_rig.joints, config_.joint_parents)
+  const FeatureMatrix prior = prior_lbs ? skeleton_lbs(source.vertices, source_rig.weights, source_rig.joints, reference_rig.joints, config_.skeleton.joint_parents())
                                         : source.vertices;
   FeatureMatrix decoder_input(per_vertex.rows(), per_vertex.cols() + (prior_lbs ? 6 : 3));
   if (prior_lbs) decoder_input << per_vertex, source.vertices, prior;

@@ -7,27 +7,31 @@
 
 namespace skinpose {
 
-namespace {
-// The 24 SMPL joints (DESIGN §3). nn/ does not depend on body/, so the table is restated;
-// tests check it equals body/skeleton's.
-const std::vector<std::string> kSmplNames = {
-    "pelvis", "left_hip", "right_hip", "spine1", "left_knee", "right_knee", "spine2", "left_ankle",
-    "right_ankle", "spine3", "left_foot", "right_foot", "neck", "left_collar", "right_collar", "head",
-    "left_shoulder", "right_shoulder", "left_elbow", "right_elbow", "left_wrist", "right_wrist", "left_hand", "right_hand"};
-const std::vector<int> kSmplParents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19, 20, 21};
-}  // namespace
-
-NetworkConfig NetworkConfig::standard() {
+NetworkConfig NetworkConfig::standard(const Skeleton& skeleton) {
   NetworkConfig config;
-  config.joint_names = kSmplNames;
-  config.joint_parents = kSmplParents;
+  config.skeleton = skeleton;
   return config;
 }
 
+namespace {
+
+/// The skeleton of a config; files from before skeletons were data carry only the human
+/// skeleton's names and parents.
+Skeleton config_skeleton(const nlohmann::json& json) {
+  if (json.contains("skeleton")) return skeleton_from_json(json.at("skeleton"));
+  const auto names = json.at("joint_names").get<std::vector<std::string>>();
+  const auto parents = json.at("joint_parents").get<std::vector<int>>();
+  if (names != human_skeleton().joint_names() || parents != human_skeleton().joint_parents()) {
+    throw InvalidInputError("network config: no skeleton, and its joints are not the human skeleton's");
+  }
+  return human_skeleton();
+}
+
+}  // namespace
+
 nlohmann::json config_to_json(const NetworkConfig& c) {
   return {
-      {"joint_names", c.joint_names},
-      {"joint_parents", c.joint_parents},
+      {"skeleton", skeleton_to_json(c.skeleton)},
       {"network_vertices", c.network_vertices},
       {"knn", c.knn},
       {"sparse_top_k", c.sparse_top_k},
@@ -47,8 +51,7 @@ nlohmann::json config_to_json(const NetworkConfig& c) {
 NetworkConfig config_from_json(const nlohmann::json& json) {
   NetworkConfig c;
   try {
-    c.joint_names = json.at("joint_names").get<std::vector<std::string>>();
-    c.joint_parents = json.at("joint_parents").get<std::vector<int>>();
+    c.skeleton = config_skeleton(json);
     c.network_vertices = json.at("network_vertices").get<int>();
     c.knn = json.at("knn").get<int>();
     c.sparse_top_k = json.at("sparse_top_k").get<int>();
@@ -66,12 +69,6 @@ NetworkConfig config_from_json(const nlohmann::json& json) {
     c.ablation.all_ones_weights = ablation.at("all_ones_weights").get<bool>();
   } catch (const nlohmann::json::exception& error) {
     throw InvalidInputError(fmt::format("network config: {}", error.what()));
-  }
-  if (c.joint_names.size() != c.joint_parents.size() || c.joint_names.empty()) {
-    throw InvalidInputError("network config: joint_names and joint_parents differ in length");
-  }
-  for (std::size_t j = 0; j < c.joint_parents.size(); ++j) {
-    if (c.joint_parents[j] >= static_cast<int>(j) || c.joint_parents[j] < -1) throw InvalidInputError("network config: parents must precede children");
   }
   if (c.knn < 1 || c.sparse_top_k < 1 || c.sparse_top_k > c.joint_count() || c.rig_widths.size() != 3 || c.transfer_widths.size() != 3 ||
       c.joint_skeleton_widths.empty() || c.transfer_skeleton_widths.empty()) {

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "skinpose/body/skeleton.h"
+
 namespace skinpose {
 
 /// The seed paper's Table 2 ablations.
@@ -19,9 +21,9 @@ struct AblationSwitches {
 };
 
 struct NetworkConfig {
-  /// The skeleton: names and parents (parents precede children), SMPL's 24 by default.
-  std::vector<std::string> joint_names;
-  std::vector<int> joint_parents;
+  /// The skeleton the networks rig and pose: the joint count, Skeleton EdgeConv's
+  /// neighbourhoods, the joints of every rig they predict.
+  Skeleton skeleton = human_skeleton();
   int network_vertices = 2000;  ///< the resolution meshes are resampled to
   int knn = 16;                 ///< neighbours of the dynamic kNN in feature space
   int sparse_top_k = 4;         ///< K of Sparse-Softmax (eqs. 5–6)
@@ -38,15 +40,16 @@ struct NetworkConfig {
   std::string transfer_prior = "source";
   AblationSwitches ablation;
 
-  int joint_count() const { return static_cast<int>(joint_names.size()); }
+  int joint_count() const { return skeleton.joint_count(); }
   int latent_transform_width() const { return transfer_skeleton_widths.back(); }
 
-  /// SMPL's 24-joint skeleton with the defaults above.
-  static NetworkConfig standard();
+  /// The defaults above on `skeleton`.
+  static NetworkConfig standard(const Skeleton& skeleton = human_skeleton());
 };
 
 nlohmann::json config_to_json(const NetworkConfig& config);
-/// Throws InvalidInputError naming a missing or inconsistent field.
+/// Throws InvalidInputError naming a missing or inconsistent field. A config written before
+/// skeletons were data (joint_names and joint_parents, no "skeleton") is the human skeleton's.
 NetworkConfig config_from_json(const nlohmann::json& json);
 
 }  // namespace skinpose

@@ -147,7 +147,7 @@ std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::ve
     inputs.push_back(&turned[i]);
   }
   std::vector<NetworkRig> rigs = networks.rig(inputs);
-  const std::vector<std::string>& names = networks.config().joint_names;
+  const std::vector<std::string>& names = networks.config().skeleton.joint_names();
   std::vector<NetworkRig> chosen;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     NetworkRig& as_read = rigs[i];

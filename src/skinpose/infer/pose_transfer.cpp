@@ -108,7 +108,7 @@ PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& re
   problem.source_joints = s.kept_rig.vertex_joints;
   problem.source_weights = s.kept_rig.vertex_weights;
   problem.source_rest = s.kept_rig.joints;
-  problem.parents = s.config.joint_parents;
+  problem.parents = s.config.skeleton.joint_parents();
   problem.reference = reference.input.vertices;
   const VertexValues& weights = reference_rig.weights;
   problem.reference_parts.resize(static_cast<std::size_t>(weights.rows()));
@@ -190,7 +190,7 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
       // In the source's canonical frame; the network frame differs by the kept vertices' centre.
       const Vertices kept_posed = (predicted[static_cast<std::size_t>(i)].rowwise() + s.network.centre.transpose()).eval();
       frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
-                                              s.config.joint_parents);
+                                              s.config.skeleton.joint_parents());
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
       frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
       if (fit.iterations > 0) {

@@ -17,8 +17,8 @@ namespace {
 
 Rig empty_rig(const NetworkConfig& config, const NetworkRig& rig, const Eigen::Vector3f& centre) {
   Rig out;
-  out.joint_names = config.joint_names;
-  out.joint_parents = config.joint_parents;
+  out.joint_names = config.skeleton.joint_names();
+  out.joint_parents = config.skeleton.joint_parents();
   out.joints = (rig.joints.rowwise() + centre.transpose()).eval();
   return out;
 }

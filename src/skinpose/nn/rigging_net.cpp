@@ -37,7 +37,7 @@ RiggingNetImpl::RiggingNetImpl(const NetworkConfig& config) : config_(config) {
   joint_skeleton_ = register_module("joint_skeleton", torch::nn::ModuleList());
   in = local + 3;
   for (const int width : config.joint_skeleton_widths) {
-    joint_skeleton_->push_back(SkeletonEdgeConv(in, width, config.joint_parents));
+    joint_skeleton_->push_back(SkeletonEdgeConv(in, width, config.skeleton.joint_parents()));
     in = width;
   }
   joint_offset_ = register_module("joint_offset", torch::nn::Linear(in, 3));

@@ -23,7 +23,7 @@ TransferNetImpl::TransferNetImpl(const NetworkConfig& config) : config_(config) 
   skeleton_ = register_module("skeleton", torch::nn::ModuleList());
   in = 2 * features + 6;  // eq. (12)
   for (const int width : config.transfer_skeleton_widths) {
-    skeleton_->push_back(SkeletonEdgeConv(in, width, config.joint_parents));
+    skeleton_->push_back(SkeletonEdgeConv(in, width, config.skeleton.joint_parents()));
     in = width;
   }
   const int positions = config.transfer_prior == "skeleton_lbs" ? 6 : 3;
@@ -52,7 +52,7 @@ torch::Tensor TransferNetImpl::forward(const TransferInput& input) {
   const torch::Tensor per_vertex = skinning_unpool(source_weights, x);               // eq. (13)
   if (config_.transfer_prior == "skeleton_lbs") {
     // The prior uses the real weights even under N(W): it is the baseline being corrected.
-    const torch::Tensor prior = skeleton_lbs(input.source_vertices, input.source_weights, input.source_joints, input.reference_joints, config_.joint_parents);
+    const torch::Tensor prior = skeleton_lbs(input.source_vertices, input.source_weights, input.source_joints, input.reference_joints, config_.skeleton.joint_parents());
     const torch::Tensor decoder_input = torch::cat({per_vertex, input.source_vertices, prior}, -1);
     return prior + decoder3_->forward(leaky(decoder2_->forward(leaky(decoder1_->forward(decoder_input)))));
   }
