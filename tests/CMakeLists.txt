@@ -16,9 +16,11 @@ skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
 
 skinpose_add_tests(mesh_tests
+  mesh/bone_weights_test.cpp
   mesh/canonical_frame_test.cpp
   mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
+  mesh/isosurface_test.cpp
   mesh/mesh_info_test.cpp
   mesh/orientation_test.cpp
   mesh/rig_test.cpp
@@ -56,6 +58,7 @@ skinpose_add_tests(body_tests
   body/makehuman_body_test.cpp
   body/makehuman_rig_files_test.cpp
   body/proportions_test.cpp
+  body/quadruped_test.cpp
   body/makehuman_native_skinning_test.cpp
   body/makehuman_shape_test.cpp
   body/pose_test.cpp

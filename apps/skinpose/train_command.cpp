@@ -41,6 +41,7 @@ void add_train_command(CLI::App& app) {
     double learning_rate_scale = 1.0;
     long long warmup = 0;
     std::string init_rigging;
+    std::string init_shared;
     std::string transfer_prior = "source";
     long long stop_after = -1;
     bool paper_weight_loss = false;
@@ -84,6 +85,8 @@ void add_train_command(CLI::App& app) {
   command->add_option("--validate-every", options->validate_every, "steps between validations and checkpoints")->check(CLI::Range(1LL, 1'000'000LL));
   command->add_option("--validation-pairs", options->validation_pairs, "size of the fixed validation set")->check(CLI::Range(1, 10'000));
   command->add_option("--init-rigging", options->init_rigging, "start only the rigging net from this model (e.g. a stage-1 result)");
+  command->add_option("--init-shared", options->init_shared,
+                      "start every weight that fits from this model, which may have another skeleton (e.g. the human model for an animal one)");
   command->add_option("--transfer-prior", options->transfer_prior, "source (eq. 14 as a displacement) or skeleton_lbs (ours: a correction to skeleton LBS)")
       ->check(CLI::IsMember({"source", "skeleton_lbs"}));
   command->add_option("--stop-after", options->stop_after, "end this run after N steps (checkpointed; --resume continues)")->check(CLI::Range(1LL, 100'000'000LL));
@@ -198,6 +201,7 @@ void add_train_command(CLI::App& app) {
     train_options.resume = options->resume;
     train_options.init = options->init;
     train_options.init_rigging = options->init_rigging;
+    train_options.init_shared = options->init_shared;
     train_options.stop_after = options->stop_after;
     train_options.device = options->device;
     train_options.seed = options->seed;

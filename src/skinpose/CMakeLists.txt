@@ -21,10 +21,12 @@ target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
 
-# mesh/: the Mesh type and its geometry: topology, canonical frame, welding, simplification, the rig.
+# mesh/: the Mesh type and its geometry: topology, canonical frame, welding, simplification, isosurfaces, bone weights, the rig.
 add_library(skinpose_mesh
+  mesh/bone_weights.cpp
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
+  mesh/isosurface.cpp
   mesh/mesh_info.cpp
   mesh/orientation.cpp
   mesh/rig.cpp
@@ -62,7 +64,7 @@ target_link_libraries(skinpose_io
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
 skinpose_enable_warnings(skinpose_io)
 
-# body/: the 24-joint skeleton, poses, LBS, MakeHuman and SMPL body models.
+# body/: skeletons, poses, LBS, MakeHuman, SMPL and the procedural quadruped.
 add_library(skinpose_body
   body/body_model.cpp
   body/bone_alignment.cpp
@@ -79,6 +81,9 @@ add_library(skinpose_body
   body/pose.cpp
   body/pose_sampler.cpp
   body/proportions.cpp
+  body/quadruped_body.cpp
+  body/quadruped_poses.cpp
+  body/quadruped_skeleton.cpp
   body/box_figure.cpp
   body/skeleton.cpp
   body/skinning_fit.cpp

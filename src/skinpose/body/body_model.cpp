@@ -7,6 +7,7 @@
 
 #include "skinpose/body/box_figure.h"
 #include "skinpose/body/makehuman_body.h"
+#include "skinpose/body/quadruped_body.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/body/smpl_body.h"
 #include "skinpose/mesh/simplify.h"
@@ -87,11 +88,15 @@ std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices
     std::shared_ptr<const BodyModel> base = open_body_model(argument.empty() ? "makehuman" : argument, kDefaultNetworkVertexCount, subset_seed);
     return std::make_unique<BoxFigureBody>(std::move(base), kind == "boxes" ? BoxLayout::coarse : BoxLayout::fine, vertices);
   }
+  if (kind == "quadruped") {
+    if (!argument.empty()) throw InvalidInputError(fmt::format("--body '{}': the quadruped takes no argument", spec));
+    return std::make_unique<QuadrupedBody>(vertices, subset_seed);
+  }
   if (kind == "smpl") {
     if (argument.empty()) throw InvalidInputError("--body smpl:FILE.npz: the SMPL model file is missing");
     return std::make_unique<SmplBody>(argument, vertices);
   }
-  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
+  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, quadruped, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
 }
 
 }  // namespace skinpose

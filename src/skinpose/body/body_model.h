@@ -52,6 +52,9 @@ class BodyModel {
 
   /// Shape parameters: a small vector that round-trips through JSON.
   virtual std::vector<float> sample_shape(Random& random) const = 0;
+  /// A shape from the part of the shape space that training never draws (the quadruped's
+  /// held-out species); by default the same as sample_shape.
+  virtual std::vector<float> sample_held_out_shape(Random& random) const { return sample_shape(random); }
   virtual nlohmann::json shape_to_json(const std::vector<float>& shape) const = 0;
   virtual std::vector<float> shape_from_json(const nlohmann::json& json) const = 0;
 
@@ -92,8 +95,9 @@ inline constexpr int kDefaultNetworkVertexCount = 2000;
 /// (0: the model's full resolution). `subset_seed` 0 simplifies the rest mesh as it is (the
 /// networks' own subset); any other seed simplifies a copy jittered by that seed, so each
 /// seed gives another vertex subset of about the same count (MakeHuman; SMPL keeps its one
-/// subset). `boxes:BODY` and `fine-boxes:BODY` rebuild BODY (default makehuman) from boxes
-/// (box_figure.h), about `vertices` in all. Throws InvalidInputError for an unknown kind.
+/// subset). `quadruped` is the procedural quadruped (quadruped_body.h). `boxes:BODY` and
+/// `fine-boxes:BODY` rebuild BODY (default makehuman) from boxes (box_figure.h), about
+/// `vertices` in all. Throws InvalidInputError for an unknown kind.
 std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices, std::uint64_t subset_seed = 0);
 
 }  // namespace skinpose

@@ -117,6 +117,9 @@ const std::vector<std::vector<int>>& box_layout_parts(BoxLayout layout) {
 
 BoxFigureBody::BoxFigureBody(std::shared_ptr<const BodyModel> base, BoxLayout layout, int vertices)
     : base_(std::move(base)), layout_(layout) {
+  if (base_->skeleton() != human_skeleton()) {
+    throw InvalidInputError(fmt::format("{}: box figures are built on a human body, not on {}", box_layout_name(layout_), base_->description()));
+  }
   const std::vector<std::vector<int>>& parts = box_layout_parts(layout_);
   const auto part_count = static_cast<int>(parts.size());
   if (vertices > 0) {

@@ -79,6 +79,7 @@ PairGeneratorOptions native_protocol_options() {
   PairGeneratorOptions options;
   options.library_probability = 0.5;  // held-out BVH poses, else an extreme anatomical pose
   options.held_out_library = true;
+  options.held_out_shapes = true;
   options.anatomical_probability = 1.0;
   options.native_probability = 1.0;
   options.bone_perturbation_degrees = 10.0f;
@@ -110,6 +111,10 @@ ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, Bod
   const Proportions proportions = sample_proportions(random, options_.stylised_max_scale);
   parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
   return restyled(body, proportions, body_->skeleton().joint_parents(), body_->vertex_joints(), body_->vertex_weights());
+}
+
+std::vector<float> PairGenerator::sample_shape(Random& random) const {
+  return options_.held_out_shapes ? body_->sample_held_out_shape(random) : body_->sample_shape(random);
 }
 
 Pose PairGenerator::library_pose(Random& random) const {
@@ -161,9 +166,9 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   Random random(item_seed(seed, index));
   TrainingPair pair;
   pair.index = index;
-  pair.source_parameters.shape = body_->sample_shape(random);
+  pair.source_parameters.shape = sample_shape(random);
   pair.source_parameters.pose = sample_pose(random, &pair.source_parameters.pose_source);
-  pair.reference_parameters.shape = body_->sample_shape(random);
+  pair.reference_parameters.shape = sample_shape(random);
   pair.reference_parameters.pose = sample_pose(random, &pair.reference_parameters.pose_source);
   pair.native = body_->has_native_skinning() && random.chance(options_.native_probability);
   const bool identical = random.chance(options_.identical_pair_probability);
@@ -199,9 +204,9 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
 Motion PairGenerator::generate_motion(std::uint64_t seed, int frames, int keys) const {
   if (frames < 1 || keys < 2) throw InvalidInputError("motion: at least 1 frame and 2 key poses");
   Random random(item_seed(seed, 0));
-  const std::vector<float> source_shape = body_->sample_shape(random);
+  const std::vector<float> source_shape = sample_shape(random);
   const Pose source_pose = sample_pose(random);
-  const std::vector<float> reference_shape = body_->sample_shape(random);
+  const std::vector<float> reference_shape = sample_shape(random);
   std::vector<Pose> key_poses;
   for (int k = 0; k < keys; ++k) {
     std::optional<Pose> own = body_->sample_own_pose(random, options_.held_out_library, nullptr);

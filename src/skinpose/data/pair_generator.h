@@ -38,6 +38,9 @@ struct PairGeneratorOptions {
   /// (the arms, the legs, the trunk with the head) is, with probability 1/2, taken from
   /// another library pose or the sampler.
   double limb_recombination = 0.0;
+  /// Draw shapes from the body's held-out part of its shape space (BodyModel::
+  /// sample_held_out_shape; the quadruped's held-out species).
+  bool held_out_shapes = false;
   /// Probability of an extreme anatomical pose (anatomical_poses.h), jittered by ±8°.
   double anatomical_probability = 0.0;
   /// Probability that a pair is posed by the body model's own full rig (MakeHuman's 163
@@ -121,6 +124,7 @@ class PairGenerator {
   /// A pose from the sampler, the library or an anatomical class; `source` names which.
   Pose sample_pose(Random& random, std::string* source = nullptr) const;
   Pose library_pose(Random& random) const;
+  std::vector<float> sample_shape(Random& random) const;
   /// The body restyled with probability stylised_probability where it is restylable (its
   /// scales kept in `parameters`).
   ShapedBody restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const;

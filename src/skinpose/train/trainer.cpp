@@ -17,6 +17,7 @@
 #include "skinpose/train/training_batch.h"
 #include "skinpose/train/training_step.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/notice.h"
 #include "skinpose/util/progress_bar.h"
 
 namespace skinpose {
@@ -91,6 +92,21 @@ void copy_parameters(const torch::nn::Module& from, torch::nn::Module& to, const
   }
 }
 
+/// Copies what fits and says how much that was.
+void copy_matching_parameters(const torch::nn::Module& from, torch::nn::Module& to, const std::filesystem::path& file) {
+  const torch::NoGradGuard no_grad;
+  auto into = to.named_parameters();
+  std::size_t copied = 0;
+  for (const auto& item : from.named_parameters()) {
+    torch::Tensor* target = into.find(item.key());
+    if (target == nullptr || target->sizes() != item.value().sizes()) continue;
+    target->copy_(item.value());
+    ++copied;
+  }
+  if (copied == 0) throw InvalidInputError(fmt::format("{}: --init-shared: no weight of that model fits this network", file.string()));
+  notice(fmt::format("--init-shared {}: {} of {} weight tensors copied; the rest start fresh", file.string(), copied, into.size()));
+}
+
 }  // namespace
 
 const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step) {
@@ -125,6 +141,7 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     if (before != now) throw InvalidInputError(fmt::format("{}: --init model has another network config", options.init.string()));
     copy_parameters(*initial.model, *model, options.init, "--init");
   }
+  if (!options.init_shared.empty() && !options.resume) copy_matching_parameters(*load_model(options.init_shared).model, *model, options.init_shared);
   if (!options.init_rigging.empty() && !options.resume) {
     const LoadedModel initial = load_model(options.init_rigging);
     copy_parameters(*initial.model->rigging, *model->rigging, options.init_rigging, "--init-rigging");

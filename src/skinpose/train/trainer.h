@@ -27,6 +27,10 @@ struct TrainOptions {
   long long stop_after = -1;           ///< end this run after so many steps (checkpointed); -1: run to the end
   std::filesystem::path init;          ///< start from this model file's weights (optional; ignored when resuming)
   std::filesystem::path init_rigging;  ///< start the rigging net only from this model file (same rigging shapes)
+  /// start every weight whose name and shape match from this model file, which may have
+  /// another skeleton: the mesh encoders and the skeleton convolutions (whose weights do not
+  /// depend on the joint count) carry over, the per-joint outputs start fresh
+  std::filesystem::path init_shared;
   std::string device = "cpu";
   std::uint64_t seed = 1;              ///< training pairs; validation uses a seed derived from it
   std::uint64_t validation_seed = 0;   ///< 0: derived from `seed`; fix it to compare stretches of one run
