@@ -20,7 +20,7 @@ void add_rig_command(CLI::App& app) {
     float weight_diffusion = 0.0f;  // not diffused; transfer diffuses before skinning
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("rig", "Predict 24 joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
+  CLI::App* command = app.add_subcommand("rig", "Predict the model's joints and skinning weights for a mesh; write rig JSON or a skinned GLB");
   command->add_option("mesh", options->mesh, "mesh file")->required();
   command->add_option("-o,--out", options->out, "OUT.json (skinpose rig) or OUT.glb/.gltf (the mesh with a glTF skin)")->required();
   add_model_option(command, options->model);

@@ -77,7 +77,7 @@ void add_train_command(CLI::App& app) {
   command->add_flag("--resume", options->resume, "continue exactly from OUT.ckpt");
   command->add_option("--init", options->init, "start from this model's weights (e.g. stage 1's result for --stage 2)");
   command->add_option("--device", options->device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
-  command->add_option("--body", options->body, "makehuman, makehuman:DIR, smpl:FILE.npz, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)");
+  command->add_option("--body", options->body, "makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped (the procedural animal), or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)");
   command->add_option("--vertices", options->vertices, "network resolution")->check(CLI::Range(100, 100'000));
   command->add_option("--seed", options->seed, "seed of the training and validation pairs");
   command->add_option("--validation-seed", options->validation_seed, "seed of the validation pairs alone (default: from --seed)");

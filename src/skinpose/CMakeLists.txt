@@ -169,6 +169,7 @@ skinpose_enable_warnings(skinpose_train)
 # infer/: the networks on a user's meshes: network resolution and back, rigs, pose transfer.
 # Through forward/pose_networks.h, so it runs without LibTorch.
 add_library(skinpose_infer
+  infer/body_plan.cpp
   infer/network_mesh.cpp
   infer/facing.cpp
   infer/pose_fitting.cpp

@@ -123,3 +123,52 @@ TEST_F(SyntheticSmpl, WrongLayoutsAreNamed) {
 
 }  // namespace
 }  // namespace skinpose
+
+namespace skinpose {
+namespace {
+
+TEST(SyntheticSmal, ASmalFileBringsItsSkeletonAndIsTurnedIntoOurAxes) {
+  test::ScratchDir dir;
+  const SmplBody body(test::write_synthetic_smal(dir.path("smal.npz")), 0, 2.0f, SmplLayout::smal);
+  const Skeleton& s = body.skeleton();
+  EXPECT_EQ(s.family(), "smal");
+  ASSERT_EQ(s.joint_count(), 33);
+  EXPECT_EQ(s.name(16), "head");
+  EXPECT_EQ(s.name(32), "mouth");
+  EXPECT_EQ(s.mirrored(s.index("left_back_foot")), s.index("right_back_foot"));
+  const ShapedBody shaped = body.shaped(std::vector<float>(test::kSyntheticSmplBetas, 0.0f));
+  const auto at = [&](const char* name) -> Eigen::Vector3f { return shaped.joints.row(s.index(name)).transpose(); };
+  EXPECT_GT(at("head").z() - at("pelvis").z(), 0.2f);                  // the file faced −X: now +Z
+  EXPECT_GT(at("spine").y(), at("left_front_foot").y() + 0.3f);       // the file stood on Z: now Y
+  EXPECT_GT(at("left_front_leg1").x(), 0.05f);                        // the character's left at +X
+  EXPECT_TRUE(body.posed(shaped, Pose::rest(s)).vertices.isApprox(shaped.vertices, 1e-6f));  // no posedirs: nothing added at rest
+  Random random(1);
+  std::string source;
+  const std::optional<Pose> pose = body.sample_own_pose(random, false, &source);
+  ASSERT_TRUE(pose.has_value());
+  EXPECT_EQ(pose->joint_count(), 33);
+  EXPECT_EQ(source, "random");
+  EXPECT_FALSE(body.posed(shaped, *pose).vertices.isApprox(shaped.vertices, 1e-3f));
+  EXPECT_NE(body.description().find("33 joints"), std::string::npos);
+}
+
+TEST(SyntheticSmal, SidesAreNamedByWhereTheyAre) {
+  test::ScratchDir dir;
+  const SmplBody body(test::write_synthetic_smal(dir.path("swapped.npz"), true), 0, 2.0f, SmplLayout::smal);
+  const ShapedBody shaped = body.shaped(std::vector<float>(test::kSyntheticSmplBetas, 0.0f));
+  EXPECT_GT(shaped.joints(body.skeleton().index("left_front_leg1"), 0), 0.05f);
+  EXPECT_LT(shaped.joints(body.skeleton().index("right_back_leg1"), 0), -0.05f);
+}
+
+TEST(SyntheticSmal, ATreeOfTheWrongSizeIsRefused) {
+  test::ScratchDir dir;
+  std::map<std::string, NpyArray> arrays = test::synthetic_smal_arrays();
+  arrays["kintree_table"].shape[1] = 12;
+  arrays["kintree_table"].values.resize(24);
+  write_npz(dir.path("small.npz"), arrays);
+  EXPECT_THROW(SmplBody(dir.path("small.npz"), 0, 2.0f, SmplLayout::smal), InvalidInputError);
+  EXPECT_THROW(SmplBody(test::write_synthetic_smal(dir.path("smal.npz")), 0, 2.0f, SmplLayout::smpl), InvalidInputError);  // not SMPL's tree
+}
+
+}  // namespace
+}  // namespace skinpose

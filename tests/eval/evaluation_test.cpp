@@ -109,5 +109,24 @@ TEST(Evaluation, MissingPairsOrModelAreErrors) {
   EXPECT_THROW(evaluate(options), IoError);
 }
 
+TEST(Evaluation, PairsOfAnotherSkeletonThanTheModelsAreRefused) {
+  const TinySet set;
+  NetworkConfig config = test::tiny_network();
+  config.network_vertices = test::kSyntheticSmplVertices;
+  config.skeleton = Skeleton("tripod", {"hub", "left_leg", "right_leg", "tail"}, {-1, 0, 0, 0});
+  SkinposeModel network(config);
+  save_model(set.dir.path("tripod.pt"), network);
+  EvaluationOptions options;
+  options.pairs = set.dir.path("pairs");
+  options.models = {set.dir.path("tripod.pt")};
+  options.show_progress = false;
+  try {
+    evaluate(options);
+    FAIL() << "accepted";
+  } catch (const InvalidInputError& error) {
+    EXPECT_NE(std::string(error.what()).find("not the tripod (4 joints) skeleton"), std::string::npos) << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace skinpose

@@ -92,11 +92,11 @@ std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices
     if (!argument.empty()) throw InvalidInputError(fmt::format("--body '{}': the quadruped takes no argument", spec));
     return std::make_unique<QuadrupedBody>(vertices, subset_seed);
   }
-  if (kind == "smpl") {
-    if (argument.empty()) throw InvalidInputError("--body smpl:FILE.npz: the SMPL model file is missing");
-    return std::make_unique<SmplBody>(argument, vertices);
+  if (kind == "smpl" || kind == "smal") {
+    if (argument.empty()) throw InvalidInputError(fmt::format("--body {}:FILE.npz: the model file is missing", kind));
+    return std::make_unique<SmplBody>(argument, vertices, 2.0f, kind == "smpl" ? SmplLayout::smpl : SmplLayout::smal);
   }
-  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, quadruped, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
+  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
 }
 
 }  // namespace skinpose

@@ -75,7 +75,7 @@ struct BodyParameters {
   /// where the pose came from: "sampler", "library", "library, recombined" or an
   /// anatomical class ("lying", …), for breakdowns of the error by pose
   std::string pose_source;
-  /// the 24 joint scales of a restyled body (body/proportions.h); empty for the model's own
+  /// the joint scales of a restyled body (body/proportions.h); empty for the model's own
   std::vector<float> proportions;
 };
 

@@ -130,6 +130,13 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     if (pair.target.vertex_count() != pair.source.vertex_count()) {
       throw InvalidInputError(fmt::format("{}: {} vertices, the source has {}", files[i].target.string(), pair.target.vertex_count(), pair.source.vertex_count()));
     }
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      const Skeleton& expected = models[m]->config().skeleton;
+      if (pair.source_rig.joint_names != expected.joint_names() || pair.source_rig.joint_parents != expected.joint_parents()) {
+        throw InvalidInputError(fmt::format("{}: its rig has {} joints, not the {} skeleton of {}", files[i].source_rig.string(), pair.source_rig.joint_count(),
+                                            skeleton_description(expected), options.models[m].string()));
+      }
+    }
     add_relative_noise(pair.reference, options.reference_noise, item_seed(kReferenceNoiseSeed, i));
     if (options.noise_on_source) add_relative_noise(pair.source, options.reference_noise, item_seed(kSourceNoiseSeed, i));
     for (std::size_t m = 0; m < models.size(); ++m) {

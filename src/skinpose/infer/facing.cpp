@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/subdivide.h"
 
@@ -106,6 +107,7 @@ void densify_low_poly(Mesh& mesh, int minimum) {
 }  // namespace
 
 PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name) {
+  require_body_plan(file_mesh, config, name);
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, options, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));

@@ -1,7 +1,7 @@
 #pragma once
 /// \file rig_prediction.h
-/// The rigging network on a user's mesh: 24 joints and sparse skinning weights at every one
-/// of the mesh's own vertices, in the mesh's own coordinates. The network runs at its
+/// The rigging network on a user's mesh: its skeleton's joints and sparse skinning weights at
+/// every one of the mesh's own vertices, in the mesh's own coordinates. The network runs at its
 /// resolution; weights reach the other vertices by SubsetInterpolator (geodesic nearest,
 /// then harmonic smoothing), are cut back to the network's top-k and renormalised.
 
