@@ -234,7 +234,7 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
 }  // namespace
 
 PYBIND11_MODULE(skinpose, m) {
-  m.doc() = "skinpose: pose transfer between character meshes, and automatic rigging (24 joints, sparse skinning weights)";
+  m.doc() = "skinpose: pose transfer between character meshes, and automatic rigging (the model skeleton's joints, sparse skinning weights)";
 
   py::register_exception_translator([](std::exception_ptr error) {
     try {
@@ -256,10 +256,10 @@ PYBIND11_MODULE(skinpose, m) {
       .def_property_readonly("faces", [](const Mesh& mesh) { return to_numpy(mesh.triangles); })
       .def("__repr__", [](const Mesh& mesh) { return fmt::format("<skinpose.Mesh {} vertices, {} faces>", mesh.vertex_count(), mesh.triangle_count()); });
 
-  py::class_<PyRig>(m, "Rig", "A predicted rig: 24 joints and skinning weights at every vertex.")
-      .def_property_readonly("joints", &PyRig::joints, "[24,3] float32 rest joint positions, in the mesh's coordinates")
-      .def_property_readonly("weights", &PyRig::weights, "[V,24] float32 dense weights, rows sum to 1 (at most 4 non-zero)")
-      .def_property_readonly("parents", [](const PyRig& r) { return r.rig.joint_parents; }, "[24] parent joint, -1 for the root")
+  py::class_<PyRig>(m, "Rig", "A predicted rig: the model skeleton's J joints (24 for the shipped human model) and skinning weights at every vertex.")
+      .def_property_readonly("joints", &PyRig::joints, "[J,3] float32 rest joint positions, in the mesh's coordinates")
+      .def_property_readonly("weights", &PyRig::weights, "[V,J] float32 dense weights, rows sum to 1 (at most 4 non-zero)")
+      .def_property_readonly("parents", [](const PyRig& r) { return r.rig.joint_parents; }, "[J] parent joint, -1 for the root")
       .def_property_readonly("joint_names", [](const PyRig& r) { return r.rig.joint_names; })
       .def("save", [](const PyRig& r, const std::string& path) { write_rig(path, r.rig); }, py::arg("path"), "Writes skinpose rig JSON.")
       .def("__repr__", [](const PyRig& r) { return fmt::format("<skinpose.Rig {} joints, {} vertices>", r.rig.joint_count(), r.rig.vertex_count()); });
@@ -287,7 +287,7 @@ PYBIND11_MODULE(skinpose, m) {
       .def_property_readonly("path", &PyModel::path)
       .def("rig", &PyModel::rig, py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("up") = py::none(), py::arg("front") = py::none(),
            py::arg("meters_per_unit") = py::none(), py::arg("weight_diffusion") = 0.0f,
-           "Predicts 24 joints and skinning weights for a mesh; axes as the CLI's --up/--front (default y up, z front).")
+           "Predicts the model skeleton's joints and skinning weights for a mesh; axes as the CLI's --up/--front (default y up, z front).")
       .def("transfer", &transfer_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
            "The source posed like the reference, [V,3] in the source's vertex order. Options: up, front, meters_per_unit, "
            "reference_up, reference_front, reference_meters_per_unit (default: the source's), fit (bool) or fit_iterations, "

@@ -44,7 +44,8 @@ skinpose_add_tests(io_tests
   io/mesh_io_test.cpp
   io/obj_io_test.cpp
   io/off_io_test.cpp
-  io/ply_io_test.cpp)
+  io/ply_io_test.cpp
+  io/zero_ad_io_test.cpp)
 target_link_libraries(io_tests PRIVATE assimp::assimp TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 # Tests that need MakeHuman data read it from $SKINPOSE_MAKEHUMAN, else from beside the repo.
 target_compile_definitions(io_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")

@@ -19,7 +19,7 @@ bl_info = {
     "version": (0, 1, 0),
     "blender": (3, 4, 0),
     "location": "View3D > Sidebar > skinpose",
-    "description": "Automatic rigging (24 joints) and pose transfer between character meshes",
+    "description": "Automatic rigging (the model skeleton's joints) and pose transfer between character meshes",
     "category": "Animation",
 }
 
@@ -128,7 +128,7 @@ class SkinposeSettings(bpy.types.PropertyGroup):
 
 
 class SKINPOSE_OT_rig_selected(_SkinposeOperator):
-    """Add an armature with skinpose's 24 bones, one vertex group per bone and an Armature modifier"""
+    """Add an armature with one bone per joint of the model's skeleton, one vertex group per bone and an Armature modifier"""
     bl_idname = "skinpose.rig_selected"
     bl_label = "Rig selected mesh"
 

@@ -58,7 +58,8 @@ add_library(skinpose_io
   io/obj_io.cpp
   io/off_io.cpp
   io/ply_io.cpp
-  io/text_lines.cpp)
+  io/text_lines.cpp
+  io/zero_ad_io.cpp)
 target_link_libraries(skinpose_io
   PUBLIC skinpose_mesh
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)

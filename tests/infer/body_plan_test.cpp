@@ -18,20 +18,23 @@ Mesh with_joints(std::vector<std::string> names) {
 
 TEST(BodyPlan, JointNamesTellBipedsFromFourLeggedAnimals) {
   const auto plan = [](std::vector<std::string> names) { return body_plan_from_names(*with_joints(std::move(names)).skin); };
-  EXPECT_EQ(plan({"Hips", "Spine", "mixamorig:LeftHand", "RightHand"})->plan, BodyPlan::biped);
+  EXPECT_EQ(plan({"Hips", "Spine", "mixamorig:LeftHand", "mixamorig:LeftHandThumb1"})->plan, BodyPlan::biped);
+  // 0 A.D.'s horse names its front legs like arms, down to a hand, and ends them in hooves.
+  EXPECT_EQ(plan({"root", "l_upperarm", "l_forearm", "l_hand", "l_hoof", "tail"})->plan, BodyPlan::quadruped);
+  EXPECT_FALSE(plan({"Hips", "LeftHand", "RightHand"}).has_value());  // hands alone: animals have them too
   const auto horse = plan({"root", "Tail_01", "front_leg.L", "hind_leg.L", "head"});
   ASSERT_TRUE(horse.has_value());
   EXPECT_EQ(horse->plan, BodyPlan::quadruped);
   EXPECT_EQ(horse->evidence, "Tail_01, front_leg.L, hind_leg.L");
   EXPECT_EQ(plan(quadruped_skeleton().joint_names())->plan, BodyPlan::quadruped);
   EXPECT_FALSE(plan({"Bone", "Bone.001"}).has_value());                          // says nothing
-  EXPECT_FALSE(plan({"tail", "hind_leg.L", "Bip01 L Hand"}).has_value());       // says both
+  EXPECT_FALSE(plan({"tail", "hind_leg.L", "Bip01 L Finger0"}).has_value());    // says both
   EXPECT_FALSE(plan({"tail", "spine", "head"}).has_value());                     // a tail alone is no animal
 }
 
 TEST(BodyPlan, AModelRefusesAMeshOfTheOtherPlanAndTakesTheRest) {
   const NetworkConfig human = NetworkConfig::standard(), animal = NetworkConfig::standard(quadruped_skeleton());
-  const Mesh horse = with_joints({"Tail_01", "front_leg.L", "hind_leg.L"}), person = with_joints({"LeftHand", "RightHand"});
+  const Mesh horse = with_joints({"Tail_01", "front_leg.L", "hind_leg.L"}), person = with_joints({"LeftHand", "LeftHandThumb1"});
   try {
     require_body_plan(horse, human, "horse.glb");
     FAIL() << "accepted";

@@ -19,6 +19,13 @@ TEST(CanonicalUnits, TellsMetersCentimetersMillimetersFromAPersonsArea) {
   EXPECT_NEAR(meters_per_unit_from_area(1e10), std::sqrt(1.7 / 1e10), 1e-9);  // nothing fits: an adult's area
 }
 
+TEST(CanonicalUnits, AnAnimalsAreaIsReadAgainstAnimalsAreas) {
+  EXPECT_EQ(meters_per_unit_from_area(7.5, kQuadrupedAreas), 1.0f);  // a cow in meters
+  EXPECT_NE(meters_per_unit_from_area(7.5), 1.0f);                   // as a human it would not be
+  EXPECT_EQ(meters_per_unit_from_area(7.5e4, kQuadrupedAreas), 0.01f);
+  EXPECT_NEAR(meters_per_unit_from_area(0.15, kQuadrupedAreas), std::sqrt(2.9 / 0.15), 1e-5);  // a house cat: to a dog's size
+}
+
 TEST(CanonicalUnits, TellsUnitsFromAPointCloudsHeight) {
   EXPECT_EQ(meters_per_unit_from_height(1.75), 1.0f);
   EXPECT_EQ(meters_per_unit_from_height(175.0), 0.01f);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/eval/metrics.h"
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
@@ -35,7 +36,8 @@ struct Character {
   AnimationFrames animation;
 };
 
-Character load_character(const std::filesystem::path& path, double frames_per_second) {
+/// `areas`: the body plan the models rig (a horse's area is not a person's).
+Character load_character(const std::filesystem::path& path, double frames_per_second, const BodyAreas& areas) {
   Character character;
   character.name = path.filename().string();
   const Mesh rest = read_mesh(path);
@@ -44,7 +46,7 @@ Character load_character(const std::filesystem::path& path, double frames_per_se
   const Orientation orientation = resolve_orientation(rest, detect);
   character.frame.up = orientation.up;
   character.frame.front = orientation.front;
-  character.frame.meters_per_unit = meters_per_unit_from_area(surface_area(rest));
+  character.frame.meters_per_unit = meters_per_unit_from_area(surface_area(rest), areas);
   const Vertices canonical = to_canonical(canonical_frame(rest, character.frame, path.string()), rest.vertices);
   character.height = (canonical.col(1).maxCoeff() - canonical.col(1).minCoeff()) / character.frame.meters_per_unit;
   character.animation = sample_animation(path, frames_per_second, 0, kMaxFrames);
@@ -118,7 +120,8 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
   std::vector<std::vector<std::pair<int, int>>> pairs;
   long long work = 0;
   for (std::size_t c = 0; c < options.characters.size(); ++c) {
-    characters.push_back(load_character(options.characters[c], options.frames_per_second));
+    const BodyAreas areas = body_plan(models.front()->config().skeleton) == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
+    characters.push_back(load_character(options.characters[c], options.frames_per_second, areas));
     report.characters.push_back(characters.back().name);
     pairs.push_back(draw_pairs(characters.back(), options.pairs_per_character, options.min_change, item_seed(options.seed, c)));
     if (pairs.back().empty()) {

@@ -49,14 +49,17 @@ BodyPlan body_plan(const Skeleton& skeleton) { return skeleton.family() == "huma
 std::optional<NamedPlan> body_plan_from_names(const Skin& skin) {
   std::vector<std::string> squashed_names;
   for (const std::string& name : skin.joint_names) squashed_names.push_back(squashed(name));
+  // Animal rigs borrow arm words (0 A.D.'s horse has l_upperarm, l_forearm, l_hand and
+  // l_hoof), so only fingers say biped; hooves, paws and hind legs say four-legged.
   const std::string tail = first_with(skin.joint_names, squashed_names, {"tail"});
   const std::string hind = first_with(skin.joint_names, squashed_names, {"hind", "backleg", "rearleg", "legback", "legrear"});
   const std::string front = first_with(skin.joint_names, squashed_names, {"frontleg", "foreleg", "legfront"});
-  const std::string hand = first_with(skin.joint_names, squashed_names, {"hand", "finger", "thumb", "forearm"});
-  const bool four_legged = !hind.empty() && (!tail.empty() || !front.empty());
-  if (four_legged == !hand.empty()) return std::nullopt;  // both, or neither
-  if (four_legged) return NamedPlan{BodyPlan::quadruped, listed({tail, front, hind})};
-  return NamedPlan{BodyPlan::biped, hand};
+  const std::string foot = first_with(skin.joint_names, squashed_names, {"hoof", "paw"});
+  const std::string finger = first_with(skin.joint_names, squashed_names, {"finger", "thumb", "pinky"});
+  const bool four_legged = !hind.empty() || !foot.empty() || (!tail.empty() && !front.empty());
+  if (four_legged == !finger.empty()) return std::nullopt;  // both, or neither
+  if (four_legged) return NamedPlan{BodyPlan::quadruped, listed({tail, front, hind, foot})};
+  return NamedPlan{BodyPlan::biped, finger};
 }
 
 void require_body_plan(const Mesh& mesh, const NetworkConfig& config, const std::string& name) {

@@ -2,8 +2,9 @@
 /// \file body_plan.h
 /// What a file's own skeleton says its body is, from the joint names, so that a model for one
 /// body plan refuses a mesh of another that it can tell apart: a human model and a skeleton
-/// with a tail and hind legs, a four-legged model and one with hands and fingers. A file
-/// without a skin, or whose names say both or neither, passes: the networks cannot know.
+/// with hooves, paws or hind legs (or a tail and front legs), a four-legged model and one
+/// with fingers. A file without a skin, or whose names say both or neither, passes: the
+/// networks cannot know.
 
 #include <optional>
 #include <string>

@@ -108,8 +108,10 @@ void densify_low_poly(Mesh& mesh, int minimum) {
 
 PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name) {
   require_body_plan(file_mesh, config, name);
+  FrameOptions frame = options;
+  frame.body_areas = body_plan(config.skeleton) == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
   PreparedMesh prepared;
-  prepared.frame = canonical_frame(file_mesh, options, name);
+  prepared.frame = canonical_frame(file_mesh, frame, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
   // Fewer points than the networks' k neighbours are no body: prepare_network_mesh refuses them.
   if (prepared.welded.mesh.vertex_count() > config.knn) densify_low_poly(prepared.welded.mesh, config.network_vertices / 2);

@@ -7,6 +7,7 @@
 #include "skinpose/io/obj_io.h"
 #include "skinpose/io/off_io.h"
 #include "skinpose/io/ply_io.h"
+#include "skinpose/io/zero_ad_io.h"
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
@@ -14,7 +15,7 @@
 namespace skinpose {
 
 bool is_readable_mesh_extension(const std::string& extension) {
-  return extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".gltf" || extension == ".glb" ||
+  return extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".gltf" || extension == ".glb" || extension == ".pmd" ||
          is_assimp_extension(extension);
 }
 
@@ -24,6 +25,7 @@ Mesh read_mesh(const std::filesystem::path& path) {
   if (extension == ".ply") return read_ply(path);
   if (extension == ".off") return read_off(path);
   if (extension == ".gltf" || extension == ".glb") return read_gltf(path);
+  if (extension == ".pmd" && is_zero_ad_pmd(path)) return read_pmd(path);  // else MikuMikuDance's, which assimp reads
   if (is_assimp_extension(extension)) return read_with_assimp(path);
   throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb or one of the {} formats of assimp, "
                             "such as .fbx, .dae, .x, .b3d, .iqm, .smd, .md5mesh)",

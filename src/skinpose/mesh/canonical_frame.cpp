@@ -43,13 +43,13 @@ Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
   return r;
 }
 
-float meters_per_unit_from_area(double surface_area) {
+float meters_per_unit_from_area(double surface_area, const BodyAreas& areas) {
   if (!(surface_area > 0) || !std::isfinite(surface_area)) return 1.0f;
   for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
     const double square_meters = surface_area * unit * unit;
-    if (square_meters >= 0.25 && square_meters <= 6.0) return static_cast<float>(unit);
+    if (square_meters >= areas.low && square_meters <= areas.high) return static_cast<float>(unit);
   }
-  return static_cast<float>(std::sqrt(1.7 / surface_area));
+  return static_cast<float>(std::sqrt(areas.typical / surface_area));
 }
 
 float meters_per_unit_from_height(double extent) {
@@ -97,7 +97,7 @@ CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, co
   } else if (mesh.triangle_count() > 0) {
     const double area = surface_area(mesh);
     if (!(area > 0)) throw InvalidInputError(fmt::format("{}: no surface area to tell its units from (give --meters-per-unit)", name));
-    frame.scale = meters_per_unit_from_area(area);
+    frame.scale = meters_per_unit_from_area(area, options.body_areas);
   } else {
     const double extent = mesh.vertex_count() > 0 ? bounding_box(mesh.vertices).extent().maxCoeff() : 0.0;
     if (!(extent > 0)) throw InvalidInputError(fmt::format("{}: all points in one place; no size to tell its units from", name));

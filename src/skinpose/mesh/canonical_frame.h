@@ -32,18 +32,29 @@ struct CanonicalFrame {
 /// The frame of vertices [V,3] (V > 0) whose up axis is `up`: the bounding-box centre.
 CanonicalFrame canonical_frame(const Vertices& vertices, Axis up = Axis::positive_y);
 
-/// Meters per file unit for a human of this surface area (in squared file units), from the
+/// The surface areas (m²) bodies of one plan have, to read a file's units from its area.
+struct BodyAreas {
+  double low, high;  ///< the range a body of this plan falls in, in meters
+  double typical;    ///< what a body outside every unit's range is scaled to
+};
+/// A small child to a blocky low-poly figure, whose boxes have about three times a real
+/// body's area (minetest's 1.7 m character has 5.8 m²); an adult has 1.7 m².
+inline constexpr BodyAreas kHumanAreas{0.25, 6.0, 1.7};
+/// The procedural quadruped spans 0.5 m² (a large cat) to 8 m² (a large cow); a smaller
+/// animal is scaled up to a dog's size, which the networks know.
+inline constexpr BodyAreas kQuadrupedAreas{0.3, 12.0, 2.9};
+
+/// Meters per file unit for a body of this surface area (in squared file units), from the
 /// area alone, so any pose gives the same answer: the first of meters, centimeters,
-/// millimeters, decimeters (MakeHuman's own unit) and inches that puts the area in a human
-/// range (0.25–6 m², a small child to a blocky low-poly figure, whose boxes have about three
-/// times a real body's area: minetest's 1.7 m character has 5.8 m²); failing all, the scale
-/// that makes it 1.7 m² (an adult's).
-float meters_per_unit_from_area(double surface_area);
+/// millimeters, decimeters (MakeHuman's own unit) and inches that puts the area in `areas`'
+/// range; failing all, the scale that makes it `areas.typical`.
+float meters_per_unit_from_area(double surface_area, const BodyAreas& areas = kHumanAreas);
 
 struct FrameOptions {
   Axis up = Axis::positive_y;
   std::optional<Axis> front;  ///< default: default_front(up)
   float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
+  BodyAreas body_areas = kHumanAreas;  ///< what the body's area tells of its units
   /// Up and front from detect_orientation instead of `up` (a given `front` still wins).
   bool detect_axes = false;
   /// With detect_axes, the axes of a mesh that only its shape could orient (no skeleton that

@@ -104,7 +104,7 @@ void copy_matching_parameters(const torch::nn::Module& from, torch::nn::Module& 
     ++copied;
   }
   if (copied == 0) throw InvalidInputError(fmt::format("{}: --init-shared: no weight of that model fits this network", file.string()));
-  notice(fmt::format("--init-shared {}: {} of {} weight tensors copied; the rest start fresh", file.string(), copied, into.size()));
+  notice(fmt::format("--init-shared {}: {} of {} weight tensors copied{}", file.string(), copied, into.size(), copied < into.size() ? "; the rest start fresh" : ""));
 }
 
 }  // namespace

@@ -1,0 +1,115 @@
+#include "skinpose/io/zero_ad_io.h"
+
+#include <fstream>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "skinpose/io/animation.h"
+#include "skinpose/io/mesh_io.h"
+#include "skinpose/util/error.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+/// Little-endian bytes of a PMD or PSA, written the way the game's exporter lays them out.
+class Bytes {
+ public:
+  template <typename T>
+  Bytes& put(T value) {
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
+    return *this;
+  }
+  Bytes& tag(const char* four) {
+    bytes_.append(four, 4);
+    return *this;
+  }
+  /// A bone state: translation, then the rotation's x, y, z, w.
+  Bytes& state(float tx, float ty, float tz, float qx = 0, float qy = 0, float qz = 0, float qw = 1) {
+    for (const float f : {tx, ty, tz, qx, qy, qz, qw}) put(f);
+    return *this;
+  }
+  void write(const std::filesystem::path& path) const { std::ofstream(path, std::ios::binary) << bytes_; }
+  std::string bytes_;
+};
+
+/// A triangle on two bones: vertex 0 wholly bone 0, vertex 1 wholly bone 1, vertex 2 half
+/// each. Bone 0 rests at the origin, bone 1 at (1, 0, 0).
+Bytes triangle_pmd() {
+  Bytes b;
+  b.tag("PSMD").put<std::uint32_t>(4).put<std::uint32_t>(0).put<std::uint32_t>(3).put<std::uint32_t>(1);
+  const float positions[3][3] = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}};
+  const std::uint8_t bones[3][4] = {{0, 255, 255, 255}, {1, 255, 255, 255}, {0, 1, 255, 255}};
+  const float weights[3][4] = {{1, 0, 0, 0}, {1, 0, 0, 0}, {0.5f, 0.5f, 0, 0}};
+  for (int v = 0; v < 3; ++v) {
+    for (const float p : positions[v]) b.put(p);
+    for (const float n : {0.0f, 0.0f, 1.0f, 0.0f, 0.0f}) b.put(n);  // normal, one UV
+    for (const std::uint8_t bone : bones[v]) b.put(bone);
+    for (const float w : weights[v]) b.put(w);
+  }
+  b.put<std::uint32_t>(1).put<std::uint16_t>(0).put<std::uint16_t>(1).put<std::uint16_t>(2);
+  b.put<std::uint32_t>(2).state(0, 0, 0).state(1, 0, 0);
+  b.put<std::uint32_t>(0);  // no prop points
+  return b;
+}
+
+/// Two keys 100 ms apart: bone 1 rises by 1, bone 0 stays.
+Bytes rising_psa(std::uint32_t bones = 2) {
+  Bytes b;
+  b.tag("PSSA").put<std::uint32_t>(1).put<std::uint32_t>(0).put<std::uint32_t>(0).put(100.0f).put(bones).put<std::uint32_t>(2);
+  for (std::uint32_t i = 0; i < bones; ++i) b.state(0, 0, 0);
+  b.state(0, 0, 0).state(1, 1, 0);
+  for (std::uint32_t i = 2; i < bones; ++i) b.state(0, 0, 0);
+  return b;
+}
+
+TEST(ZeroAdIo, APmdIsItsBindPoseWithItsSkin) {
+  test::ScratchDir dir;
+  triangle_pmd().write(dir.path("horse.pmd"));
+  const Mesh mesh = read_mesh(dir.path("horse.pmd"));
+  ASSERT_EQ(mesh.vertex_count(), 3);
+  EXPECT_EQ(mesh.triangles.row(0), Eigen::RowVector3i(0, 1, 2));
+  ASSERT_TRUE(mesh.skin.has_value());
+  EXPECT_EQ(mesh.skin->joint_names, (std::vector<std::string>{"bone0", "bone1"}));
+  EXPECT_EQ(mesh.skin->vertex_joints(2, 1), 1);
+  EXPECT_FLOAT_EQ(mesh.skin->vertex_weights(2, 1), 0.5f);
+  EXPECT_TRUE(mesh.skin->inverse_bind_matrices[1].isApprox(Eigen::Matrix4f(Eigen::Affine3f(Eigen::Translation3f(-1, 0, 0)).matrix())));
+}
+
+TEST(ZeroAdIo, ItsAnimationsAreThePsaFilesNamedAfterIt) {
+  test::ScratchDir dir;
+  triangle_pmd().write(dir.path("horse.pmd"));
+  rising_psa().write(dir.path("horse_walk.psa"));
+  rising_psa().write(dir.path("horse_gallop.psa"));
+  rising_psa().write(dir.path("wolf_walk.psa"));  // another mesh's
+  ASSERT_EQ(pmd_animations(dir.path("horse.pmd")), (std::vector<std::filesystem::path>{dir.path("horse_gallop.psa"), dir.path("horse_walk.psa")}));
+  ASSERT_TRUE(is_animation_extension(".pmd"));
+  const AnimationFrames played = sample_animation(dir.path("horse.pmd"), 20.0, 1);
+  ASSERT_EQ(played.frames.size(), 3u);  // 0, 50 and 100 ms
+  EXPECT_EQ(played.name, "horse_walk");
+  const Mesh& last = played.frames.back();
+  EXPECT_TRUE(last.vertices.row(0).isApprox(Eigen::RowVector3f(0, 0, 0)));
+  EXPECT_TRUE(last.vertices.row(1).isApprox(Eigen::RowVector3f(1, 1, 0)));     // bone 1's vertex rose with it
+  EXPECT_TRUE(last.vertices.row(2).isApprox(Eigen::RowVector3f(0.5f, 1.5f, 0)));  // half of it
+  EXPECT_NEAR(played.frames[1].vertices(1, 1), 0.5f, 1e-6f);                    // half way at 50 ms
+}
+
+TEST(ZeroAdIo, BrokenFilesAreOneLineErrors) {
+  test::ScratchDir dir;
+  Bytes cut = triangle_pmd();
+  cut.bytes_.resize(60);
+  cut.write(dir.path("cut.pmd"));
+  EXPECT_THROW(read_pmd(dir.path("cut.pmd")), ParseError);
+  Bytes old = triangle_pmd();
+  old.bytes_[4] = 9;  // version 9
+  old.write(dir.path("old.pmd"));
+  EXPECT_THROW(read_pmd(dir.path("old.pmd")), ParseError);
+  triangle_pmd().write(dir.path("horse.pmd"));
+  EXPECT_THROW(sample_animation(dir.path("horse.pmd"), 10.0), InvalidInputError);  // no .psa beside it
+  rising_psa(5).write(dir.path("horse_walk.psa"));
+  EXPECT_THROW(sample_animation(dir.path("horse.pmd"), 10.0), InvalidInputError);  // 5 bones for a 2-bone mesh
+}
+
+}  // namespace
+}  // namespace skinpose
