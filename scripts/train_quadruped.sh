@@ -26,16 +26,7 @@ common=(--body quadruped --batch $(( batch / ranks )) --vertices 1000 --subsets 
         --seed "$seed" --validation-seed 17 --validate-every 250 --validation-pairs 32 --transfer-prior skeleton_lbs
         --self-pairs 0.08 --yaw 45 --turn-around 0.15 --tilt 8 --noise 0.002)
 
-run() {
-  local model=$1 stage=$2 steps=$3
-  shift 3
-  [[ -f $model ]] && return
-  local resume=()
-  [[ -f $model.ckpt ]] && resume=(--resume)
-  local launcher=("$skinpose" --threads 2 train)
-  (( ranks == 1 )) || launcher=(scripts/train_distributed.sh "$ranks")
-  "${launcher[@]}" --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
-}
+source scripts/train_run.sh
 
 run "$out/rig.pt" 1 "$rig_steps" --lr-scale 5 --init-shared "$from"
 (( transfer_steps > 0 )) || exit 0

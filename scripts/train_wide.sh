@@ -41,17 +41,7 @@ data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5
 common=(--batch $(( batch / ranks )) --vertices 1000 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 
-# run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
-run() {
-  local model=$1 stage=$2 steps=$3
-  shift 3
-  [[ -f $model ]] && return
-  local resume=()
-  [[ -f $model.ckpt ]] && resume=(--resume)
-  local launcher=("$skinpose" --threads 2 train)
-  (( ranks == 1 )) || launcher=(scripts/train_distributed.sh "$ranks")
-  "${launcher[@]}" --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
-}
+source scripts/train_run.sh
 
 run "$out/rig.pt" 1 "$rig_steps" --lr-scale 5 --init "$from"
 # The rig run's best on the native tuning pairs feeds the transfer run; TRANSFER_STEPS=0 skips it
