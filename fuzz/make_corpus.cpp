@@ -5,8 +5,10 @@
 #include <iostream>
 
 #include "makehuman_rig_seeds.h"
+#include "zero_ad_seeds.h"
 #include "skinpose/forward/model_file.h"
 #include "skinpose/io/mesh_io.h"
+#include "skinpose/io/zero_ad_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/util/npz.h"
 
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path root = argv[1];
-  for (const char* target : {"obj", "ply", "off", "glb", "gltf", "assimp", "npz", "bvh", "morph_target", "mhskel", "mhw", "model_file", "rig_json", "pair_manifest"}) {
+  for (const char* target : {"obj", "ply", "off", "glb", "gltf", "assimp", "npz", "bvh", "morph_target", "mhskel", "mhw", "model_file", "rig_json", "pair_manifest", "pmd", "psa"}) {
     std::filesystem::create_directories(root / target);
   }
   write_mesh(root / "obj" / "tetrahedron.obj", tetrahedron(false));
@@ -89,5 +91,11 @@ int main(int argc, char** argv) {
   write_text(root / "pair_manifest" / "manifest.json",
              R"({"format":"skinpose-pairs","version":1,"protocol":"generated","items":[{"source":"00000_source.obj","reference":"00000_reference.obj","target":"00000_target.obj",)"
              R"("source_rig":"00000_source.rig.json","reference_rig":"00000_reference.rig.json"}]})");
+  write_text(root / "pmd" / "triangle.pmd", skinpose::fuzz::seed_pmd());
+  write_text(root / "psa" / "seed_clip.psa", skinpose::fuzz::seed_psa());
+  // The seeds must read: a seed the reader rejects would leave the targets fuzzing its errors.
+  write_text(root / "psa" / "seed.pmd", skinpose::fuzz::seed_pmd());
+  (void)sample_pmd_animation(root / "psa" / "seed.pmd", 10.0);
+  std::filesystem::remove(root / "psa" / "seed.pmd");
   return 0;
 }

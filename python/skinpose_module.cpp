@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/sequence_transfer.h"
@@ -123,7 +124,7 @@ class PyModel {
   /// reference only its shape could orient takes the source's axes (as `skinpose transfer`).
   PoseTransferOptions transfer_options(const TransferKeywords& keywords, const Mesh& source) const {
     PoseTransferOptions options;
-    options.source_frame = frame_of(keywords.up, keywords.front, keywords.meters_per_unit);
+    options.source_frame = with_body_plan(frame_of(keywords.up, keywords.front, keywords.meters_per_unit), networks_->config());
     const bool own_axes = keywords.reference_up || keywords.reference_front;
     options.reference_frame = own_axes ? frame_of(keywords.reference_up, keywords.reference_front, keywords.reference_meters_per_unit)
                                        : frame_of(keywords.up, keywords.front, keywords.reference_meters_per_unit);

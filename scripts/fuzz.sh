@@ -6,7 +6,9 @@
 # build-fuzz/findings/TARGET/crash-* (or leak-, timeout-, oom-). A finding inside a reader's
 # child process (util/isolated_call.h) leaves the fuzzer running but writes such a file, so
 # any file there fails the target too.
-# Usage: scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
+# Usage: [TIMEOUT=S] scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
+# TIMEOUT (default 1 s) is wall time per input: a campaign niced beside other work waits for
+# the cores, so it runs with a longer one and reads the slowest input from the final stats.
 # CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time.
 # MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
 set -euo pipefail
@@ -14,7 +16,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 targets=("$@")
-((${#targets[@]} > 0)) || targets=(obj ply off glb gltf assimp npz bvh morph_target mhskel mhw model_file rig_json pair_manifest)
+((${#targets[@]} > 0)) || targets=(obj ply off glb gltf assimp npz bvh morph_target mhskel mhw model_file rig_json pair_manifest pmd psa)
 mkdir -p build-fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
@@ -32,12 +34,15 @@ for target in "${targets[@]}"; do
   log=build-fuzz/findings/$target.log
   # A fixed seed makes the run a fixed sequence of inputs: a shorter run (CI's) is a prefix
   # of a longer one, so a clean long run here means a clean smoke there.
-  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" -rss_limit_mb=2048 -malloc_limit_mb=2048 \
        -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 && [[ -z $(ls -A "$findings") ]]; then
-    echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding"
+    echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding," \
+      "slowest input $(grep -o 'stat::slowest_unit_time_sec: [0-9]*' "$log" | grep -o '[0-9]*$') s"
     if [[ ${MERGE:-0} == 1 ]]; then
       rm -rf "fuzz/corpus/$target.new" && mkdir -p "fuzz/corpus/$target.new"
       build-fuzz/fuzz/fuzz_"$target" -merge=1 "fuzz/corpus/$target.new" "$corpus" > "$log.merge" 2>&1
+      # Regression inputs (a finding, kept once fixed) stay whether or not they add coverage.
+      cp -n "fuzz/corpus/$target"/regression-* "fuzz/corpus/$target.new"/ 2> /dev/null || true
       rm -rf "fuzz/corpus/$target" && mv "fuzz/corpus/$target.new" "fuzz/corpus/$target"
     fi
   else

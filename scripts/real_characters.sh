@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The real-character benchmark (docs/real_characters.md): four humanoids from Debian packages,
+# The real-character benchmark (docs/real_characters.md): seven humanoids from Debian packages,
 # each posed by its own animation (`skinpose eval --real`), with a picture per character.
 # BCN_Epileptic.X comes with assimp-testmodels and the minetest player with minetest-data
 # (scripts/setup.sh installs both); the maidroid and the armoured player come out of their
-# minetest mod packages, downloaded and unpacked here (they would install the whole game).
-# The files are read where they are; nothing is copied into the project.
+# minetest mod packages, downloaded and unpacked here (they would install the whole game);
+# three of 0 A.D.'s people, each with one of its clips, come out of 0ad-data
+# (scripts/zero_ad_art.sh). Nothing is copied into the project.
 # Usage: scripts/real_characters.sh [OUT_DIR] [MODEL...]   (default: runs/real, the shipped model)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +23,14 @@ if [[ ! -f $mods/maidroid/maidroid/models/maidroid.b3d || ! -f $mods/3d_armor/3d
 fi
 ln -sf "$(realpath "$mods/maidroid/maidroid/models/maidroid.b3d")" "$characters/"
 ln -sf "$(realpath "$mods/3d_armor/3d_armor/models/3d_armor_character.b3d")" "$characters/"
+people=()
+if [[ ${ZERO_AD:-1} == 1 ]]; then  # 0 A.D.'s people: a 1.38 GB download the first time (ZERO_AD=0 skips them)
+  source scripts/zero_ad_art.sh
+  zip=$(zero_ad_zip "$out")
+  people+=("$(zero_ad_character "$zip" "$out/zero_ad" citizen_build new/m_tunic_short biped/citizen/build)")
+  people+=("$(zero_ad_character "$zip" "$out/zero_ad" woman_berries new/f_dress biped/gatherer/gather_berries)")
+  people+=("$(zero_ad_character "$zip" "$out/zero_ad" swordsman new/m_armor_tunic_long biped/infantry/swordsman/attack_melee_2h_01)")
+fi
 models=()
 for model in "$@"; do models+=(--model "$model"); done
-"$skinpose" --threads "${THREADS:-2}" eval --real "$characters" "${models[@]}" --picture "$out/pictures" --json "$out/report.json"
+"$skinpose" --threads "${THREADS:-2}" eval --real "$characters" "${people[@]}" "${models[@]}" --picture "$out/pictures" --json "$out/report.json"

@@ -148,6 +148,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--fit-bones", options->fit.bone_weight, "weight of the fit's bone directions")->check(CLI::Range(0.0f, 1e6f));
   command->add_option("--fit-robust-scale", options->fit.robust_scale, "Geman-McClure scale of the fit's surface term (meters)")
       ->check(CLI::Range(1e-4f, 10.0f));
+  command->add_flag("!--no-fit-from-rest", options->fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
   command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
       ->check(CLI::Range(0.0f, 10.0f));
   command->callback([options] {

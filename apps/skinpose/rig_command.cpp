@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "frame_options.h"
 #include "model_option.h"
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/util/file_extension.h"
 #include "skinpose/io/mesh_io.h"
@@ -35,7 +36,7 @@ void add_rig_command(CLI::App& app) {
     }
     const Mesh mesh = read_mesh(options->mesh);
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
-    const FrameOptions frame = options->frame.options();
+    const FrameOptions frame = with_body_plan(options->frame.options(), model->config());
     fmt::print("{}\n", describe_frame(mesh, frame, options->mesh));
     const Rig rig = predict_rig(*model, mesh, options->mesh, frame, options->weight_diffusion);
     if (extension == ".json") {

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "frame_options.h"
 #include "model_option.h"
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
@@ -47,8 +48,9 @@ void run_sequence(const Options& options) {
   const Mesh source = read_mesh(options.source);
   const std::unique_ptr<PoseNetworks> model = load_inference_model(options.model);
   SequenceOptions sequence;
-  sequence.source_frame = options.frame.options();
-  sequence.reference_frame = options.reference_frame.reference_options(options.frame, resolve_orientation(source, sequence.source_frame));
+  sequence.source_frame = with_body_plan(options.frame.options(), model->config());
+  sequence.reference_frame =
+      with_body_plan(options.reference_frame.reference_options(options.frame, resolve_orientation(source, sequence.source_frame)), model->config());
   fmt::print("{}\n{}\n", describe_frame(source, sequence.source_frame, options.source), describe_frame(references.front(), sequence.reference_frame, names.front()));
   sequence.source_name = options.source;
   sequence.batch = options.batch;
@@ -119,8 +121,9 @@ void add_transfer_command(CLI::App& app) {
     const Mesh reference = read_mesh(options->reference);
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
     PoseTransferOptions transfer;
-    transfer.source_frame = options->frame.options();
-    transfer.reference_frame = options->reference_frame.reference_options(options->frame, resolve_orientation(source, transfer.source_frame));
+    transfer.source_frame = with_body_plan(options->frame.options(), model->config());
+    transfer.reference_frame =
+        with_body_plan(options->reference_frame.reference_options(options->frame, resolve_orientation(source, transfer.source_frame)), model->config());
     fmt::print("{}\n{}\n", describe_frame(source, transfer.source_frame, options->source),
                describe_frame(reference, transfer.reference_frame, options->reference));
     transfer.source_name = options->source;

@@ -3,13 +3,16 @@
 #include <map>
 #include <set>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "skinpose/body/quadruped_poses.h"
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/orientation.h"
 #include "skinpose/mesh/topology.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/random.h"
 
 namespace skinpose {
 namespace {
@@ -85,6 +88,20 @@ TEST_F(QuadrupedTest, TheTemplateIsOneClosedSurfaceAtTheAskedResolution) {
   EXPECT_EQ(body().skeleton(), quadruped_skeleton());
   EXPECT_EQ(body().vertex_weights().cols(), 4);
   for (Eigen::Index v = 0; v < body().vertex_weights().rows(); ++v) EXPECT_NEAR(body().vertex_weights().row(v).sum(), 1.0f, 1e-5f);
+}
+
+TEST_F(QuadrupedTest, ItsShapeTellsWhichWayItFacesOnAnyTurnAboutTheVertical) {
+  Random random(31);
+  for (int k = 0; k < 4; ++k) {
+    const Mesh animal = mesh_of(body().shaped(k == 0 ? body().sample_shape(random) : body().sample_held_out_shape(random)).vertices);
+    for (const auto& [degrees, front] : {std::pair{0.0f, Axis::positive_z}, {90.0f, Axis::positive_x}, {180.0f, Axis::negative_z}, {-90.0f, Axis::negative_x}}) {
+      Mesh turned = animal;
+      const Eigen::Matrix3f turn = Eigen::AngleAxisf(degrees * 3.14159265f / 180.0f, Eigen::Vector3f::UnitY()).toRotationMatrix();
+      turned.vertices = animal.vertices * turn.transpose();
+      const Orientation found = detect_orientation(turned, Stance::four_legged);
+      EXPECT_EQ(axis_name(found.up) + axis_name(found.front), "+y" + axis_name(front)) << "shape " << k << ", " << degrees << "°: " << found.evidence;
+    }
+  }
 }
 
 TEST_F(QuadrupedTest, ShapesChangeTheBodyContinuouslyAndKeepItsTopology) {

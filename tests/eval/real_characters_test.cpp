@@ -55,9 +55,16 @@ TEST(RealCharacters, TheShippedModelPosesBothCharactersBetterThanLeavingThem) {
   // Measured: every BCN pair beats identity by 30x and more, the player's by 2x and more.
   EXPECT_LT(report.geometric_mean_ratio(0), 0.5);
   EXPECT_GE(report.pairs_beating_identity(0), 6);
-  for (const double self : report.self_rms[0]) EXPECT_LT(self, 30.0);  // mm per metre of height
+  // A character posed like itself is left nearly as it is (the fit's start from rest).
+  for (const double self : report.self_rms[0]) EXPECT_LT(self, 5.0);  // mm per metre of height
   EXPECT_NE(format_real_report(report).find("all 2 characters"), std::string::npos);
   EXPECT_EQ(real_report_json(report)["pairs"].size(), 8u);
+
+  // A character's pairs are its own: scored alone, the player meets the same frames.
+  options.characters = {kPlayer};
+  const RealCharacterReport alone = evaluate_real_characters(options);
+  ASSERT_EQ(alone.pairs.size(), 4u);
+  for (std::size_t p = 0; p < 4; ++p) EXPECT_DOUBLE_EQ(alone.pairs[p].identity_rms, report.pairs[4 + p].identity_rms);
 }
 
 TEST(RealCharacters, AFileWithoutAnAnimationIsAOneLineError) {

@@ -32,6 +32,18 @@ TEST(BodyPlan, JointNamesTellBipedsFromFourLeggedAnimals) {
   EXPECT_FALSE(plan({"tail", "spine", "head"}).has_value());                     // a tail alone is no animal
 }
 
+TEST(BodyPlan, AModelsPlanSetsTheUnitsAndTheFrontItsBodiesReadBy) {
+  FrameOptions given;
+  given.detect_axes = true;
+  const FrameOptions animal = with_body_plan(given, NetworkConfig::standard(quadruped_skeleton()));
+  EXPECT_EQ(animal.stance, Stance::four_legged);
+  EXPECT_EQ(animal.body_areas.high, kQuadrupedAreas.high);
+  EXPECT_TRUE(animal.detect_axes);  // the rest as given
+  const FrameOptions person = with_body_plan(animal, NetworkConfig::standard());
+  EXPECT_EQ(person.stance, Stance::upright);
+  EXPECT_EQ(person.body_areas.high, kHumanAreas.high);
+}
+
 TEST(BodyPlan, AModelRefusesAMeshOfTheOtherPlanAndTakesTheRest) {
   const NetworkConfig human = NetworkConfig::standard(), animal = NetworkConfig::standard(quadruped_skeleton());
   const Mesh horse = with_joints({"Tail_01", "front_leg.L", "hind_leg.L"}), person = with_joints({"LeftHand", "LeftHandThumb1"});

@@ -147,6 +147,24 @@ TEST(PoseFitting, ZeroIterationsOrAStrongPriorKeepTheStart) {
   EXPECT_LT(turned(held), 0.1 * turned(free_fit));
 }
 
+TEST(PoseFitting, ABodyPosedLikeItselfIsFoundFromRestWhereTheStartIsLost) {
+  PoseFitProblem problem = tube_problem();  // the reference is the source as it stands
+  problem.reference = problem.source;
+  problem.reference_parts.resize(static_cast<std::size_t>(problem.source.rows()));
+  for (Eigen::Index v = 0; v < problem.source.rows(); ++v) problem.reference_parts[static_cast<std::size_t>(v)] = problem.source_joints(v, 0);
+  problem.reference_joints = problem.source_rest;
+  const Transforms lost = random_pose(problem, 60.0, 6);  // a start the fit cannot come back from
+  PoseFitOptions options;
+  options.iterations = 10;
+  options.also_from_rest = false;
+  const PoseFit from_start = fit_pose_best_start(problem, lost, options);
+  EXPECT_GT(from_start.mean_distance, 0.02);
+  options.also_from_rest = true;
+  const PoseFit best = fit_pose_best_start(problem, lost, options);
+  EXPECT_LT(best.mean_distance, 1e-4);
+  for (const Eigen::Matrix4f& t : best.transforms) EXPECT_TRUE(t.isApprox(Eigen::Matrix4f::Identity(), 1e-4f));
+}
+
 TEST(PoseFitting, MismatchedInputIsAnError) {
   PoseFitProblem problem = tube_problem();
   problem.reference = problem.source;

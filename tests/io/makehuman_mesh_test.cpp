@@ -53,9 +53,7 @@ TEST(MakeHumanMesh, ItsOrientationIsFoundFromTheShapeWhicheverWayTheFileStandsBu
       turned.vertices = body.vertices * rotation_to_canonical(up, front);  // canonical → file, as row vectors
       const Orientation found = orientation_from_shape(turned);
       if (up == Axis::negative_y) {
-        EXPECT_EQ(found.up, Axis::positive_y);  // the shape never turns a +Y file over …
-      } else if (up == Axis::positive_y && front == Axis::negative_z) {
-        EXPECT_EQ(found.front, Axis::positive_z);  // … or round
+        EXPECT_EQ(found.up, Axis::positive_y);  // the shape never turns a +Y file over
       } else {
         EXPECT_EQ(axis_name(found.up) + axis_name(found.front), axis_name(up) + axis_name(front)) << found.evidence;
       }

@@ -1,5 +1,6 @@
 #include "skinpose/io/zero_ad_io.h"
 
+#include <cstring>
 #include <fstream>
 
 #include <Eigen/Geometry>
@@ -8,6 +9,7 @@
 #include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/util/error.h"
+#include "support/expect_error.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -109,6 +111,27 @@ TEST(ZeroAdIo, BrokenFilesAreOneLineErrors) {
   EXPECT_THROW(sample_animation(dir.path("horse.pmd"), 10.0), InvalidInputError);  // no .psa beside it
   rising_psa(5).write(dir.path("horse_walk.psa"));
   EXPECT_THROW(sample_animation(dir.path("horse.pmd"), 10.0), InvalidInputError);  // 5 bones for a 2-bone mesh
+}
+
+// Two inputs the pmd and psa fuzz targets found (fuzz/corpus/pmd|psa/regression-*).
+TEST(ZeroAdIo, AVertexCountBeyondTheFileIsRefusedBeforeAnythingIsAllocated) {
+  test::ScratchDir dir;
+  Bytes claim = triangle_pmd();
+  const std::uint32_t vertices = 11'599'872;  // the finding's: 560 MB of vertex data in a 150-byte file
+  std::memcpy(claim.bytes_.data() + 12, &vertices, sizeof(vertices));
+  claim.write(dir.path("claim.pmd"));
+  const std::string message = test::error_message<ParseError>([&] { read_pmd(dir.path("claim.pmd")); });
+  EXPECT_EQ(message, dir.path("claim.pmd").string() + ": 11599872 vertices do not fit in the file");
+}
+
+TEST(ZeroAdIo, AFrameLengthOfAgesPlaysAtMostTheFramesAskedFor) {
+  test::ScratchDir dir;
+  triangle_pmd().write(dir.path("horse.pmd"));
+  Bytes clip = rising_psa();
+  const float frame_ms = 1.8e18f;  // the finding's: 10^16 frames at 10 per second, past an int
+  std::memcpy(clip.bytes_.data() + 16, &frame_ms, sizeof(frame_ms));
+  clip.write(dir.path("horse_walk.psa"));
+  EXPECT_EQ(sample_pmd_animation(dir.path("horse.pmd"), 10.0, 0, 7).frames.size(), 7u);
 }
 
 }  // namespace

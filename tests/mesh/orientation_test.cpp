@@ -47,19 +47,39 @@ Mesh stand(Mesh mesh, Axis up, Axis front) {
 
 std::string describe(Axis up, Axis front) { return "up " + axis_name(up) + ", front " + axis_name(front); }
 
-TEST(Orientation, ShapeFindsEveryAxisConventionOfAStandingBodyButATurnedOverOrRoundY) {
+TEST(Orientation, ShapeFindsEveryAxisConventionOfAStandingBodyButATurnedOverY) {
   for (const auto& [up, front] : every_axis_convention()) {
     const Orientation found = orientation_from_shape(stand(test::ellipsoid_body(), up, front));
     // A posed +Y body can look upside down, so the shape never turns +Y over (−Y needs --up).
-    // A posed +Y body can look upside down or turned round, so the shape never turns a +Y
-    // file over or round: −Y up needs --up, a −Z front --front.
     if (up == Axis::negative_y) {
       EXPECT_EQ(found.up, Axis::positive_y);
       continue;
     }
-    const Axis expected_front = up == Axis::positive_y && front == Axis::negative_z ? Axis::positive_z : front;
-    EXPECT_EQ(describe(found.up, found.front), describe(up, expected_front)) << found.evidence;
+    EXPECT_EQ(describe(found.up, found.front), describe(up, front)) << found.evidence;
   }
+}
+
+TEST(Orientation, EachFootAgainstItsOwnShinReadsAStrideEitherWay) {
+  Mesh stride = test::ellipsoid_body();
+  // The left leg a step forwards, the right one back: the shins stand at different depths.
+  for (Eigen::Index v = 0; v < stride.vertices.rows(); ++v) {
+    if (stride.vertices(v, 1) < 0.9f && std::abs(stride.vertices(v, 0)) > 0.03f) stride.vertices(v, 2) += stride.vertices(v, 0) > 0 ? 0.25f : -0.25f;
+  }
+  for (const Axis front : {Axis::positive_z, Axis::negative_z}) {
+    const Orientation found = orientation_from_shape(stand(stride, Axis::positive_y, front));
+    EXPECT_EQ(describe(found.up, found.front), describe(Axis::positive_y, front)) << found.evidence;
+  }
+}
+
+TEST(Orientation, FeetLongerThanFeetSayNothing) {
+  Mesh body = test::ellipsoid_body();
+  // The feet stretched along the depth axis to a third of the height (skis; a shin along the floor).
+  for (Eigen::Index v = 0; v < body.vertices.rows(); ++v) {
+    if (body.vertices(v, 1) < 0.1f) body.vertices(v, 2) *= 4.0f;
+  }
+  const Orientation found = orientation_from_shape(stand(body, Axis::positive_y, Axis::negative_z));
+  EXPECT_EQ(found.front, Axis::positive_z) << found.evidence;
+  EXPECT_NE(found.evidence.find("default"), std::string::npos) << found.evidence;
 }
 
 TEST(Orientation, HandsOverheadDoNotTurnAYUpBodyOver) {

@@ -17,6 +17,7 @@
 #include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
+#include "skinpose/util/fingerprint.h"
 #include "skinpose/util/random.h"
 
 namespace skinpose {
@@ -36,17 +37,17 @@ struct Character {
   AnimationFrames animation;
 };
 
-/// `areas`: the body plan the models rig (a horse's area is not a person's).
-Character load_character(const std::filesystem::path& path, double frames_per_second, const BodyAreas& areas) {
+/// `plan`: the body plan the models rig (a horse's area is not a person's, nor its front).
+Character load_character(const std::filesystem::path& path, double frames_per_second, BodyPlan plan) {
   Character character;
   character.name = path.filename().string();
   const Mesh rest = read_mesh(path);
-  FrameOptions detect;
+  FrameOptions detect = with_body_plan({}, plan);
   detect.detect_axes = true;
   const Orientation orientation = resolve_orientation(rest, detect);
   character.frame.up = orientation.up;
   character.frame.front = orientation.front;
-  character.frame.meters_per_unit = meters_per_unit_from_area(surface_area(rest), areas);
+  character.frame.meters_per_unit = meters_per_unit_from_area(surface_area(rest), detect.body_areas);
   const Vertices canonical = to_canonical(canonical_frame(rest, character.frame, path.string()), rest.vertices);
   character.height = (canonical.col(1).maxCoeff() - canonical.col(1).minCoeff()) / character.frame.meters_per_unit;
   character.animation = sample_animation(path, frames_per_second, 0, kMaxFrames);
@@ -120,10 +121,13 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
   std::vector<std::vector<std::pair<int, int>>> pairs;
   long long work = 0;
   for (std::size_t c = 0; c < options.characters.size(); ++c) {
-    const BodyAreas areas = body_plan(models.front()->config().skeleton) == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
-    characters.push_back(load_character(options.characters[c], options.frames_per_second, areas));
+    characters.push_back(load_character(options.characters[c], options.frames_per_second, body_plan(models.front()->config().skeleton)));
     report.characters.push_back(characters.back().name);
-    pairs.push_back(draw_pairs(characters.back(), options.pairs_per_character, options.min_change, item_seed(options.seed, c)));
+    // Seeded by the file's name, so a character's pairs do not change with what else is scored.
+    const std::string file_name = options.characters[c].filename().string();
+    Fingerprint name;
+    name.add(file_name.data(), file_name.size());
+    pairs.push_back(draw_pairs(characters.back(), options.pairs_per_character, options.min_change, item_seed(options.seed, name.value())));
     if (pairs.back().empty()) {
       throw InvalidInputError(fmt::format("{}: no two frames of its animation differ by {:g} % of its height", options.characters[c].string(),
                                           100 * options.min_change));

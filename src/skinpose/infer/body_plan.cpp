@@ -72,4 +72,12 @@ void require_body_plan(const Mesh& mesh, const NetworkConfig& config, const std:
                                       model == BodyPlan::biped ? "bipeds" : "four-legged animals", skeleton_description(config.skeleton)));
 }
 
+FrameOptions with_body_plan(FrameOptions options, BodyPlan plan) {
+  options.body_areas = plan == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
+  options.stance = plan == BodyPlan::quadruped ? Stance::four_legged : Stance::upright;
+  return options;
+}
+
+FrameOptions with_body_plan(FrameOptions options, const NetworkConfig& config) { return with_body_plan(std::move(options), body_plan(config.skeleton)); }
+
 }  // namespace skinpose

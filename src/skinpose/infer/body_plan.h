@@ -10,6 +10,7 @@
 #include <string>
 
 #include "skinpose/forward/network_config.h"
+#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/mesh.h"
 
 namespace skinpose {
@@ -26,6 +27,12 @@ struct NamedPlan {
   std::string evidence;
 };
 std::optional<NamedPlan> body_plan_from_names(const Skin& skin);
+
+/// `options` for the bodies of a plan: the areas that tell their units, and the stance that
+/// tells their front from their shape (the rest of `options` as given).
+FrameOptions with_body_plan(FrameOptions options, BodyPlan plan);
+/// The same for the plan of the model `config` describes.
+FrameOptions with_body_plan(FrameOptions options, const NetworkConfig& config);
 
 /// Throws InvalidInputError ("NAME: its skeleton is a four-legged animal's (tail, …); the
 /// model rigs bipeds (human (24 joints))") when the mesh's skin shows another plan than the

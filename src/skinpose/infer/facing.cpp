@@ -108,8 +108,7 @@ void densify_low_poly(Mesh& mesh, int minimum) {
 
 PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name) {
   require_body_plan(file_mesh, config, name);
-  FrameOptions frame = options;
-  frame.body_areas = body_plan(config.skeleton) == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
+  const FrameOptions frame = with_body_plan(options, config);
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, frame, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));

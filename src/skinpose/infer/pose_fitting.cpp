@@ -391,4 +391,11 @@ PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start,
   return {current, mean_distance(state, forward, backward)};
 }
 
+PoseFit fit_pose_best_start(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options) {
+  PoseFit best = fit_pose(problem, start, options);
+  if (!options.also_from_rest || options.iterations == 0) return best;
+  PoseFit from_rest = fit_pose(problem, Transforms(start.size(), Eigen::Matrix4f::Identity()), options);
+  return from_rest.mean_distance < best.mean_distance ? from_rest : best;
+}
+
 }  // namespace skinpose

@@ -34,6 +34,11 @@ struct PoseFitOptions {
   /// meters: after two steps a fit still this far from the reference stops (it would not be
   /// accepted), so trying costs little where it cannot help.
   float abandon_distance = 0.05f;
+  /// Also fit from the source as it stands (no joint turned), and keep whichever start ends
+  /// nearer the reference: the networks' start can lead the fit to a wrong local minimum
+  /// where the reference is close to the source's own pose (frames of one animation, a
+  /// character posed like itself). docs/inference.md, "Two starts for the fit".
+  bool also_from_rest = true;
 
   PoseFitOptions& with_iterations(int steps) {
     iterations = steps;
@@ -66,6 +71,10 @@ struct PoseFit {
 /// The refined transforms from `start` [J] made articulated (with zero iterations: `start`
 /// as it is, and its distance).
 PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options);
+
+/// fit_pose from `start` and, where options.also_from_rest, from the source as it stands
+/// (every transform the identity): the fit that ends nearer the reference.
+PoseFit fit_pose_best_start(const PoseFitProblem& problem, const Transforms& start, const PoseFitOptions& options);
 
 /// The fit's energy at `transforms` (for tests and progress): surface + bones + prior, with
 /// the prior measured from `start`.

@@ -194,7 +194,7 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
       const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
       frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
       if (fit.iterations > 0) {
-        const PoseFit fitted = fit_pose(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
+        const PoseFit fitted = fit_pose_best_start(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
         if (fitted.mean_distance <= fit.accept_distance) {
           // The network's correction belongs to its own pose, not the fitted one: the result
           // is the articulated LBS alone, a deformation that cannot tear.

@@ -33,8 +33,13 @@ class Reader {
   /// A count of records of `record` bytes each, checked against what is left.
   std::uint32_t count(std::size_t record, const char* what) {
     const auto n = get<std::uint32_t>();
-    if (n > kMaxCount || n * record > bytes_.size() - offset_) throw ParseError(fmt::format("{}: {} {} do not fit in the file", source_, n, what));
+    require(n, record, what);
     return n;
+  }
+  /// Throws unless `n` records of `record` bytes each are left (checked before anything is
+  /// allocated for them).
+  void require(std::uint32_t n, std::size_t record, const char* what) const {
+    if (n > kMaxCount || n * record > bytes_.size() - offset_) throw ParseError(fmt::format("{}: {} {} do not fit in the file", source_, n, what));
   }
   void skip(std::size_t bytes) {
     if (bytes > bytes_.size() - offset_) throw ParseError(fmt::format("{}: the file ends early", source_));
@@ -94,6 +99,8 @@ Mesh read_pmd(const std::filesystem::path& path) {
   const std::uint32_t vertices = in.get<std::uint32_t>();
   const std::uint32_t uv_sets = in.version() >= 4 ? in.get<std::uint32_t>() : 1;
   if (vertices == 0 || vertices > kMaxCount || uv_sets > 16) throw ParseError(fmt::format("{}: {} vertices with {} UV sets", source, vertices, uv_sets));
+  // position, normal, UVs, bones, weights
+  in.require(vertices, (6 + 2 * uv_sets) * sizeof(float) + kInfluences * (sizeof(std::uint8_t) + sizeof(float)), "vertices");
   Mesh mesh;
   mesh.vertices.resize(vertices, 3);
   Skin skin;
@@ -183,7 +190,8 @@ AnimationFrames sample_pmd_animation(const std::filesystem::path& path, double f
   AnimationFrames out;
   out.name = name.empty() ? file.stem().string() : name;
   const double duration = (keys - 1) * frame_ms / 1000.0;
-  const int count = std::min(max_frames, static_cast<int>(std::floor(duration * frames_per_second + 1e-9)) + 1);
+  // In double until capped: a broken frame length can ask for more frames than an int holds.
+  const int count = static_cast<int>(std::min<double>(max_frames, std::floor(duration * frames_per_second + 1e-9) + 1));
   const Skin& skin = *rest.skin;
   for (int t = 0; t < count; ++t) {
     const double time = t / frames_per_second;

@@ -64,7 +64,7 @@ float meters_per_unit_from_height(double extent) {
 Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options) {
   Orientation out;
   if (options.detect_axes) {
-    out = detect_orientation(mesh);
+    out = detect_orientation(mesh, options.stance);
     if (out.source == Orientation::Source::shape && options.axes_when_shape_only) {
       out = *options.axes_when_shape_only;
       out.evidence = "the source's axes: a posed shape alone is no guide";

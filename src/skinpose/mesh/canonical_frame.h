@@ -55,6 +55,7 @@ struct FrameOptions {
   std::optional<Axis> front;  ///< default: default_front(up)
   float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
   BodyAreas body_areas = kHumanAreas;  ///< what the body's area tells of its units
+  Stance stance = Stance::upright;     ///< what the body's shape tells of its front
   /// Up and front from detect_orientation instead of `up` (a given `front` still wins).
   bool detect_axes = false;
   /// With detect_axes, the axes of a mesh that only its shape could orient (no skeleton that

@@ -139,6 +139,9 @@ constexpr double kHeightAxisMargin = 0.35;  ///< Y stays the height axis above t
 constexpr double kToeMargin = 0.02;         ///< toes past the shins, as a share of the height
 constexpr double kSidewaysToeMargin = 0.05; ///< the same, for a +Y body to face ±X
 constexpr double kDepthMargin = 0.3;        ///< a T- or A-posed body's depth variance against its width's
+constexpr double kLongestFoot = 0.25;       ///< a foot's length along the depth axis, as a share of the height, at most
+constexpr double kHeadSlice = 0.15;         ///< an animal's top, as a share of its height
+constexpr double kHeadLean = 0.1;           ///< how far off the middle (a share of its length) the top must sit to tell the head end
 
 /// Each vertex's share of the surface (a third of its triangles' areas); 1 each for a point cloud.
 std::vector<double> vertex_weights(const Mesh& mesh) {
@@ -184,6 +187,58 @@ double spread_across(const Mesh& mesh, const std::vector<Eigen::Index>& vertices
   return extent.norm();
 }
 
+/// The default axes, as the shape tells them (each answer below overwrites what it finds).
+Orientation told_by_shape(std::string evidence) {
+  Orientation out;
+  out.source = Orientation::Source::shape;
+  out.evidence = std::move(evidence);
+  return out;
+}
+
+/// The axes of a standing body: its height, depth (front/back) and width (left/right).
+struct BodyAxes {
+  int height, depth, width;
+};
+
+/// How far one foot's toes reach past its own shin along the depth axis, less how far its heel
+/// does (toes reach far past the shin, heels only a little), in the height's units: > 0 when
+/// the toes point towards +depth. `side` picks the vertices on one side of `middle` across
+/// the width. Empty when the foot is not one: nothing found, or longer than a foot can be
+/// (a shin lying along the floor, as in kneeling).
+std::optional<double> toe_reach(const Mesh& mesh, const std::vector<double>& weights, BodyAxes axes, double middle, double side, double feet_end,
+                                double inward, double length) {
+  const auto on_side = [&](const std::vector<Eigen::Index>& all) {
+    std::vector<Eigen::Index> out;
+    for (const Eigen::Index v : all) {
+      if ((mesh.vertices(v, axes.width) - middle) * side > 0) out.push_back(v);
+    }
+    return out;
+  };
+  const std::vector<Eigen::Index> foot = on_side(slice(mesh, axes.height, feet_end, inward, length, 0.0, 0.04));
+  const std::vector<Eigen::Index> shin = on_side(slice(mesh, axes.height, feet_end, inward, length, 0.08, 0.15));
+  double shin_depth = 0, shin_total = 0;
+  for (const Eigen::Index v : shin) shin_depth += weights[static_cast<std::size_t>(v)] * mesh.vertices(v, axes.depth), shin_total += weights[static_cast<std::size_t>(v)];
+  if (!(shin_total > 0) || foot.empty()) return std::nullopt;
+  shin_depth /= shin_total;
+  double ahead = 0, behind = 0;
+  for (const Eigen::Index v : foot) {
+    ahead = std::max(ahead, mesh.vertices(v, axes.depth) - shin_depth);
+    behind = std::max(behind, shin_depth - mesh.vertices(v, axes.depth));
+  }
+  if (ahead + behind > kLongestFoot * length) return std::nullopt;
+  return ahead - behind;
+}
+
+/// Both feet's toe_reach where they agree (the smaller), else 0: each foot is measured
+/// against its own shin, so a stride, whose shins stand at different depths, reads as clearly
+/// as feet side by side.
+double toes_ahead(const Mesh& mesh, const std::vector<double>& weights, BodyAxes axes, double middle, double feet_end, double inward, double length) {
+  const std::optional<double> left = toe_reach(mesh, weights, axes, middle, 1.0, feet_end, inward, length);
+  const std::optional<double> right = toe_reach(mesh, weights, axes, middle, -1.0, feet_end, inward, length);
+  if (!left || !right || (*left > 0) != (*right > 0)) return 0.0;
+  return *left > 0 ? std::min(*left, *right) : std::max(*left, *right);
+}
+
 }  // namespace
 
 std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
@@ -223,12 +278,8 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
 }
 
 Orientation orientation_from_shape(const Mesh& mesh) {
-  Orientation out;
-  out.source = Orientation::Source::shape;
-  if (mesh.vertex_count() == 0) {
-    out.evidence = "default: no vertices";
-    return out;
-  }
+  Orientation out = told_by_shape("default: no vertices");
+  if (mesh.vertex_count() == 0) return out;
   const std::vector<double> weights = vertex_weights(mesh);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double total = 0;
@@ -264,28 +315,14 @@ Orientation orientation_from_shape(const Mesh& mesh) {
   }
   out.up = signed_axis(height, feet_low);
 
-  // Toes reach far past the shins, heels only a little: the feet's bounds along the depth
-  // axis are lopsided towards the front.
   const double feet_end = feet_low ? lower : upper, inward = feet_low ? 1.0 : -1.0;
-  const std::vector<Eigen::Index> feet = slice(mesh, height, feet_end, inward, length, 0.0, 0.04);
-  const std::vector<Eigen::Index> shins = slice(mesh, height, feet_end, inward, length, 0.08, 0.15);
-  double shin_depth = 0, shin_total = 0;
-  for (const Eigen::Index v : shins) shin_depth += weights[static_cast<std::size_t>(v)] * mesh.vertices(v, depth), shin_total += weights[static_cast<std::size_t>(v)];
-  double ahead = 0, behind = 0;
-  if (shin_total > 0 && !feet.empty()) {
-    shin_depth /= shin_total;
-    for (const Eigen::Index v : feet) {
-      ahead = std::max(ahead, mesh.vertices(v, depth) - shin_depth);
-      behind = std::max(behind, shin_depth - mesh.vertices(v, depth));
-    }
-  }
-  const double lopsided = ahead - behind;  // > 0: toes towards +depth
+  const double lopsided = toes_ahead(mesh, weights, {height, depth, width}, mean[width], feet_end, inward, length);  // > 0: toes towards +depth
   const Axis fallback = default_front(out.up);
-  // A +Y body keeps +Z unless it plainly faces sideways: a T- or A-posed build (arms make it
-  // far wider than deep) with toes that point along X. A stride's toes point both ways, so
-  // the shape never turns a +Y body's +Z front round.
-  const bool clear = height != 1 ? std::abs(lopsided) > kToeMargin * length
-                                 : depth == 0 && std::abs(lopsided) > kSidewaysToeMargin * length && variance[depth] < kDepthMargin * variance[width];
+  // A +Y body faces ±X only when plainly so: a T- or A-posed build (arms make it far wider
+  // than deep) with toes well along X. Along Z, both feet's toes decide.
+  const bool y_sideways = height == 1 && depth == 0;
+  const double margin = y_sideways ? kSidewaysToeMargin : kToeMargin;
+  const bool clear = std::abs(lopsided) > margin * length && (!y_sideways || variance[depth] < kDepthMargin * variance[width]);
   const std::string axis_words = height == 1 ? "+Y stands" : "height axis, feet end";
   if (clear) {
     out.front = signed_axis(depth, lopsided > 0);
@@ -297,7 +334,28 @@ Orientation orientation_from_shape(const Mesh& mesh) {
   return out;
 }
 
-Orientation detect_orientation(const Mesh& mesh) {
+Orientation orientation_from_four_legged_shape(const Mesh& mesh) {
+  Orientation out = told_by_shape("default: no vertices");
+  if (mesh.vertex_count() == 0) return out;
+  const Eigen::Vector3f lower = mesh.vertices.colwise().minCoeff(), upper = mesh.vertices.colwise().maxCoeff();
+  const Eigen::Vector3f extent = upper - lower;
+  const int length_axis = extent[0] > extent[2] ? 0 : 2;
+  const double middle = 0.5 * (lower[length_axis] + upper[length_axis]);
+  const std::vector<double> weights = vertex_weights(mesh);
+  double top = 0, total = 0;
+  for (const Eigen::Index v : slice(mesh, 1, upper[1], -1.0, extent[1], 0.0, kHeadSlice)) {
+    top += weights[static_cast<std::size_t>(v)] * (mesh.vertices(v, length_axis) - middle);
+    total += weights[static_cast<std::size_t>(v)];
+  }
+  const double lean = total > 0 ? top / total : 0.0;
+  const bool clear = std::abs(lean) > kHeadLean * extent[length_axis];
+  out.front = signed_axis(length_axis, !clear || lean > 0);
+  out.evidence = clear ? "from the shape: four legs, +Y stands; the head end, the higher"
+                       : "from the shape: four legs, +Y stands; along its length, the head end unclear";
+  return out;
+}
+
+Orientation detect_orientation(const Mesh& mesh, Stance stance) {
   if (mesh.skin) {
     if (std::optional<Orientation> found = orientation_from_skeleton(*mesh.skin)) return *found;
   }
@@ -307,7 +365,7 @@ Orientation detect_orientation(const Mesh& mesh) {
     out.evidence = "glTF's convention: +Y up, +Z front";
     return out;
   }
-  return orientation_from_shape(mesh);
+  return stance == Stance::four_legged ? orientation_from_four_legged_shape(mesh) : orientation_from_shape(mesh);
 }
 
 }  // namespace skinpose

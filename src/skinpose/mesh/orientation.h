@@ -28,6 +28,11 @@ Eigen::Vector3f axis_vector(Axis axis);
 /// convention), +Y for −Z.
 Axis default_front(Axis up);
 
+/// How the bodies a model rigs stand, which decides what their shape says of their front:
+/// upright on two feet (toes point forwards), or on four legs (the body's length runs front
+/// to back, the head end the higher).
+enum class Stance { upright, four_legged };
+
 struct Orientation {
   enum class Source { skeleton, format, shape };
   Axis up = Axis::positive_y;
@@ -48,15 +53,23 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin);
 /// - the feet end is the one whose end slice spreads wider (two feet and their length
 ///   against the crown of the head);
 /// - of the two other axes the narrower is front/back (shoulders are wider than deep), and
-///   its sign is the way the toes stick out past the shins; where feet say nothing (a
-///   long dress), the front is default_front's.
-/// Most files stand +Y up facing +Z, and a posed body fools every cue (lying, kneeling, a
-/// stride, hands overhead), so for them the shape only changes the front to ±X, and only
-/// for a plainly T- or A-posed build; Y stays up unless it spreads far less than another
-/// axis (a file turned on its side), and is never turned over.
+///   its sign is the way the toes stick out past the shins, each foot against its own shin
+///   (so a stride reads too) and both feet agreeing; where feet say nothing (a long dress, a
+///   shin along the floor), the front is default_front's.
+/// Most files stand +Y up facing +Z, and a posed body fools every cue (lying, kneeling,
+/// hands overhead), so for them the shape turns the front to ±X only for a plainly T- or
+/// A-posed build; Y stays up unless it spreads far less than another axis (a file turned on
+/// its side), and is never turned over.
 Orientation orientation_from_shape(const Mesh& mesh);
 
-/// The skeleton's answer, else the format's, else the shape's.
-Orientation detect_orientation(const Mesh& mesh);
+/// From the surface alone, for an animal standing on four legs: +Y stays up (the shape never
+/// moves it; an animal is often longer than tall, so the spread does not tell), the front is
+/// along the longer horizontal axis (its length), towards the end its highest part leans to
+/// (a head held above the back: neck, head and ears; the tail hangs). Where the top sits
+/// near the middle, that axis's positive end.
+Orientation orientation_from_four_legged_shape(const Mesh& mesh);
+
+/// The skeleton's answer, else the format's, else the shape's (for `stance`).
+Orientation detect_orientation(const Mesh& mesh, Stance stance = Stance::upright);
 
 }  // namespace skinpose

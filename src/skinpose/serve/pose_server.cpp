@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/io/mesh_io.h"
@@ -142,8 +143,8 @@ struct PoseServer::State {
     transfer_options.reference_name = "reference";
     // Axes as the command line finds them (frame_options.h): a reference only its shape
     // could orient takes the source's.
-    transfer_options.source_frame.detect_axes = true;
-    transfer_options.reference_frame.detect_axes = true;
+    transfer_options.source_frame = with_body_plan({.detect_axes = true}, networks->config());
+    transfer_options.reference_frame = with_body_plan({.detect_axes = true}, networks->config());
     transfer_options.reference_frame.axes_when_shape_only = resolve_orientation(source, transfer_options.source_frame);
     PoseTransferResult result;
     {
