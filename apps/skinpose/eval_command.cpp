@@ -118,6 +118,7 @@ void add_eval_command(CLI::App& app) {
     bool detect_facing = false;
     std::vector<double> noise_percent;
     bool noise_on_source = false;
+    bool self_pairs = false;
     std::string plot, picture;
     PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   };
@@ -138,6 +139,7 @@ void add_eval_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 100.0));
   command->add_flag("--noise-on-source", options->noise_on_source, "--noise goes on the source too");
+  command->add_flag("--self-pairs", options->self_pairs, "with --pairs: also pose each source like itself, and report how far it moves (mm per m of its size)");
   command->add_option("--plot", options->plot, "with --noise: a PNG of PMD against sigma");
   command->add_option("--picture", options->picture,
                       "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth); "
@@ -168,6 +170,7 @@ void add_eval_command(CLI::App& app) {
     evaluation.fit = options->fit;
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     evaluation.noise_on_source = options->noise_on_source;
+    evaluation.self_pairs = options->self_pairs;
     if ((!options->plot.empty() || !options->picture.empty()) && options->noise_percent.empty()) throw InvalidInputError("eval: --plot and --picture need --noise");
     if (options->noise_percent.empty()) {
       const EvaluationReport report = evaluate(evaluation);

@@ -70,6 +70,24 @@ TEST(Evaluation, EveryRowIsFiniteAndIdentityIsTheDirectPmd) {
   EXPECT_NE(format_report(report).find("oracle rig + N(D)"), std::string::npos);
 }
 
+TEST(Evaluation, SelfPairsSayHowFarASourcePosedLikeItselfMoves) {
+  const TinySet set;
+  EvaluationOptions options;
+  options.pairs = set.dir.path("pairs");
+  options.models = {set.model};
+  options.show_progress = false;
+  EXPECT_LT(evaluate(options).rows[0].self_rms_mm_per_m, 0);  // not measured unless asked
+  EXPECT_EQ(format_report(evaluate(options)).find("self"), std::string::npos);
+  options.self_pairs = true;
+  const EvaluationReport report = evaluate(options);
+  // Even an untrained model gives a source back (the fit's start from rest).
+  EXPECT_GE(report.rows[0].self_rms_mm_per_m, 0);
+  EXPECT_LT(report.rows[0].self_rms_mm_per_m, 1.0);
+  for (std::size_t row = 1; row < report.rows.size(); ++row) EXPECT_LT(report.rows[row].self_rms_mm_per_m, 0) << report.rows[row].method;
+  EXPECT_NE(format_report(report).find("self"), std::string::npos);
+  EXPECT_TRUE(report_json(report)["rows"][0].contains("self_rms_mm_per_m"));
+}
+
 TEST(Evaluation, NoiseSweepNoisesTheReferenceByAFractionOfItsHeight) {
   const TinySet set;
   EvaluationOptions options;

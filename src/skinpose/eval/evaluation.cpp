@@ -68,6 +68,12 @@ struct Accumulator {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+/// RMS distance of `result` from `source`, mm per metre of the source's largest extent.
+double self_rms_mm_per_m(const Vertices& result, const Vertices& source) {
+  const double size = (source.colwise().maxCoeff() - source.colwise().minCoeff()).maxCoeff();
+  return 1000.0 * std::sqrt(point_mean_squared_distance(result, source)) / size;
+}
+
 Vertices skeleton_lbs(const Mesh& source, const Rig& source_rig, const Rig& reference_rig) {
   const Transforms transforms = bone_aligning_transforms(source_rig.joints, reference_rig.joints, source_rig.joint_parents);
   return skin_vertices(source.vertices, source_rig.vertex_joints, source_rig.vertex_weights, transforms);
@@ -119,6 +125,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     names.push_back(method_name(path, models.back()->config()));
   }
   std::vector<Accumulator> model_rows(models.size());
+  std::vector<double> self_sums(models.size(), 0.0);
   Accumulator skeleton, oracle, identity;
   EvaluationReport report;
   report.reference_noise = options.reference_noise;
@@ -151,6 +158,11 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
         const auto skeleton_start = Clock::now();
         skeleton.add(skeleton_lbs(pair.source, result.source_rig, result.reference_rig), pair, seconds_since(skeleton_start), &result.source_rig);
       }
+      if (options.self_pairs) {
+        PoseTransferOptions itself = transfer_options(files[i], options);
+        itself.reference_name = itself.source_name;
+        self_sums[m] += self_rms_mm_per_m(transfer_pose(*models[m], pair.source, pair.source, itself).posed.vertices, pair.source.vertices);
+      }
     }
     const auto oracle_start = Clock::now();
     oracle.add(skeleton_lbs(pair.source, pair.source_rig, pair.reference_rig), pair, seconds_since(oracle_start), nullptr);
@@ -166,6 +178,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   for (std::size_t m = 0; m < models.size(); ++m) {
     report.rows.push_back(model_rows[m].mean(report.pairs));
     report.rows.back().method = names[m];
+    if (options.self_pairs) report.rows.back().self_rms_mm_per_m = self_sums[m] / report.pairs;
   }
   const auto add_row = [&](const Accumulator& a, const std::string& name) {
     report.rows.push_back(a.mean(report.pairs));
@@ -201,16 +214,19 @@ std::string format_noise_table(const std::vector<EvaluationReport>& reports) {
 }
 
 std::string format_report(const EvaluationReport& report) {
-  std::string out = fmt::format("{} pairs, {} protocol; PMD (mean, median), EL, CD x1e-4 m^2; torn % of edges; MaxDist x1e-1 m; joints mm; weights L1; time per pair\n",
-                                report.pairs, report.protocol);
-  out += fmt::format("{:<28} {:>9} {:>9} {:>9} {:>9} {:>7} {:>8} {:>8} {:>7} {:>9}\n", "method", "PMD", "median", "EL", "CD", "torn", "MaxDist", "joints", "W L1",
-                     "ms/pair");
+  const bool self_pairs = std::any_of(report.rows.begin(), report.rows.end(), [](const MethodScores& row) { return row.self_rms_mm_per_m >= 0; });
+  std::string out = fmt::format("{} pairs, {} protocol; PMD (mean, median), EL, CD x1e-4 m^2; torn % of edges; MaxDist x1e-1 m; joints mm; weights L1; time per pair{}\n",
+                                report.pairs, report.protocol, self_pairs ? "; self pairs mm per m of size" : "");
+  out += fmt::format("{:<28} {:>9} {:>9} {:>9} {:>9} {:>7} {:>8} {:>8} {:>7} {:>9}{}\n", "method", "PMD", "median", "EL", "CD", "torn", "MaxDist", "joints", "W L1",
+                     "ms/pair", self_pairs ? fmt::format(" {:>9}", "self") : "");
   for (const MethodScores& row : report.rows) {
     const std::string joints = row.joint_error_mm < 0 ? "-" : fmt::format("{:.1f}", row.joint_error_mm);
     const std::string weights = row.weight_l1 < 0 ? "-" : fmt::format("{:.3f}", row.weight_l1);
-    out += fmt::format("{:<28} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>8.3f} {:>8} {:>7} {:>9.1f}\n", row.method, row.pmd * 1e4,
+    out += fmt::format("{:<28} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.2f} {:>8.3f} {:>8} {:>7} {:>9.1f}", row.method, row.pmd * 1e4,
                        row.median_pmd * 1e4, row.edge_length * 1e4, row.chamfer * 1e4, 100.0 * row.torn, row.max_distance * 10, joints, weights,
                        row.seconds_per_pair * 1e3);
+    if (self_pairs) out += row.self_rms_mm_per_m < 0 ? fmt::format(" {:>9}", "-") : fmt::format(" {:>9.2f}", row.self_rms_mm_per_m);
+    out += '\n';
   }
   return out;
 }
@@ -223,6 +239,7 @@ nlohmann::json report_json(const EvaluationReport& report) {
                            {"max_dist_1e1", row.max_distance * 10}, {"seconds_per_pair", row.seconds_per_pair}};
     if (row.joint_error_mm >= 0) item["joint_error_mm"] = row.joint_error_mm;
     if (row.weight_l1 >= 0) item["weight_l1"] = row.weight_l1;
+    if (row.self_rms_mm_per_m >= 0) item["self_rms_mm_per_m"] = row.self_rms_mm_per_m;
     nlohmann::json per_pair = nlohmann::json::array();
     for (const double pmd : row.pair_pmd) per_pair.push_back(pmd * 1e4);
     item["pair_pmd_1e4"] = per_pair;

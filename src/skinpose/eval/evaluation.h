@@ -8,6 +8,7 @@
 ///                   source weights (the seed's N(D), Yang et al. 2023)
 ///   oracle rig+N(D) the same with the ground-truth rigs: what the learned transform adds
 ///   identity        the source unchanged
+/// With self pairs, each model row also says how far a source posed like itself moves.
 
 #include <filesystem>
 #include <string>
@@ -27,6 +28,10 @@ struct MethodScores {
   double joint_error_mm = -1;  ///< source rig; -1 where the method has no rig of its own
   double weight_l1 = -1;
   double seconds_per_pair = 0;
+  /// The source posed like itself (EvaluationOptions::self_pairs): RMS distance to the
+  /// source, mm per metre of its size (largest bounding-box extent: a person's height, an
+  /// animal's length), mean over pairs; -1 where not measured.
+  double self_rms_mm_per_m = -1;
   std::vector<double> pair_pmd;  ///< [pairs] each pair's PMD, in the manifest's order
   std::vector<double> pair_torn; ///< [pairs] each pair's torn fraction, in the same order
 };
@@ -44,6 +49,7 @@ struct EvaluationOptions {
   /// at every σ, so a sweep over σ is one smooth curve per pair.
   double reference_noise = 0;
   bool noise_on_source = false;  ///< the same σ on the source too, of its own height
+  bool self_pairs = false;       ///< also pose each source like itself (a second transfer per pair and model)
   bool show_progress = true;
 };
 
