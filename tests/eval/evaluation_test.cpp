@@ -35,14 +35,20 @@ struct TinySet {
     SkinposeModel network(config);
     save_model(model, network);
   }
+
+  /// The tiny model on the three pairs, quietly.
+  EvaluationOptions options() const {
+    EvaluationOptions out;
+    out.pairs = dir.path("pairs");
+    out.models = {model};
+    out.show_progress = false;
+    return out;
+  }
 };
 
 TEST(Evaluation, EveryRowIsFiniteAndIdentityIsTheDirectPmd) {
   const TinySet set;
-  EvaluationOptions options;
-  options.pairs = set.dir.path("pairs");
-  options.models = {set.model};
-  options.show_progress = false;
+  EvaluationOptions options = set.options();
   const EvaluationReport report = evaluate(options);
   ASSERT_EQ(report.pairs, 3);
   ASSERT_EQ(report.rows.size(), 4u);
@@ -72,10 +78,7 @@ TEST(Evaluation, EveryRowIsFiniteAndIdentityIsTheDirectPmd) {
 
 TEST(Evaluation, SelfPairsSayHowFarASourcePosedLikeItselfMoves) {
   const TinySet set;
-  EvaluationOptions options;
-  options.pairs = set.dir.path("pairs");
-  options.models = {set.model};
-  options.show_progress = false;
+  EvaluationOptions options = set.options();
   EXPECT_LT(evaluate(options).rows[0].self_rms_mm_per_m, 0);  // not measured unless asked
   EXPECT_EQ(format_report(evaluate(options)).find("self"), std::string::npos);
   options.self_pairs = true;
@@ -90,10 +93,7 @@ TEST(Evaluation, SelfPairsSayHowFarASourcePosedLikeItselfMoves) {
 
 TEST(Evaluation, NoiseSweepNoisesTheReferenceByAFractionOfItsHeight) {
   const TinySet set;
-  EvaluationOptions options;
-  options.pairs = set.dir.path("pairs");
-  options.models = {set.model};
-  options.show_progress = false;
+  EvaluationOptions options = set.options();
   const std::vector<EvaluationReport> sweep = evaluate_noise(options, {0.0, 0.01});
   ASSERT_EQ(sweep.size(), 2u);
   const EvaluationReport clean = evaluate(options);
