@@ -34,10 +34,14 @@ for target in "${targets[@]}"; do
   log=build-fuzz/findings/$target.log
   # A fixed seed makes the run a fixed sequence of inputs: a shorter run (CI's) is a prefix
   # of a longer one, so a clean long run here means a clean smoke there.
-  if build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" -rss_limit_mb=2048 -malloc_limit_mb=2048 \
-       -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1 && [[ -z $(ls -A "$findings") ]]; then
-    echo "fuzz: $target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') runs, no finding," \
-      "slowest input $(grep -o 'stat::slowest_unit_time_sec: [0-9]*' "$log" | grep -o '[0-9]*$') s"
+  # The CPU time it got (user + system, the fuzzer and its children): beside other work, a
+  # niced campaign gets less than its wall time.
+  if { TIMEFORMAT='%3U %3S'; time build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" \
+         -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; } 2> "$log.cpu" \
+     && [[ -z $(ls -A "$findings") ]]; then
+    final_stat() { grep -o "stat::$1: *[0-9]*" "$log" | grep -o '[0-9]*$'; }
+    echo "fuzz: $target: $(final_stat number_of_executed_units) runs in $(awk '{printf "%.0f", $1 + $2}' "$log.cpu") CPU-seconds, no finding," \
+      "slowest input $(final_stat slowest_unit_time_sec) s, $(ls "$corpus" | wc -l) inputs in the corpus"
     if [[ ${MERGE:-0} == 1 ]]; then
       rm -rf "fuzz/corpus/$target.new" && mkdir -p "fuzz/corpus/$target.new"
       build-fuzz/fuzz/fuzz_"$target" -merge=1 "fuzz/corpus/$target.new" "$corpus" > "$log.merge" 2>&1

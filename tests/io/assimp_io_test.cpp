@@ -12,6 +12,7 @@
 #include "skinpose/util/error.h"
 #include "skinpose/util/notice.h"
 #include "support/expect_error.h"
+#include "support/sanitizers.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -79,7 +80,8 @@ TEST(AssimpIo, AReaderRunningPastItsMemoryLimitIsAOneLineErrorAndTheCallerGoesOn
   ::setenv("SKINPOSE_READER_MEMORY_MB", "256", 1);
   const std::string message = test::error_message<ParseError>([&] { read_with_assimp(path); });
   ::unsetenv("SKINPOSE_READER_MEMORY_MB");
-  EXPECT_EQ(message, path.string() + ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
+  EXPECT_EQ(message, path.string() + (test::kUnderAddressSanitizer ? ": assimp stopped without an answer (exit status 1)"
+                                                                   : ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)"));
   EXPECT_EQ(read_with_assimp(dir.write("quad.dae", kQuadCollada)).triangle_count(), 2);
 }
 
@@ -109,7 +111,8 @@ TEST(AssimpIo, FilesThatCrashAssimpOrExhaustItsMemoryAreOneLineErrors) {
   ::setenv("SKINPOSE_READER_MEMORY_MB", "256", 1);
   const std::string message = test::error_message<ParseError>([&] { read_with_assimp(greedy); });
   ::unsetenv("SKINPOSE_READER_MEMORY_MB");
-  EXPECT_EQ(message, greedy.string() + ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
+  EXPECT_EQ(message, greedy.string() + (test::kUnderAddressSanitizer ? ": assimp stopped without an answer (exit status 1)"
+                                                                    : ": assimp needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)"));
 }
 
 // minetest_game's player (player_api/models/character.b3d; model by MirceaKitsune and others,

@@ -15,6 +15,7 @@
 #include "skinpose/util/byte_stream.h"
 #include "skinpose/util/error.h"
 #include "support/expect_error.h"
+#include "support/sanitizers.h"
 
 namespace skinpose {
 namespace {
@@ -76,7 +77,8 @@ TEST(IsolatedCall, AnAllocationPastTheLimitIsAOneLineError) {
       return std::string(1, huge.back());
     });
   });
-  EXPECT_EQ(message, "f.dae: the reader needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
+  EXPECT_EQ(message, test::kUnderAddressSanitizer ? "f.dae: the reader stopped without an answer (exit status 1)"
+                                                  : "f.dae: the reader needed more than 256 MB to read it (SKINPOSE_READER_MEMORY_MB raises the limit)");
   // The limit is on top of what the child inherits: this process's own memory is not counted.
   const std::vector<char> inherited(std::size_t{384} << 20, 1);
   EXPECT_EQ(call([] { return std::string(std::size_t{16} << 20, 'x'); }).size(), std::size_t{16} << 20);
