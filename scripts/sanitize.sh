@@ -16,4 +16,6 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_CO
   -DSKINPOSE_BUILD_TESTS=ON -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > "$build/configure.log"
 cmake --build "$build" --parallel "$(nproc)" --target skinpose_tests > "$build/build.log" \
   || { grep -m 20 -E "error|FAILED" "$build/build.log" >&2; exit 1; }
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
+# ResolutionSweep poses meshes of up to 50 000 vertices: under ASan (several times slower) it
+# ran 30 minutes without finishing (18 Dec). The plain build runs it.
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E '^ResolutionSweep[.]' "$@"

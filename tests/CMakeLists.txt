@@ -146,7 +146,8 @@ if(NODE_EXECUTABLE)
   set_tests_properties(Web.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
-# One target that builds every test executable (scripts/sanitize.sh builds only these).
+# One target that builds every test executable and what the tests read beside them, the
+# web page of `skinpose serve` (scripts/sanitize.sh builds only this).
 get_property(test_executables GLOBAL PROPERTY skinpose_test_executables)
 add_custom_target(skinpose_tests)
-add_dependencies(skinpose_tests ${test_executables})
+add_dependencies(skinpose_tests ${test_executables} skinpose_web)
