@@ -25,6 +25,8 @@ cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_make_corpus "${targ
 rm -rf build-fuzz/seeds && build-fuzz/fuzz/fuzz_make_corpus build-fuzz/seeds
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
 failed=()
+# final_stat NAME LOG: a number from libFuzzer's -print_final_stats lines.
+final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$'; }
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
   rm -rf "$corpus"  # every run starts from the same seeds
@@ -39,9 +41,8 @@ for target in "${targets[@]}"; do
   if { TIMEFORMAT='%3U %3S'; time build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" \
          -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; } 2> "$log.cpu" \
      && [[ -z $(ls -A "$findings") ]]; then
-    final_stat() { grep -o "stat::$1: *[0-9]*" "$log" | grep -o '[0-9]*$'; }
-    echo "fuzz: $target: $(final_stat number_of_executed_units) runs in $(awk '{printf "%.0f", $1 + $2}' "$log.cpu") CPU-seconds, no finding," \
-      "slowest input $(final_stat slowest_unit_time_sec) s, $(ls "$corpus" | wc -l) inputs in the corpus"
+    echo "fuzz: $target: $(final_stat number_of_executed_units "$log") runs in $(awk '{printf "%.0f", $1 + $2}' "$log.cpu") CPU-seconds, no finding," \
+      "slowest input $(final_stat slowest_unit_time_sec "$log") s, $(ls "$corpus" | wc -l) inputs in the corpus"
     if [[ ${MERGE:-0} == 1 ]]; then
       rm -rf "fuzz/corpus/$target.new" && mkdir -p "fuzz/corpus/$target.new"
       build-fuzz/fuzz/fuzz_"$target" -merge=1 "fuzz/corpus/$target.new" "$corpus" > "$log.merge" 2>&1

@@ -202,11 +202,11 @@ struct BodyAxes {
 
 /// How far one foot's toes reach past its own shin along the depth axis, less how far its heel
 /// does (toes reach far past the shin, heels only a little), in the height's units: > 0 when
-/// the toes point towards +depth. `side` picks the vertices on one side of `middle` across
-/// the width. Empty when the foot is not one: nothing found, or longer than a foot can be
-/// (a shin lying along the floor, as in kneeling).
-std::optional<double> toe_reach(const Mesh& mesh, const std::vector<double>& weights, BodyAxes axes, double middle, double side, double feet_end,
-                                double inward, double length) {
+/// the toes point towards +depth. `side` picks the vertices of the feet and shins slices on
+/// one side of `middle` across the width. Empty when the foot is not one: nothing found, or
+/// longer than a foot can be (a shin lying along the floor, as in kneeling).
+std::optional<double> toe_reach(const Mesh& mesh, const std::vector<double>& weights, BodyAxes axes, double middle, double side,
+                                const std::vector<Eigen::Index>& feet, const std::vector<Eigen::Index>& shins, double length) {
   const auto on_side = [&](const std::vector<Eigen::Index>& all) {
     std::vector<Eigen::Index> out;
     for (const Eigen::Index v : all) {
@@ -214,8 +214,7 @@ std::optional<double> toe_reach(const Mesh& mesh, const std::vector<double>& wei
     }
     return out;
   };
-  const std::vector<Eigen::Index> foot = on_side(slice(mesh, axes.height, feet_end, inward, length, 0.0, 0.04));
-  const std::vector<Eigen::Index> shin = on_side(slice(mesh, axes.height, feet_end, inward, length, 0.08, 0.15));
+  const std::vector<Eigen::Index> foot = on_side(feet), shin = on_side(shins);
   double shin_depth = 0, shin_total = 0;
   for (const Eigen::Index v : shin) shin_depth += weights[static_cast<std::size_t>(v)] * mesh.vertices(v, axes.depth), shin_total += weights[static_cast<std::size_t>(v)];
   if (!(shin_total > 0) || foot.empty()) return std::nullopt;
@@ -233,8 +232,10 @@ std::optional<double> toe_reach(const Mesh& mesh, const std::vector<double>& wei
 /// against its own shin, so a stride, whose shins stand at different depths, reads as clearly
 /// as feet side by side.
 double toes_ahead(const Mesh& mesh, const std::vector<double>& weights, BodyAxes axes, double middle, double feet_end, double inward, double length) {
-  const std::optional<double> left = toe_reach(mesh, weights, axes, middle, 1.0, feet_end, inward, length);
-  const std::optional<double> right = toe_reach(mesh, weights, axes, middle, -1.0, feet_end, inward, length);
+  const std::vector<Eigen::Index> feet = slice(mesh, axes.height, feet_end, inward, length, 0.0, 0.04);
+  const std::vector<Eigen::Index> shins = slice(mesh, axes.height, feet_end, inward, length, 0.08, 0.15);
+  const std::optional<double> left = toe_reach(mesh, weights, axes, middle, 1.0, feet, shins, length);
+  const std::optional<double> right = toe_reach(mesh, weights, axes, middle, -1.0, feet, shins, length);
   if (!left || !right || (*left > 0) != (*right > 0)) return 0.0;
   return *left > 0 ? std::min(*left, *right) : std::max(*left, *right);
 }
