@@ -1,4 +1,5 @@
 # Sourced by the training recipes (train_wide.sh, train_quadruped.sh); needs `skinpose`, `ranks`
+# (THREADS, default 2, sets a single rank's threads: 1 leaves a core to other work)
 # and the `common` flags set.
 # run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
 run() {
@@ -7,7 +8,7 @@ run() {
   [[ -f $model ]] && return
   local resume=()
   [[ -f $model.ckpt ]] && resume=(--resume)
-  local launcher=("$skinpose" --threads 2 train)
+  local launcher=("$skinpose" --threads "${THREADS:-2}" train)
   (( ranks == 1 )) || launcher=(scripts/train_distributed.sh "$ranks")
   "${launcher[@]}" --out "$model" --stage "$stage" --steps "$steps" "${common[@]}" "${resume[@]}" "$@"
 }

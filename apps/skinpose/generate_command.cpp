@@ -25,6 +25,7 @@ void add_generate_command(CLI::App& app) {
     float yaw = 0.0f;
     double library = 0.15;
     double stylised = 0.0;
+    float stylised_scale = 1.6f;
     int subdivisions = 0;
     int motion_frames = 0;
     std::string protocol = "generated";
@@ -48,6 +49,8 @@ void add_generate_command(CLI::App& app) {
                       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
       ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head up to S², a quadruped's tail down to 1/S²)")
+      ->check(CLI::Range(1.0f, 4.0f));
   command->add_option("--protocol", options->protocol,
                       "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
                       "poses, per-bone perturbations, another vertex subset; docs/training_data.md)")
@@ -64,6 +67,7 @@ void add_generate_command(CLI::App& app) {
     generator_options.poses.max_yaw_degrees = options->yaw;
     if (!native) generator_options.library_probability = options->library;
     generator_options.stylised_probability = options->stylised;
+    generator_options.stylised_max_scale = options->stylised_scale;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {
       write_motion(options->out, generator.generate_motion(options->seed, options->motion_frames));

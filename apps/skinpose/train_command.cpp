@@ -111,7 +111,7 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S], the head up to S²")
+  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head up to S², a quadruped's tail down to 1/S²)")
       ->check(CLI::Range(1.0f, 3.0f));
   command->add_option("--box-figures", options->box_figures,
                       "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike, never restyled")

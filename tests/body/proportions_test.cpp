@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/body/quadruped_skeleton.h"
 #include "skinpose/body/smpl_body.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
@@ -51,7 +52,7 @@ TEST(Proportions, DrawsStayInTheirRangesAndBothSidesAlike) {
   Random random(7);
   const float max = 1.6f;
   for (int draw = 0; draw < 300; ++draw) {
-    const Proportions p = sample_proportions(random, max);
+    const Proportions p = sample_proportions(random, human_skeleton(), max);
     for (int j = 0; j < human_skeleton().joint_count(); ++j) {
       if (j == human_skeleton().index("head")) {
         EXPECT_GE(p.scales[j], 1.0f / std::sqrt(max) - 1e-6f);
@@ -64,6 +65,41 @@ TEST(Proportions, DrawsStayInTheirRangesAndBothSidesAlike) {
       EXPECT_LE(std::abs(std::log(p.scales[j] / p.scales[other])), 2 * std::log(1.05) + 1e-6) << j;
     }
   }
+}
+
+TEST(Proportions, EveryJointOfAHumanOrQuadrupedIsInOnePartAndOtherSkeletonsHaveNone) {
+  for (const Skeleton* skeleton : {&human_skeleton(), &quadruped_skeleton()}) {
+    std::vector<int> parts_of(static_cast<std::size_t>(skeleton->joint_count()), 0);
+    for (const ScaledPart& part : scaled_parts(*skeleton)) {
+      for (const std::string& joint : part.joints) ++parts_of[static_cast<std::size_t>(skeleton->index(joint))];
+    }
+    for (int j = 0; j < skeleton->joint_count(); ++j) EXPECT_EQ(parts_of[static_cast<std::size_t>(j)], 1) << skeleton->family() << " " << skeleton->name(j);
+  }
+  const Skeleton other("smal", {"root", "left_leg", "right_leg"}, {-1, 0, 0});
+  EXPECT_TRUE(scaled_parts(other).empty());
+  Random random(3), untouched(3);
+  EXPECT_EQ(sample_proportions(random, other, 1.6f).scales, std::vector<float>(3, 1.0f));
+  EXPECT_EQ(random.uniform(0.0, 1.0), untouched.uniform(0.0, 1.0));  // nothing was drawn
+}
+
+TEST(Proportions, QuadrupedDrawsStayInTheirRangesAndBothSidesAlike) {
+  const Skeleton& skeleton = quadruped_skeleton();
+  Random random(11);
+  const float max = 1.4f;
+  float shortest_tail = 1.0f;
+  for (int draw = 0; draw < 300; ++draw) {
+    const Proportions p = sample_proportions(random, skeleton, max);
+    for (const ScaledPart& part : scaled_parts(skeleton)) {
+      for (const std::string& joint : part.joints) {
+        const int j = skeleton.index(joint);
+        EXPECT_GE(p.scales[j], std::pow(max, part.lowest) / 1.05f - 1e-6f) << joint;
+        EXPECT_LE(p.scales[j], std::pow(max, part.highest) * 1.05f + 1e-6f) << joint;
+        EXPECT_LE(std::abs(std::log(p.scales[j] / p.scales[skeleton.mirrored(j)])), 2 * std::log(1.05) + 1e-6) << joint;
+      }
+    }
+    shortest_tail = std::min(shortest_tail, p.scales[skeleton.index("tail1")]);
+  }
+  EXPECT_LT(shortest_tail, 1.0f / max);  // tails shorten further than they lengthen
 }
 
 }  // namespace

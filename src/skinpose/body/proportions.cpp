@@ -6,18 +6,41 @@
 
 #include <fmt/format.h>
 
+#include "skinpose/body/quadruped_skeleton.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
 namespace {
 
-/// Joints that scale together: a part of the body, both sides.
-const std::vector<std::vector<int>>& scaled_parts() {
-  // SMPL order: 1/2 hips, 4/5 knees, 7/8 ankles, 10/11 feet, 13/14 collars, 16/17 shoulders,
-  // 18/19 elbows, 20/21 wrists, 22/23 hands; 0, 3, 6, 9 the trunk; 12 the neck.
-  static const std::vector<std::vector<int>> parts = {
-      {1, 2, 4, 5}, {7, 8, 10, 11}, {0, 3, 6, 9}, {12}, {13, 14}, {16, 17, 18, 19}, {20, 21, 22, 23},
+std::vector<ScaledPart> human_parts() {
+  return {
+      {{"left_hip", "right_hip", "left_knee", "right_knee"}},
+      {{"left_ankle", "right_ankle", "left_foot", "right_foot"}},
+      {{"pelvis", "spine1", "spine2", "spine3"}},
+      {{"neck"}},
+      {{"left_collar", "right_collar"}},
+      {{"left_shoulder", "right_shoulder", "left_elbow", "right_elbow"}},
+      {{"left_wrist", "right_wrist", "left_hand", "right_hand"}},
+      {{"head"}, -0.5f, 2.0f, /*jittered=*/false},
   };
+}
+
+std::vector<ScaledPart> quadruped_parts() {
+  std::vector<ScaledPart> parts = {
+      {{"pelvis", "spine1", "spine2", "spine3", "spine4"}, -0.5f, 0.5f},
+      {{"neck1", "neck2"}},
+      {{"head", "jaw"}},
+      {{"left_ear", "right_ear"}},
+      {{}}, {{}}, {{}},  // the front legs, the hind legs, the feet
+      {{"tail1", "tail2", "tail3", "tail4", "tail5"}, -2.0f, 1.0f},
+  };
+  for (const char* side : {"left", "right"}) {
+    for (const char* segment : {"leg1", "leg2", "leg3"}) {
+      parts[4].joints.push_back(fmt::format("{}_front_{}", side, segment));
+      parts[5].joints.push_back(fmt::format("{}_back_{}", side, segment));
+    }
+    for (const char* end : {"front", "back"}) parts[6].joints.push_back(fmt::format("{}_{}_foot", side, end));
+  }
   return parts;
 }
 
@@ -25,14 +48,22 @@ double log_uniform(Random& random, double low, double high) { return std::exp(ra
 
 }  // namespace
 
-Proportions sample_proportions(Random& random, float max_scale) {
-  Proportions out = Proportions::natural(human_skeleton().joint_count());
+const std::vector<ScaledPart>& scaled_parts(const Skeleton& skeleton) {
+  static const std::vector<ScaledPart> human = human_parts(), quadruped = quadruped_parts(), none;
+  if (skeleton == human_skeleton()) return human;
+  if (skeleton == quadruped_skeleton()) return quadruped;
+  return none;
+}
+
+Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale) {
+  Proportions out = Proportions::natural(skeleton.joint_count());
   const double max = std::max(1.0f, max_scale);
-  for (const std::vector<int>& part : scaled_parts()) {
-    const double scale = log_uniform(random, 1.0 / max, max);
-    for (const int j : part) out.scales[j] = static_cast<float>(scale * log_uniform(random, 1.0 / 1.05, 1.05));
+  for (const ScaledPart& part : scaled_parts(skeleton)) {
+    const double scale = log_uniform(random, std::pow(max, part.lowest), std::pow(max, part.highest));
+    for (const std::string& joint : part.joints) {
+      out.scales[skeleton.index(joint)] = static_cast<float>(part.jittered ? scale * log_uniform(random, 1.0 / 1.05, 1.05) : scale);
+    }
   }
-  out.scales[human_skeleton().index("head")] = static_cast<float>(log_uniform(random, 1.0 / std::sqrt(max), max * max));
   return out;
 }
 

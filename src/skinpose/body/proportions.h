@@ -1,12 +1,15 @@
 #pragma once
 /// \file proportions.h
-/// Bodies of other proportions than the body model makes: each of the 24 joints' regions
-/// scaled about its joint (a big head, short thick legs, long arms), as stylised characters
-/// are built (game figures, toys, cartoon builds; docs/real_characters.md). The rest shape
+/// Bodies of other proportions than the body model makes: each joint's region scaled about
+/// its joint (a big head, short thick legs, long arms; an animal's long neck, short tail or
+/// big ears), as stylised characters are built (game figures, toys, cartoon builds;
+/// docs/real_characters.md) and as animals differ beyond the species a model blends
+/// (docs/animals.md). The rest shape
 /// is deformed through the model's own skinning weights, so the surface stays smooth where
 /// two regions meet, and each joint moves with its parent's scaled bone, so the rig stays
 /// the shape's: posing a restyled body by LBS or natively works as for any other shape.
 
+#include <string>
 #include <vector>
 
 #include "skinpose/body/body_model.h"
@@ -21,11 +24,27 @@ struct Proportions {
   static Proportions natural(int joint_count) { return {std::vector<float>(static_cast<std::size_t>(joint_count), 1.0f)}; }
 };
 
-/// Human scales per part (the legs, the feet, the trunk, the neck, the collars, the arms and the
-/// hands, log-uniform within [1/max_scale, max_scale], both sides alike then each jittered
-/// by up to 5 %), and the head within [1/√max_scale, max_scale²]: stylised figures' heads
-/// are mostly large.
-Proportions sample_proportions(Random& random, float max_scale);
+/// Joints whose regions scale together (a part of the body, both sides), and the range of
+/// its scale as powers of the largest: within [max_scale^lowest, max_scale^highest].
+struct ScaledPart {
+  std::vector<std::string> joints;
+  float lowest = -1.0f, highest = 1.0f;
+  bool jittered = true;  ///< each joint's scale then jittered by up to 5 %, so the sides differ a little
+};
+
+/// The parts a skeleton's bodies are restyled by; empty for a skeleton without them (a
+/// user's SMAL file), whose bodies keep their proportions.
+///  - human: the legs, the feet, the trunk, the neck, the collars, the arms and the hands,
+///    and the head within [1/√max_scale, max_scale²], not jittered (stylised figures' heads
+///    are mostly large);
+///  - quadruped: the trunk (within [1/√max_scale, √max_scale]), the neck, the head with its
+///    jaw, the ears, the front legs, the hind legs, the feet and the tail (within
+///    [max_scale⁻², max_scale]: tails run from bobbed to long).
+const std::vector<ScaledPart>& scaled_parts(const Skeleton& skeleton);
+
+/// A scale per part of scaled_parts(skeleton), log-uniform within its range (then jittered
+/// per joint where the part is); natural for a skeleton without parts.
+Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale);
 
 /// `body` with vertex v at Σ_k w_vk (q_j + s_j (v − p_j)) over its joints j = vertex_joints
 /// (v, k): p the rest joints, s the scales, q_j = q_parent + s_parent (p_j − p_parent) the

@@ -43,7 +43,6 @@ class QuadrupedBody final : public BodyModel {
   /// `perturbation_degrees` about a random axis.
   PosedBody posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const override;
   bool has_native_skinning() const override { return true; }
-  bool restylable() const override { return false; }  // its shape space already spans the proportions
   std::optional<Pose> sample_own_pose(Random& random, bool held_out, std::string* source) const override;
 
   /// The geodesic weights of the native posing.

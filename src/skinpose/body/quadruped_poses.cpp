@@ -203,18 +203,18 @@ Pose sample_quadruped_pose(Random& random, bool held_out, std::string* source) {
   if (held_out && draw < 0.6) {
     angles = gait_angles(Gait::gallop, random.uniform(0.0, 1.0));
     name("gallop");
-  } else if (!held_out && draw < 0.3) {
+  } else if (!held_out && draw < 0.25) {
     static const PoseSampler sampler(quadruped_skeleton(), quadruped_joint_ranges());
     name("random");
     return sampler.sample(random);
-  } else if (!held_out && draw < 0.7) {
+  } else if (!held_out && draw < 0.6) {
     const auto gait = static_cast<Gait>(random.below(3));  // walk, trot or canter
     angles = gait_angles(gait, random.uniform(0.0, 1.0));
     name(gait == Gait::walk ? "walk" : gait == Gait::trot ? "trot" : "canter");
   } else {
     const std::size_t which = random.below(4);
     angles = which == 0 ? lying() : which == 1 ? lying_on_side(random) : which == 2 ? sitting() : rearing();
-    angles.jitter(random, held_out ? 10.0f : 5.0f);
+    angles.jitter(random, held_out ? 10.0f : 7.0f);
     name(std::array<std::string_view, 4>{"lying", "lying on its side", "sitting", "rearing"}[which]);
   }
   add_head_and_tail(angles, random);

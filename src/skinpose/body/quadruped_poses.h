@@ -22,9 +22,11 @@ enum class Gait { walk, trot, canter, gallop };
 /// coming forward) by its own phase offset.
 Pose gait_pose(Gait gait, double phase);
 
-/// A pose of the class drawn at random, named in `source`. Training draws random poses,
-/// walk, trot, canter, lying, sitting and rearing; `held_out` (the test protocol) draws the
-/// gallop, which training never sees, or the static classes with twice the jitter.
+/// A pose of the class drawn at random, named in `source`. Training draws random poses
+/// (25 %), walk, trot and canter (35 %), and lying, lying on its side, sitting and rearing
+/// (40 %: a body on its side or rearing is where transfer fails most), jittered by 7°;
+/// `held_out` (the test protocol) draws the gallop (60 %), which training never sees, or the
+/// static classes jittered by 10°.
 Pose sample_quadruped_pose(Random& random, bool held_out, std::string* source);
 
 }  // namespace skinpose

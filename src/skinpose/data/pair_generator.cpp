@@ -107,10 +107,13 @@ PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pos
 }
 
 ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const {
-  if (options_.stylised_probability <= 0.0 || !body_->restylable() || !random.chance(options_.stylised_probability)) return body;
-  const Proportions proportions = sample_proportions(random, options_.stylised_max_scale);
+  const Skeleton& skeleton = body_->skeleton();
+  if (options_.stylised_probability <= 0.0 || !body_->restylable() || scaled_parts(skeleton).empty() || !random.chance(options_.stylised_probability)) {
+    return body;
+  }
+  const Proportions proportions = sample_proportions(random, skeleton, options_.stylised_max_scale);
   parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
-  return restyled(body, proportions, body_->skeleton().joint_parents(), body_->vertex_joints(), body_->vertex_weights());
+  return restyled(body, proportions, skeleton.joint_parents(), body_->vertex_joints(), body_->vertex_weights());
 }
 
 std::vector<float> PairGenerator::sample_shape(Random& random) const {

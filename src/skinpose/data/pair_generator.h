@@ -57,7 +57,8 @@ struct PairGeneratorOptions {
   /// Standard deviation (meters) of Gaussian noise added to source and reference vertices.
   float input_noise = 0.0f;
   /// Probability that a body is restyled (body/proportions.h: its parts scaled by up to
-  /// `stylised_max_scale`, its head by up to its square), as stylised characters are built.
+  /// `stylised_max_scale`, a human head by up to its square, a quadruped's tail down to
+  /// its inverse square), as stylised characters are built and as animals vary.
   /// 0 draws nothing, so older sets keep their bytes.
   double stylised_probability = 0.0;
   float stylised_max_scale = 1.6f;
@@ -125,8 +126,8 @@ class PairGenerator {
   Pose sample_pose(Random& random, std::string* source = nullptr) const;
   Pose library_pose(Random& random) const;
   std::vector<float> sample_shape(Random& random) const;
-  /// The body restyled with probability stylised_probability where it is restylable (its
-  /// scales kept in `parameters`).
+  /// The body restyled with probability stylised_probability where it is restylable and its
+  /// skeleton has parts to scale (its scales kept in `parameters`).
   ShapedBody restyled_at_times(ShapedBody body, Random& random, BodyParameters& parameters) const;
 
   std::shared_ptr<const BodyModel> body_;
