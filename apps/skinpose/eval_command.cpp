@@ -153,6 +153,8 @@ void add_eval_command(CLI::App& app) {
   command->add_flag("!--no-fit-from-rest", options->fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
   command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
       ->check(CLI::Range(0.0f, 10.0f));
+  command->add_option("--fit-abandon", options->fit.abandon_distance, "mean distance (meters) past which a fit stops after two steps")
+      ->check(CLI::Range(0.0f, 10.0f));
   command->callback([options] {
     if (options->pairs.empty() == options->real.empty()) throw InvalidInputError("eval: give --pairs DIR or --real FILE...");
     if (options->models.empty()) options->models.push_back(default_model_path());

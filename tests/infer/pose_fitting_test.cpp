@@ -153,9 +153,10 @@ TEST(PoseFitting, ABodyPosedLikeItselfIsFoundFromRestWhereTheStartIsLost) {
   problem.reference_parts.resize(static_cast<std::size_t>(problem.source.rows()));
   for (Eigen::Index v = 0; v < problem.source.rows(); ++v) problem.reference_parts[static_cast<std::size_t>(v)] = problem.source_joints(v, 0);
   problem.reference_joints = problem.source_rest;
-  const Transforms lost = random_pose(problem, 60.0, 6);  // a start the fit cannot come back from
+  const Transforms lost = random_pose(problem, 90.0, 6);  // a start the fit cannot come back from
   PoseFitOptions options;
   options.iterations = 10;
+  options.abandon_distance = 1.0f;  // the fit runs every step and still ends lost
   options.also_from_rest = false;
   const PoseFit from_start = fit_pose_best_start(problem, lost, options);
   EXPECT_GT(from_start.mean_distance, 0.02);

@@ -95,6 +95,9 @@ TEST(PoseTransfer, FileUnitsAndAxesDoNotChangeTheResult) {
   const Mesh source = stretched_sphere(4, 2.0f), reference = stretched_sphere(3, 1.2f);
   PoseTransferOptions options;
   options.residual_smoothing = 0;  // an untrained network's raw residual: the strictest comparison of the frames alone
+  // No test-time fit: an untrained network's parts make its energy so flat that float
+  // rounding between the two frames sends it to other minima (3 cm apart here).
+  options.fit.iterations = 0;
   const PoseTransferResult meters = transfer_pose(model, source, reference, options);
   // The same source as a Z-up file in centimeters, placed elsewhere.
   CanonicalFrame file;

@@ -28,12 +28,14 @@ struct PoseFitOptions {
   /// meters: transfer uses the fit only where it explains the reference this well (mean
   /// part-wise distance, both ways): the source's own body in the reference's pose, or one
   /// close to it. Elsewhere (a rig too unsure for the parts to match) the networks' result
-  /// stands. 5 cm, as far as a fit may be after two steps and go on: on 60 + 60 tuning pairs
-  /// it beat 2, 3.5 and 7 cm (docs/inference.md).
-  float accept_distance = 0.05f;
+  /// stands. 10 cm, as far as a fit may be after two steps and go on: with two starts, on
+  /// 60 + 60 tuning pairs it ties 5 cm in mean PMD natively and beats it on generated pairs
+  /// and in torn edges, and folded bodies (a squat, a bend), whose unsure parts keep even a
+  /// good fit 5–10 cm away, keep the fit (docs/inference.md, "The gate, again").
+  float accept_distance = 0.10f;
   /// meters: after two steps a fit still this far from the reference stops (it would not be
   /// accepted), so trying costs little where it cannot help.
-  float abandon_distance = 0.05f;
+  float abandon_distance = 0.10f;
   /// Also fit from the source as it stands (no joint turned), and keep whichever start ends
   /// nearer the reference: the networks' start can lead the fit to a wrong local minimum
   /// where the reference is close to the source's own pose (frames of one animation, a
