@@ -151,11 +151,17 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--fit-robust-scale", options->fit.robust_scale, "Geman-McClure scale of the fit's surface term (meters)")
       ->check(CLI::Range(1e-4f, 10.0f));
   command->add_flag("!--no-fit-from-rest", options->fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
-  command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
-      ->check(CLI::Range(0.0f, 10.0f));
-  command->add_option("--fit-abandon", options->fit.abandon_distance, "mean distance (meters) past which a fit stops after two steps")
-      ->check(CLI::Range(0.0f, 10.0f));
-  command->callback([options] {
+  auto* accept = command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
+                     ->check(CLI::Range(0.0f, 10.0f));
+  auto* abandon = command->add_option("--fit-abandon", options->fit.abandon_distance,
+                                      "mean distance (meters) past which a fit stops after two steps (default: --fit-accept's)")
+                      ->check(CLI::Range(0.0f, 10.0f));
+  command->callback([options, accept, abandon] {
+    // A fit stopped early must be one that would not be accepted (pose_fitting.h).
+    if (accept->count() > 0 && abandon->count() == 0) options->fit.abandon_distance = options->fit.accept_distance;
+    if (options->fit.abandon_distance < options->fit.accept_distance) {
+      throw InvalidInputError(fmt::format("eval: --fit-abandon {} is below --fit-accept {}", options->fit.abandon_distance, options->fit.accept_distance));
+    }
     if (options->pairs.empty() == options->real.empty()) throw InvalidInputError("eval: give --pairs DIR or --real FILE...");
     if (options->models.empty()) options->models.push_back(default_model_path());
     if (!options->real.empty()) {

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "skinpose/body/body_model.h"
+#include "skinpose/body/proportions.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/util/thread_count.h"
@@ -47,9 +48,9 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(0, 3));
   auto* library = command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
                       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
+  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled about their joints (stylised characters, other animals; body/proportions.h)")
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head up to S², a quadruped's tail down to 1/S²)")
+  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head within [1/√S, S²]; a quadruped's trunk within [1/√S, √S], its tail [1/S², S])")
       ->check(CLI::Range(1.0f, 4.0f));
   command->add_option("--protocol", options->protocol,
                       "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
@@ -61,6 +62,9 @@ void add_generate_command(CLI::App& app) {
     // The native protocol's meshes are another simplification than any the networks train on.
     const std::uint64_t subset_seed = native ? mix_seed(options->seed ^ 0x6e6174697665ull) | 1u : 0;
     std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices, subset_seed);
+if (options->stylised > 0 && scaled_parts(body->skeleton()).empty()) {
+      throw InvalidInputError(fmt::format("--stylised: {} has no parts to scale (body/proportions.h names the human's and the quadruped's)", body->description()));
+    }
     if (native && !body->has_native_skinning()) throw InvalidInputError(fmt::format("--protocol native: {} has no native rig (MakeHuman has)", body->description()));
     PairGeneratorOptions generator_options = native ? native_protocol_options() : PairGeneratorOptions{};
     generator_options.input_noise = options->noise;

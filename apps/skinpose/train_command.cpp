@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "libtorch_commands.h"
 #include "skinpose/body/body_model.h"
+#include "skinpose/body/proportions.h"
 #include "skinpose/body/box_figure.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
@@ -109,10 +110,10 @@ void add_train_command(CLI::App& app) {
   command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
   command->add_option("--turn-around", options->turn_around, "probability that a body is turned round 180° about the vertical (faces away)")
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled, its head larger (stylised characters)")
+  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled about their joints (stylised characters, other animals; body/proportions.h)")
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head up to S², a quadruped's tail down to 1/S²)")
-      ->check(CLI::Range(1.0f, 3.0f));
+  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head within [1/√S, S²]; a quadruped's trunk within [1/√S, √S], its tail [1/S², S])")
+      ->check(CLI::Range(1.0f, 4.0f));
   command->add_option("--box-figures", options->box_figures,
                       "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike, never restyled")
       ->check(CLI::Range(0.0, 0.9));
@@ -153,6 +154,9 @@ void add_train_command(CLI::App& app) {
     generator_options.stylised_max_scale = options->stylised_scale;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
+    if (options->stylised > 0 && scaled_parts(body->skeleton()).empty()) {
+      throw InvalidInputError(fmt::format("--stylised: {} has no parts to scale (body/proportions.h names the human's and the quadruped's)", body->description()));
+    }
     TrainingData data;
     data.validation = std::make_shared<const PairGenerator>(body, generator_options);
     if (options->subsets == 1) data.generators.push_back(data.validation);

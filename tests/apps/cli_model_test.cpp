@@ -220,6 +220,10 @@ TEST(CliModel, EvalNoiseSweepPrintsTheCurveAndDrawsItsPictures) {
   for (const char* png : {"curve.png", "noisy.png"}) EXPECT_EQ(read_file_bytes(f.dir.path(png)).substr(1, 3), "PNG") << png;
   expect_one_line_error(run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{0}/pairs' --model '{1}' --plot '{0}/x.png'", f.dir.path("").string(), f.model)),
                         "--noise");
+  // A fit stopped early must be one the gate would refuse: a stop below the gate is an error.
+  expect_one_line_error(run_cli(f.dir, fmt::format("--threads 1 eval --pairs '{0}/pairs' --model '{1}' --fit-accept 0.1 --fit-abandon 0.05",
+                                                   f.dir.path("").string(), f.model)),
+                        "--fit-abandon 0.05 is below --fit-accept 0.1");
 }
 
 TEST(CliModel, BenchTimesEveryStepAsJson) {

@@ -214,6 +214,9 @@ TEST(Cli, GenerateAndRenderRejectBadInput) {
   const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
   expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --protocol native --body smpl:'{}'", dir.path("o").string(), smpl.string())),
                         "has no native rig");
+  const auto smal = test::write_synthetic_smal(dir.path("smal.npz"));
+  expect_one_line_error(run_cli(dir, fmt::format("generate --out '{}' --stylised 0.5 --body smal:'{}'", dir.path("o").string(), smal.string())),
+                        "--stylised: smal:");
   write_mesh(dir.path("m.obj"), test::cube());
   dir.write("bad.rig.json", "{}");
   expect_one_line_error(run_cli(dir, fmt::format("render '{}' --rig '{}' -o '{}'", dir.path("m.obj").string(), dir.path("bad.rig.json").string(),

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/body/quadruped_body.h"
 #include "skinpose/body/quadruped_skeleton.h"
 #include "skinpose/body/smpl_body.h"
+#include "skinpose/mesh/geometry.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
 
@@ -99,7 +101,28 @@ TEST(Proportions, QuadrupedDrawsStayInTheirRangesAndBothSidesAlike) {
     }
     shortest_tail = std::min(shortest_tail, p.scales[skeleton.index("tail1")]);
   }
-  EXPECT_LT(shortest_tail, 1.0f / max);  // tails shorten further than they lengthen
+  EXPECT_LT(shortest_tail, 1.0f / (max * 1.05f));  // tails shorten further than any symmetric part
+}
+
+TEST(Proportions, ARestyledQuadrupedsBonesScaleByTheirJointsAndItsSurfaceStaysWhole) {
+  const QuadrupedBody animal(1000);
+  const Skeleton& skeleton = quadruped_skeleton();
+  Random random(4);
+  const ShapedBody body = animal.shaped(animal.sample_shape(random));
+  for (int draw = 0; draw < 3; ++draw) {
+    const Proportions proportions = sample_proportions(random, skeleton, 1.4f);
+    const ShapedBody out = restyled(body, proportions, skeleton.joint_parents(), animal.vertex_joints(), animal.vertex_weights());
+    for (int j = 1; j < skeleton.joint_count(); ++j) {
+      const int p = skeleton.parent(j);
+      const float length = (body.joints.row(j) - body.joints.row(p)).norm();
+      EXPECT_NEAR((out.joints.row(j) - out.joints.row(p)).norm(), proportions.scales[p] * length, 1e-5f) << skeleton.name(j);
+    }
+    Mesh mesh;
+    mesh.vertices = out.vertices;
+    mesh.triangles = animal.triangles();
+    EXPECT_TRUE(mesh.vertices.allFinite());
+    EXPECT_EQ(count_degenerate_triangles(mesh), 0);
+  }
 }
 
 }  // namespace

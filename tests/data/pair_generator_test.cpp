@@ -9,7 +9,6 @@
 #include "skinpose/body/proportions.h"
 #include "skinpose/body/quadruped_body.h"
 #include "skinpose/body/smpl_body.h"
-#include "skinpose/mesh/geometry.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
 
@@ -90,31 +89,19 @@ TEST_F(PairGeneratorTest, BoxFiguresAreNeverRestyled) {
   EXPECT_EQ(pair.reference.vertices, plain.reference.vertices);
 }
 
-TEST(PairGeneratorQuadruped, RestyledAnimalsScaleTheirPartsAndStayInOnePiece) {
-  const auto body = std::make_shared<const QuadrupedBody>(1000);
+TEST_F(PairGeneratorTest, RestyledQuadrupedsArePosedAsTheirOwnShape) {
+  const auto animal = std::make_shared<const QuadrupedBody>(1000);
   PairGeneratorOptions options;
   options.stylised_probability = 1.0;
   options.stylised_max_scale = 1.4f;
-  const PairGenerator generator(body, options);
-  for (std::uint64_t index = 0; index < 3; ++index) {
-    const TrainingPair pair = generator.generate(/*seed=*/5, index);
-    ASSERT_EQ(pair.source_parameters.proportions.size(), static_cast<std::size_t>(quadruped_skeleton().joint_count()));
-    const Proportions proportions{pair.source_parameters.proportions};
-    const ShapedBody plain = body->shaped(pair.source_parameters.shape);
-    const ShapedBody restyled_body = restyled(plain, proportions, quadruped_skeleton().joint_parents(), body->vertex_joints(), body->vertex_weights());
-    const int tail_tip = quadruped_skeleton().index("tail5"), tail_root = quadruped_skeleton().index("tail1");
-    const float tail = (plain.joints.row(tail_tip) - plain.joints.row(tail_root)).norm();
-    const float restyled_tail = (restyled_body.joints.row(tail_tip) - restyled_body.joints.row(tail_root)).norm();
-    // The tail's bones scale by their joints' scales (the first four lie between tail1 and tail5).
-    float expected = 0.0f;
-    for (int t = tail_root; t < tail_tip; ++t) expected += proportions.scales[t] * (plain.joints.row(t + 1) - plain.joints.row(t)).norm();
-    EXPECT_NEAR(restyled_tail, expected, 1e-4f * tail);
-    Mesh mesh;
-    mesh.vertices = restyled_body.vertices;
-    mesh.triangles = body->triangles();
-    EXPECT_TRUE(mesh.vertices.allFinite());
-    EXPECT_EQ(count_degenerate_triangles(mesh), 0);
-  }
+  const TrainingPair pair = PairGenerator(animal, options).generate(/*seed=*/5, /*index=*/2);
+  const Proportions proportions{pair.source_parameters.proportions};
+  ASSERT_EQ(proportions.scales.size(), static_cast<std::size_t>(quadruped_skeleton().joint_count()));
+  EXPECT_GT(*std::max_element(proportions.scales.begin(), proportions.scales.end()) / *std::min_element(proportions.scales.begin(), proportions.scales.end()), 1.1f);
+  const ShapedBody shape = restyled(animal->shaped(pair.source_parameters.shape), proportions, quadruped_skeleton().joint_parents(), animal->vertex_joints(),
+                                    animal->vertex_weights());
+  const Vertices source = grounded(*animal, shape, pair.source_parameters.pose);
+  for (int i = 0; i < animal->vertex_count(); ++i) EXPECT_EQ(pair.source.vertices.row(i), source.row(pair.source_order[i]));
 }
 
 TEST_F(PairGeneratorTest, GroundTruthJointsArePosed) {

@@ -44,6 +44,10 @@ std::vector<ScaledPart> quadruped_parts() {
   return parts;
 }
 
+/// max^exponent, negative powers as 1 / max^−exponent: the bounds the human draws always had
+/// (std::pow(max, −0.5) and 1 / √max can differ in the last bit).
+double power(double max, float exponent) { return exponent < 0 ? 1.0 / std::pow(max, -static_cast<double>(exponent)) : std::pow(max, static_cast<double>(exponent)); }
+
 double log_uniform(Random& random, double low, double high) { return std::exp(random.uniform(std::log(low), std::log(high))); }
 
 }  // namespace
@@ -59,7 +63,7 @@ Proportions sample_proportions(Random& random, const Skeleton& skeleton, float m
   Proportions out = Proportions::natural(skeleton.joint_count());
   const double max = std::max(1.0f, max_scale);
   for (const ScaledPart& part : scaled_parts(skeleton)) {
-    const double scale = log_uniform(random, std::pow(max, part.lowest), std::pow(max, part.highest));
+    const double scale = log_uniform(random, power(max, part.lowest), power(max, part.highest));
     for (const std::string& joint : part.joints) {
       out.scales[skeleton.index(joint)] = static_cast<float>(part.jittered ? scale * log_uniform(random, 1.0 / 1.05, 1.05) : scale);
     }
