@@ -86,6 +86,9 @@ TEST_P(CliTransfer, KeepsTheSourceVerticesAndFaces) {
   const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference '{}' -o '{}' --model '{}' --render '{}'", source, reference,
                                                 out, f.model, f.dir.path("view.png").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // What was detected, one line per mesh.
+  EXPECT_NE(run.out.find(source + ": up +y, front +z ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(reference + ": up +y, front +z ("), std::string::npos) << run.out;
   const Mesh in = read_mesh(source), result = read_mesh(out);
   EXPECT_EQ(result.vertex_count(), in.vertex_count());
   EXPECT_EQ(result.triangles, in.triangles);

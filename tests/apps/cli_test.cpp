@@ -42,6 +42,19 @@ TEST(Cli, InfoTextShowsSkin) {
   EXPECT_NE(run.out.find("skin          2 joints"), std::string::npos) << run.out;
 }
 
+TEST(Cli, InfoSaysInOneLineWhichWayABodyStandsAndWhy) {
+  test::ScratchDir dir;
+  Mesh body = test::ellipsoid_body();  // +Y up, facing +Z: turned to +Z up, facing −Y
+  for (Eigen::Index v = 0; v < body.vertices.rows(); ++v) body.vertices.row(v) = Eigen::RowVector3f(body.vertices(v, 0), -body.vertices(v, 2), body.vertices(v, 1));
+  write_mesh(dir.path("z_up.obj"), body);
+  const CliRun run = run_cli(dir, fmt::format("info '{}'", dir.path("z_up.obj").string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("frame         up +z, front -y (from the shape"), std::string::npos) << run.out;
+  const CliRun told = run_cli(dir, fmt::format("info '{}' --up y --front z", dir.path("z_up.obj").string()));
+  ASSERT_EQ(told.exit_code, 0) << told.err;
+  EXPECT_NE(told.out.find("frame         up +y, front +z"), std::string::npos) << told.out;
+}
+
 TEST(Cli, EveryBadInputIsOneLineError) {
   test::ScratchDir dir;
   write_ply(dir.path("full.ply"), test::icosphere(1));
