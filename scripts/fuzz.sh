@@ -9,7 +9,8 @@
 # Usage: [TIMEOUT=S] scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
 # TIMEOUT (default 1 s) is wall time per input: a campaign niced beside other work waits for
 # the cores, so it runs with a longer one and reads the slowest input from the final stats.
-# CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time.
+# CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time, and a
+# slow-unit report that replays fast alone is set aside as the cores' wait (set_aside_starved).
 # MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,6 +28,20 @@ export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=pri
 failed=()
 # final_stat NAME LOG: a number from libFuzzer's -print_final_stats lines.
 final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$'; }
+# set_aside_starved TARGET FINDINGS: a "slow-unit" report (an input over 10 s, which does not
+# stop the run) that replays alone in under a second was the niced fuzzer waiting for the
+# cores, not a slow input: it moves to build-fuzz/starved/TARGET with a line saying so.
+set_aside_starved() {
+  local unit milliseconds
+  for unit in "$2"/slow-unit-*; do
+    [[ -e $unit ]] || continue
+    milliseconds=$(build-fuzz/fuzz/fuzz_"$1" "$unit" 2>&1 | grep -o 'Executed .* in [0-9]* ms' | grep -o '[0-9]* ms$' | grep -o '[0-9]*')
+    if [[ -n $milliseconds ]] && ((milliseconds < 1000)); then
+      mkdir -p "build-fuzz/starved/$1" && mv "$unit" "build-fuzz/starved/$1/"
+      echo "fuzz: $1: $(basename "$unit") was slow beside other work and replays alone in $milliseconds ms: not a finding"
+    fi
+  done
+}
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
   rm -rf "$corpus"  # every run starts from the same seeds
@@ -40,7 +55,7 @@ for target in "${targets[@]}"; do
   # niced campaign gets less than its wall time.
   if { TIMEFORMAT='%3U %3S'; time build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" \
          -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; } 2> "$log.cpu" \
-     && [[ -z $(ls -A "$findings") ]]; then
+     && set_aside_starved "$target" "$findings" && [[ -z $(ls -A "$findings") ]]; then
     echo "fuzz: $target: $(final_stat number_of_executed_units "$log") runs in $(awk '{printf "%.0f", $1 + $2}' "$log.cpu") CPU-seconds, no finding," \
       "slowest input $(final_stat slowest_unit_time_sec "$log") s, $(ls "$corpus" | wc -l) inputs in the corpus"
     if [[ ${MERGE:-0} == 1 ]]; then

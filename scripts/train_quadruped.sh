@@ -4,10 +4,10 @@
 # re-fitted to that rig, then optionally both end to end), starting every weight that fits
 # from a human model (--init-shared: the mesh encoders and skeleton convolutions carry over;
 # the per-joint outputs start fresh). The pairs are the quadruped's training distribution:
-# horse, dog, cat and cow blends, 40 % of them restyled (body/proportions.h: legs, neck,
-# head, ears and tail scaled within 1/1.4–1.4, the tail down to 1/1.4²; since 18 Dec's third
-# stretch), bone-heat weights, random poses, walk, trot and canter, lying, sitting and
-# rearing; the held-out deer, geodesic weights and gallop stay for
+# horse, dog, cat and cow blends, 40 % of them restyled (body/proportions.h: neck, head,
+# ears, legs and feet scaled within 1/1.4–1.4, the trunk within 1/√1.4–√1.4, the tail down
+# to 1/1.4²; since 18 Dec's fourth stretch), bone-heat weights, random poses, walk, trot and
+# canter, lying, sitting and rearing; the held-out deer, geodesic weights and gallop stay for
 # validation (the native tuning pairs) and the test protocol (`generate --protocol native`).
 # Each run resumes from its checkpoint, so the script can be stopped and run again.
 # Usage: [RANKS=N] [JOINT_STEPS=N] scripts/train_quadruped.sh HUMAN_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]

@@ -1,6 +1,6 @@
 # Sourced by the training recipes (train_wide.sh, train_quadruped.sh); needs `skinpose`, `ranks`
-# (THREADS, default 2, sets a single rank's threads: 1 leaves a core to other work)
-# and the `common` flags set.
+# and the `common` flags set. THREADS (default 2) sets the threads of a run with one rank: 1
+# leaves a core to other work (with RANKS > 1, train_distributed.sh sets them).
 # run OUT STAGE STEPS [FLAGS...]: one run, resumed if its checkpoint exists, skipped when done.
 run() {
   local model=$1 stage=$2 steps=$3
