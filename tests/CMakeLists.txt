@@ -21,6 +21,7 @@ skinpose_add_tests(mesh_tests
   mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
   mesh/isosurface_test.cpp
+  mesh/layer_weights_test.cpp
   mesh/mesh_info_test.cpp
   mesh/orientation_test.cpp
   mesh/rig_test.cpp

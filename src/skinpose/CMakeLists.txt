@@ -27,8 +27,11 @@ add_library(skinpose_mesh
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
   mesh/isosurface.cpp
+  mesh/layer_weights.cpp
   mesh/mesh_info.cpp
+  mesh/mesh_parts.cpp
   mesh/orientation.cpp
+  mesh/point_grid.cpp
   mesh/rig.cpp
   mesh/simplify.cpp
   mesh/subdivide.cpp

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/point_grid.h"
 #include "skinpose/mesh/topology.h"
 #include "skinpose/util/error.h"
 
@@ -22,68 +23,11 @@ void require_same_shape(const Vertices& predicted, const Vertices& truth, const 
   }
 }
 
-/// Points bucketed in a uniform grid of about one point per cell, for exact nearest-point
-/// queries in about constant time (the sweep compares meshes of 50k vertices).
-class PointGrid {
- public:
-  explicit PointGrid(const Vertices& points) : points_(points) {
-    const BoundingBox box = bounding_box(points);
-    origin_ = box.lower;
-    const float longest = std::max(box.extent().maxCoeff(), 1e-9f);
-    cell_ = std::max(longest / std::cbrt(static_cast<float>(points.rows())), longest * 1e-3f);
-    for (int a = 0; a < 3; ++a) size_[a] = std::max(1, static_cast<int>(box.extent()[a] / cell_) + 1);
-    std::vector<int> count(static_cast<std::size_t>(size_[0]) * size_[1] * size_[2] + 1, 0);
-    for (Eigen::Index i = 0; i < points.rows(); ++i) ++count[static_cast<std::size_t>(flat(cell_of(points.row(i)))) + 1];
-    std::partial_sum(count.begin(), count.end(), count.begin());
-    start_ = count;
-    order_.resize(static_cast<std::size_t>(points.rows()));
-    for (Eigen::Index i = 0; i < points.rows(); ++i) order_[static_cast<std::size_t>(count[static_cast<std::size_t>(flat(cell_of(points.row(i))))]++)] = static_cast<int>(i);
-  }
-
-  float nearest_squared(const Eigen::RowVector3f& p) const {
-    const Eigen::Vector3i c = cell_of(p);
-    float best = std::numeric_limits<float>::infinity();
-    const int most = std::max({size_[0], size_[1], size_[2]});
-    for (int r = 0; r <= most; ++r) {
-      for (int x = c[0] - r; x <= c[0] + r; ++x) {
-        for (int y = c[1] - r; y <= c[1] + r; ++y) {
-          for (int z = c[2] - r; z <= c[2] + r; ++z) {
-            if (std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) != r) continue;  // this shell only
-            if (x < 0 || y < 0 || z < 0 || x >= size_[0] || y >= size_[1] || z >= size_[2]) continue;
-            const int f = flat({x, y, z});
-            for (int k = start_[static_cast<std::size_t>(f)]; k < start_[static_cast<std::size_t>(f) + 1]; ++k) {
-              best = std::min(best, (points_.row(order_[static_cast<std::size_t>(k)]) - p).squaredNorm());
-            }
-          }
-        }
-      }
-      // Every point beyond shell r is at least r cells away from p's cell.
-      const float reach = static_cast<float>(r) * cell_;
-      if (best <= reach * reach) break;
-    }
-    return best;
-  }
-
- private:
-  Eigen::Vector3i cell_of(const Eigen::RowVector3f& p) const {
-    Eigen::Vector3i c;
-    for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>((p[a] - origin_[a]) / cell_), 0, size_[a] - 1);
-    return c;
-  }
-  int flat(const Eigen::Vector3i& c) const { return (c[0] * size_[1] + c[1]) * size_[2] + c[2]; }
-
-  const Vertices& points_;
-  Eigen::Vector3f origin_;
-  float cell_ = 1;
-  int size_[3] = {1, 1, 1};
-  std::vector<int> start_, order_;
-};
-
 /// Mean over `from` of the squared distance to the nearest point of `to`.
 double mean_nearest_squared(const Vertices& from, const Vertices& to) {
   const PointGrid grid(to);
   double sum = 0;
-  for (Eigen::Index i = 0; i < from.rows(); ++i) sum += grid.nearest_squared(from.row(i));
+  for (Eigen::Index i = 0; i < from.rows(); ++i) sum += grid.nearest(from.row(i)).squared;
   return sum / static_cast<double>(from.rows());
 }
 

@@ -8,6 +8,7 @@
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/mesh_parts.h"
 #include "skinpose/mesh/topology.h"
 #include "skinpose/mesh/weld.h"
 
@@ -35,22 +36,11 @@ namespace {
 constexpr double kRigidPartArea = 0.02;
 
 std::vector<std::vector<Eigen::Index>> small_parts(const Mesh& mesh) {
-  const Components components = connected_components(mesh.vertex_count(), mesh.triangles);
-  if (components.count < 2) return {};
-  std::vector<double> area(static_cast<std::size_t>(components.count), 0.0);
-  double total = 0;
-  for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f) {
-    const Eigen::Vector3f a = mesh.vertices.row(mesh.triangles(f, 0)), b = mesh.vertices.row(mesh.triangles(f, 1)),
-                          c = mesh.vertices.row(mesh.triangles(f, 2));
-    const double triangle = 0.5 * static_cast<double>((b - a).cross(c - a).norm());
-    area[static_cast<std::size_t>(components.labels[static_cast<std::size_t>(mesh.triangles(f, 0))])] += triangle;
-    total += triangle;
-  }
-  std::vector<std::vector<Eigen::Index>> members(static_cast<std::size_t>(components.count));
-  for (Eigen::Index v = 0; v < mesh.vertex_count(); ++v) members[static_cast<std::size_t>(components.labels[static_cast<std::size_t>(v)])].push_back(v);
+  MeshParts all = mesh_parts(mesh);
+  if (all.vertices.size() < 2) return {};
   std::vector<std::vector<Eigen::Index>> parts;
-  for (std::size_t c = 0; c < members.size(); ++c) {
-    if (members[c].size() >= 3 && area[c] < kRigidPartArea * total) parts.push_back(std::move(members[c]));
+  for (std::size_t c = 0; c < all.vertices.size(); ++c) {
+    if (all.vertices[c].size() >= 3 && all.areas[c] < kRigidPartArea * all.total_area) parts.push_back(std::move(all.vertices[c]));
   }
   return parts;
 }
@@ -136,7 +126,7 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   const NetworkRig skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
   s.kept_rig = network_resolution_rig(s.config, s.network, skinning);
   s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
-  s.rig = full_resolution_rig(s.config, s.network, skinning, *s.interpolator);
+  s.rig = full_resolution_rig(s.config, s.welded.mesh, s.network, skinning, *s.interpolator);
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
   s.rigid_parts = small_parts(s.welded.mesh);
 }
@@ -210,7 +200,7 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
       // Each faced the networks' front; the result faces the way the reference does.
       if (r.turned != s.turned) turn_around(frame, s.network.centre);
       const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
-      const Rig rig = full_resolution_rig(s.config, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
+      const Rig rig = full_resolution_rig(s.config, r.welded.mesh, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
       frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
       frame.reference_frame = r.frame;
       frame.reference_turned = r.turned;

@@ -7,6 +7,7 @@
 #include "skinpose/infer/facing.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/mesh/layer_weights.h"
 #include "skinpose/mesh/weight_diffusion.h"
 #include "skinpose/mesh/weight_support.h"
 #include "skinpose/mesh/weld.h"
@@ -63,10 +64,13 @@ Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh,
   return out;
 }
 
-Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
+Rig full_resolution_rig(const NetworkConfig& config, const Mesh& mesh, const NetworkMesh& prepared, const NetworkRig& rig,
                         const SubsetInterpolator& interpolator) {
   Rig out = empty_rig(config, rig, prepared.centre);
   set_sparse_weights(out, interpolator.interpolate(rig.weights), config.sparse_top_k);
+  if (mesh.vertex_count() > 0) {
+    give_layers_the_weights_beneath(mesh, kLayerDistance * bounding_box(mesh.vertices).extent().maxCoeff(), out.vertex_joints, out.vertex_weights);
+  }
   return out;
 }
 
@@ -74,7 +78,7 @@ Rig predict_rig(PoseNetworks& networks, const Mesh& file_mesh, const std::string
   PreparedMesh prepared = prepare_mesh(file_mesh, frame_options, networks.config(), name);
   const NetworkRig network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame_options.detect_facing).front());
   const SubsetInterpolator interpolator(prepared.welded.mesh, prepared.network.simplified.kept_vertices);
-  const Rig rig = full_resolution_rig(networks.config(), prepared.network, skinning_rig(network_rig, prepared.network, weight_diffusion), interpolator);
+  const Rig rig = full_resolution_rig(networks.config(), prepared.welded.mesh, prepared.network, skinning_rig(network_rig, prepared.network, weight_diffusion), interpolator);
   return from_canonical(prepared.frame, unweld(rig, prepared.welded.original_to_welded));
 }
 

@@ -34,8 +34,13 @@ NetworkRig skinning_rig(const NetworkRig& rig, const NetworkMesh& mesh, float la
 /// The rig at the network's resolution (the kept vertices), in the user's frame.
 Rig network_resolution_rig(const NetworkConfig& config, const NetworkMesh& mesh, const NetworkRig& rig);
 
-/// The rig at every vertex of the mesh `prepared` and `interpolator` were made from, in its frame.
-Rig full_resolution_rig(const NetworkConfig& config, const NetworkMesh& prepared, const NetworkRig& rig,
+/// Separate parts lie on the body beneath them when half their vertices are within this share
+/// of the mesh's largest extent of it (mesh/layer_weights.h).
+inline constexpr float kLayerDistance = 0.025f;
+
+/// The rig at every vertex of `mesh`, the mesh `prepared` and `interpolator` were made from,
+/// in its frame; separate parts lying on the body take the weights beneath them.
+Rig full_resolution_rig(const NetworkConfig& config, const Mesh& mesh, const NetworkMesh& prepared, const NetworkRig& rig,
                         const SubsetInterpolator& interpolator);
 
 /// All of it for one mesh: into the networks' frame (user_frame.h), prepare, run, carry
