@@ -14,14 +14,19 @@ import sys
 import numpy as np
 
 
-def root_yaw_degrees(axis_angle):
+def root_rotation(axis_angle):
+    """The rotation matrix of an axis-angle vector (Rodrigues)."""
     v = np.array(axis_angle, dtype=float)
     angle = np.linalg.norm(v)
     if angle < 1e-9:
-        return 0.0
+        return np.eye(3)
     k = v / angle
     cross = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    rotation = np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
+    return np.eye(3) + math.sin(angle) * cross + (1 - math.cos(angle)) * cross @ cross
+
+
+def root_yaw_degrees(axis_angle):
+    rotation = root_rotation(axis_angle)
     front, up = rotation @ np.array([0, 0, 1.0]), rotation @ np.array([0, 1.0, 0])
     if up[1] < 0.7:
         return 0.0

@@ -58,6 +58,7 @@ void run_sequence(const Options& options) {
   sequence.residual_smoothing = options.residual_smoothing;
   sequence.weight_diffusion = options.weight_diffusion;
   sequence.fit.iterations = options.fit_iterations;
+  sequence.fit.also_rolled = options.fit_rolls;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
@@ -77,6 +78,7 @@ void add_transfer_command(CLI::App& app) {
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
     int fit_iterations = kDefaultFitIterations;
+    bool fit_rolls = true;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -96,6 +98,8 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--fit-iterations", options->fit_iterations,
                       "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));
+  command->add_flag("!--no-fit-rolls", options->fit_rolls,
+                    "four-legged models: rig the meshes only as they lie, not also rolled a quarter turn each way to stand (about 3x faster)");
   command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
@@ -131,6 +135,7 @@ void add_transfer_command(CLI::App& app) {
     transfer.residual_smoothing = options->residual_smoothing;
     transfer.weight_diffusion = options->weight_diffusion;
     transfer.fit.iterations = options->fit_iterations;
+    transfer.fit.also_rolled = options->fit_rolls;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);

@@ -176,6 +176,7 @@ add_library(skinpose_infer
   infer/body_plan.cpp
   infer/network_mesh.cpp
   infer/facing.cpp
+  infer/lying.cpp
   infer/pose_fitting.cpp
   infer/pose_transfer.cpp
   infer/rig_prediction.cpp

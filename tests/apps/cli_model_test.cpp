@@ -105,7 +105,8 @@ TEST(CliModel, TransferOfASequenceWritesOneFramePerReference) {
   std::filesystem::create_directories(f.dir.path("walk"));
   for (int t = 0; t < 4; ++t) f.body(fmt::format("walk/{:04d}.ply", t), 3, 1.2f + 0.1f * static_cast<float>(t));
   f.dir.write("walk/notes.txt", "not a mesh");
-  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference-sequence '{}' -o '{}' --model '{}' --batch 3", source,
+  // --no-fit-rolls: the speed of a sequence of standing bodies (a four-legged model's rolls, infer/lying.h).
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference-sequence '{}' -o '{}' --model '{}' --batch 3 --no-fit-rolls", source,
                                                 f.dir.path("walk").string(), f.dir.path("out").string(), f.model));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("4 frames"), std::string::npos) << run.out;

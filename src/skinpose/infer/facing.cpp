@@ -120,21 +120,36 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
 
 namespace {
 
-/// Row vectors turned round: v ← v turnᵀ, and the turn is its own transpose.
+/// Row vectors turned: v ← R v, i.e. rows ← rows Rᵀ.
 template <class Matrix>
-void turn_rows(Matrix& rows) {
-  rows = (rows * turn_around_rotation()).eval();
+void rotate_rows(Matrix& rows, const Eigen::Matrix3f& rotation) {
+  rows = (rows * rotation.transpose()).eval();
+}
+
+/// The mesh and its frame turned by `rotation` about the canonical frame's origin.
+void turn_by(PreparedMesh& mesh, const Eigen::Matrix3f& rotation) {
+  mesh.rotation = rotation * mesh.rotation;
+  mesh.frame.rotation = rotation * mesh.frame.rotation;
+  rotate_rows(mesh.welded.mesh.vertices, rotation);
+  rotate_rows(mesh.network.simplified.mesh.vertices, rotation);
+  rotate_rows(mesh.network.input.vertices, rotation);
+  mesh.network.centre = rotation * mesh.network.centre;
 }
 
 }  // namespace
 
+void rotate(PreparedMesh& mesh, const Eigen::Matrix3f& rotation) {
+  turn_by(mesh, rotation);
+  FeatureMatrix& input = mesh.network.input.vertices;
+  if (input.rows() == 0) return;
+  const Eigen::Vector3f shift = 0.5f * (input.colwise().minCoeff() + input.colwise().maxCoeff()).transpose();
+  input.rowwise() -= shift.transpose();
+  mesh.network.centre += shift;
+}
+
 void turn_around(PreparedMesh& mesh) {
-  const Eigen::Matrix3f turn = turn_around_rotation();
-  mesh.frame.rotation = turn * mesh.frame.rotation;
-  turn_rows(mesh.welded.mesh.vertices);
-  turn_rows(mesh.network.simplified.mesh.vertices);
-  turn_rows(mesh.network.input.vertices);
-  mesh.network.centre = turn * mesh.network.centre;
+  // A half turn about the vertical keeps a centred bounding box centred.
+  turn_by(mesh, turn_around_rotation());
   mesh.turned = !mesh.turned;
 }
 
@@ -146,7 +161,7 @@ std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::ve
   std::vector<NetworkInput> turned(meshes.size());
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     turned[i] = meshes[i]->network.input;
-    turn_rows(turned[i].vertices);
+    rotate_rows(turned[i].vertices, turn_around_rotation());
     inputs.push_back(&turned[i]);
   }
   std::vector<NetworkRig> rigs = networks.rig(inputs);

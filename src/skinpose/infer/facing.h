@@ -27,6 +27,9 @@ struct PreparedMesh {
   WeldedMesh welded;     ///< in that frame
   NetworkMesh network;
   bool turned = false;   ///< turned around (180° about the vertical) from the file's front
+  /// Every rotation applied for the networks since the file's canonical frame: the turn
+  /// round, a roll upright (lying.h). `frame` includes it.
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
 };
 
 /// The file mesh in its canonical frame (FrameOptions), welded (seam copies of a vertex are
@@ -60,6 +63,9 @@ inline constexpr double kFacingTurnMargin = 6.0;
 /// 180° about the networks' vertical (+Y): (x, y, z) → (−x, y, −z).
 inline Eigen::Matrix3f turn_around_rotation() { return Eigen::Vector3f(-1, 1, -1).asDiagonal(); }
 
+/// The mesh turned by `rotation` about its canonical frame's origin, frame included; the
+/// network input is bounding-box centred again, as the networks were trained.
+void rotate(PreparedMesh& mesh, const Eigen::Matrix3f& rotation);
 /// The mesh turned by turn_around_rotation(), frame included.
 void turn_around(PreparedMesh& mesh);
 

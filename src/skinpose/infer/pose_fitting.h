@@ -41,6 +41,10 @@ struct PoseFitOptions {
   /// where the reference is close to the source's own pose (frames of one animation, a
   /// character posed like itself). docs/inference.md, "Two starts for the fit".
   bool also_from_rest = true;
+  /// For a four-legged model, also rig the source and the reference rolled a quarter turn each
+  /// way about their length, pose the source like each copy, and keep the copies whose fit
+  /// ends clearly nearest (lying.h): a body lying on its side is rigged best shown standing.
+  bool also_rolled = true;
 
   PoseFitOptions& with_iterations(int steps) {
     iterations = steps;

@@ -1,9 +1,13 @@
 #include "skinpose/infer/pose_transfer.h"
 
+#include <limits>
+#include <optional>
+
 #include <Eigen/Geometry>
 
 #include "skinpose/body/skinning_fit.h"
 #include "skinpose/infer/facing.h"
+#include "skinpose/infer/lying.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
@@ -21,6 +25,7 @@ struct PreparedSource::State {
   WeldedMesh welded;     ///< canonical frame
   NetworkMesh network;
   bool turned = false;   ///< turned around to face the networks' front (facing.h)
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  ///< applied for the networks (PreparedMesh::rotation)
   NetworkRig network_rig;
   Rig kept_rig;          ///< at the kept vertices
   Rig rig;               ///< at every welded vertex, canonical frame
@@ -60,15 +65,14 @@ void make_parts_rigid(const Vertices& rest, Vertices& posed, const std::vector<s
   }
 }
 
-/// The pose turned 180° about the vertical through `centre` (the source's network centre,
-/// where its result sits): transforms and residual alike.
-void turn_around(FramePose& frame, const Eigen::Vector3f& centre) {
-  const Eigen::Matrix3f turn = turn_around_rotation();
+/// The pose turned by `rotation` about `centre` (the source's network centre, where its
+/// result sits): transforms and residual alike.
+void rotate(FramePose& frame, const Eigen::Matrix3f& rotation, const Eigen::Vector3f& centre) {
   for (Eigen::Matrix4f& a : frame.transforms) {
-    a.topLeftCorner<3, 3>() = (turn * a.topLeftCorner<3, 3>()).eval();
-    a.topRightCorner<3, 1>() = (turn * (a.topRightCorner<3, 1>() - centre) + centre).eval();
+    a.topLeftCorner<3, 3>() = (rotation * a.topLeftCorner<3, 3>()).eval();
+    a.topRightCorner<3, 1>() = (rotation * (a.topRightCorner<3, 1>() - centre) + centre).eval();
   }
-  frame.kept_residual = (frame.kept_residual * turn).eval();
+  frame.kept_residual = (frame.kept_residual * rotation.transpose()).eval();
 }
 
 /// `sweeps` Jacobi steps of r ← ½ r + ½ mean(1-ring of r).
@@ -110,18 +114,20 @@ PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& re
 }  // namespace
 
 PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name,
-                               float weight_diffusion)
+                               float weight_diffusion, const Eigen::Matrix3f& roll)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.config = networks.config();
   s.file_mesh = source_file;
   s.file_mesh.skin.reset();
   PreparedMesh prepared = prepare_mesh(source_file, frame, s.config, name);
+  if (!roll.isIdentity()) rotate(prepared, roll);
   s.network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame.detect_facing).front());
   s.frame = prepared.frame;
   s.welded = std::move(prepared.welded);
   s.network = std::move(prepared.network);
   s.turned = prepared.turned;
+  s.rotation = prepared.rotation;
   // The transfer network reads the raw prediction; skinning uses the kept and diffused weights.
   const NetworkRig skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
   s.kept_rig = network_resolution_rig(s.config, s.network, skinning);
@@ -154,75 +160,149 @@ Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vert
   return out;
 }
 
+namespace {
+
+/// The source posed like one reference copy (a candidate), in the source's canonical frame,
+/// as the reference's networks frame has it: the network's output, or the fit where it
+/// explains the reference (FramePose::fit_distance).
+FramePose posed_like(const PreparedSource::State& s, const PreparedMesh& r, const NetworkRig& reference_rig, const Vertices& predicted,
+                     int residual_smoothing, const PoseFitOptions& fit) {
+  FramePose frame;
+  // In the source's canonical frame; the network frame differs by the kept vertices' centre.
+  const Vertices kept_posed = (predicted.rowwise() + s.network.centre.transpose()).eval();
+  frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
+                                          s.config.skeleton.joint_parents());
+  const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
+  frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
+  if (fit.iterations == 0) return frame;
+  const PoseFit fitted = fit_pose_best_start(fit_problem(s, r.network, reference_rig), frame.transforms, fit);
+  if (fitted.mean_distance > fit.accept_distance) return frame;
+  frame.fit_distance = fitted.mean_distance;
+  // The network's correction belongs to its own pose, not the fitted one: the result is the
+  // articulated LBS alone, a deformation that cannot tear.
+  frame.kept_residual.setZero();
+  frame.transforms = fitted.transforms;
+  // The fit anchors the reference at the network's posed root; the result goes where the
+  // source was (bounding-box centres), as the networks are trained to put it.
+  const Vertices fitted_kept = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
+  const Eigen::Vector3f shift = s.network.centre - bounding_box(fitted_kept).center();
+  for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += shift;
+  return frame;
+}
+
+/// Whether a turned copy's fit is clearly nearer the reference than `kept`'s (kRollMargin).
+bool clearly_nearer(const FramePose& turned, const FramePose& kept) { return turned.fit_distance < kRollMargin * kept.fit_distance; }
+
+/// The reference as read and, where the fit may choose (PoseFitOptions::also_rolled), turned
+/// each way to stand up if it lies (lying.h): the first copy is the reference as read.
+std::vector<PreparedMesh> reference_copies(PreparedMesh reference, const PoseFitOptions& fit, BodyPlan plan) {
+  std::vector<PreparedMesh> copies;
+  if (fit.iterations > 0 && fit.also_rolled) {
+    for (const Eigen::Matrix3f& roll : upright_rolls(plan)) {
+      copies.push_back(reference);
+      rotate(copies.back(), roll);
+    }
+  }
+  copies.insert(copies.begin(), std::move(reference));
+  return copies;
+}
+
+/// A batch of references, each as its copies (reference_copies), and their rigs in the same
+/// order: what posing a source needs of them, made once for every source copy.
+struct RiggedReferences {
+  std::vector<std::vector<PreparedMesh>> copies;
+  std::vector<NetworkRig> rigs;
+};
+
+/// references[first…] prepared, copied and rigged in one batch, as many as `batch` of equal
+/// network vertex counts.
+RiggedReferences rig_references(PoseNetworks& networks, const NetworkConfig& config, const std::vector<const Mesh*>& references, std::size_t first,
+                                const FrameOptions& frame, const std::vector<std::string>& names, int batch, const PoseFitOptions& fit) {
+  RiggedReferences out;
+  for (std::size_t i = first; i < references.size() && out.copies.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
+    PreparedMesh r = prepare_mesh(*references[i], frame, config, names[i]);
+    if (!out.copies.empty() && r.network.vertex_count() != out.copies.front().front().network.vertex_count()) break;  // a batch needs one size
+    out.copies.push_back(reference_copies(std::move(r), fit, body_plan(config.skeleton)));
+  }
+  std::vector<PreparedMesh*> members;
+  for (std::vector<PreparedMesh>& copies : out.copies) {
+    for (PreparedMesh& copy : copies) members.push_back(&copy);
+  }
+  out.rigs = rig_facing_forward(networks, members, frame.detect_facing);
+  return out;
+}
+
+/// The source posed like each reference of the batch: of each one's copies, the one whose
+/// fit is nearest, a rolled one only by a clear margin (lying.h).
+std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource::State& s, const RiggedReferences& references,
+                                   int residual_smoothing, const PoseFitOptions& fit) {
+  std::vector<const NetworkInput*> inputs;
+  for (const std::vector<PreparedMesh>& copies : references.copies) {
+    for (const PreparedMesh& copy : copies) inputs.push_back(&copy.network.input);
+  }
+  const std::vector<Vertices> predicted = networks.transfer(s.network.input, s.network_rig, inputs, references.rigs);  // network frame
+  std::vector<FramePose> frames;
+  std::size_t member = 0;
+  for (const std::vector<PreparedMesh>& copies : references.copies) {
+    std::size_t chosen = 0;
+    FramePose frame;
+    for (std::size_t c = 0; c < copies.size(); ++c, ++member) {
+      FramePose candidate = posed_like(s, copies[c], references.rigs[member], predicted[member], residual_smoothing, fit);
+      if (c == 0 || clearly_nearer(candidate, frame)) chosen = c, frame = std::move(candidate);
+    }
+    const PreparedMesh& r = copies[chosen];
+    const NetworkRig& rig = references.rigs[member - copies.size() + chosen];
+    // Each was rotated for the networks (turned round, rolled); the result is posed the way
+    // the reference is, in the source's frame.
+    const Eigen::Matrix3f relative = s.rotation * r.rotation.transpose();
+    if (!relative.isIdentity()) rotate(frame, relative, s.network.centre);
+    const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
+    const Rig full = full_resolution_rig(s.config, r.welded.mesh, r.network, rig, interpolator);
+    frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
+    frame.reference_frame = r.frame;
+    frame.reference_turned = r.turned;
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+}  // namespace
+
 std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
                                    const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
                                    int residual_smoothing, const PoseFitOptions& fit) {
   const PreparedSource::State& s = source.state();
-  std::vector<FramePose> frames(references.size());
-  std::size_t first = 0;
-  while (first < references.size()) {
-    std::vector<PreparedMesh> group;
-    for (std::size_t i = first; i < references.size() && group.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
-      PreparedMesh r = prepare_mesh(*references[i], reference_frame, s.config, names[i]);
-      if (!group.empty() && r.network.vertex_count() != group.front().network.vertex_count()) break;  // a batch needs one size
-      group.push_back(std::move(r));
-    }
-    const auto b = static_cast<long long>(group.size());
-    std::vector<PreparedMesh*> members;
-    for (PreparedMesh& r : group) members.push_back(&r);
-    const std::vector<NetworkRig> reference_rigs = rig_facing_forward(networks, members, reference_frame.detect_facing);
-    std::vector<const NetworkInput*> inputs;
-    for (const PreparedMesh& r : group) inputs.push_back(&r.network.input);
-    const std::vector<Vertices> predicted = networks.transfer(s.network.input, s.network_rig, inputs, reference_rigs);  // network frame
-    for (long long i = 0; i < b; ++i) {
-      const PreparedMesh& r = group[static_cast<std::size_t>(i)];
-      FramePose& frame = frames[first + static_cast<std::size_t>(i)];
-      // In the source's canonical frame; the network frame differs by the kept vertices' centre.
-      const Vertices kept_posed = (predicted[static_cast<std::size_t>(i)].rowwise() + s.network.centre.transpose()).eval();
-      frame.transforms = fit_joint_transforms(s.network.simplified.mesh.vertices, kept_posed, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights,
-                                              s.config.skeleton.joint_parents());
-      const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
-      frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
-      if (fit.iterations > 0) {
-        const PoseFit fitted = fit_pose_best_start(fit_problem(s, r.network, reference_rigs[static_cast<std::size_t>(i)]), frame.transforms, fit);
-        if (fitted.mean_distance <= fit.accept_distance) {
-          // The network's correction belongs to its own pose, not the fitted one: the result
-          // is the articulated LBS alone, a deformation that cannot tear.
-          frame.kept_residual.setZero();
-          frame.transforms = fitted.transforms;
-          // The fit anchors the reference at the network's posed root; the result goes where
-          // the source was (bounding-box centres), as the networks are trained to put it.
-          const Vertices fitted_kept = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
-          const Eigen::Vector3f shift = s.network.centre - bounding_box(fitted_kept).center();
-          for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += shift;
-        }
-      }
-      // Each faced the networks' front; the result faces the way the reference does.
-      if (r.turned != s.turned) turn_around(frame, s.network.centre);
-      const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
-      const Rig rig = full_resolution_rig(s.config, r.welded.mesh, r.network, reference_rigs[static_cast<std::size_t>(i)], interpolator);
-      frame.reference_rig = from_canonical(r.frame, unweld(rig, r.welded.original_to_welded));
-      frame.reference_frame = r.frame;
-      frame.reference_turned = r.turned;
-    }
-    first += group.size();
+  std::vector<FramePose> frames;
+  while (frames.size() < references.size()) {
+    const RiggedReferences rigged = rig_references(networks, s.config, references, frames.size(), reference_frame, names, batch, fit);
+    for (FramePose& frame : pose_rigged(networks, s, rigged, residual_smoothing, fit)) frames.push_back(std::move(frame));
   }
   return frames;
 }
 
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options) {
-  const PreparedSource prepared(networks, source, options.source_frame, options.source_name, options.weight_diffusion);
-  FramePose frame =
-      std::move(pose_frames(networks, prepared, {&reference}, options.reference_frame, {options.reference_name}, 1, options.residual_smoothing, options.fit)
-                    .front());
+  std::vector<Eigen::Matrix3f> rolls{Eigen::Matrix3f::Identity()};
+  if (options.fit.iterations > 0 && options.fit.also_rolled) {
+    for (const Eigen::Matrix3f& roll : upright_rolls(body_plan(networks.config().skeleton))) rolls.push_back(roll);
+  }
+  const RiggedReferences rigged =
+      rig_references(networks, networks.config(), {&reference}, 0, options.reference_frame, {options.reference_name}, 1, options.fit);
+  // The source as read, then rolled each way (lying.h): the copy whose pose fits clearly best.
+  std::optional<PreparedSource> prepared;
+  FramePose frame;
+  for (const Eigen::Matrix3f& roll : rolls) {
+    PreparedSource copy(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll);
+    FramePose posed = std::move(pose_rigged(networks, copy.state(), rigged, options.residual_smoothing, options.fit).front());
+    if (!prepared || clearly_nearer(posed, frame)) prepared.emplace(std::move(copy)), frame = std::move(posed);
+  }
   PoseTransferResult result;
-  result.posed = prepared.assemble(frame.transforms, frame.kept_residual);
-  result.source_rig = prepared.file_rig();
+  result.posed = prepared->assemble(frame.transforms, frame.kept_residual);
+  result.source_rig = prepared->file_rig();
   result.reference_rig = std::move(frame.reference_rig);
-  result.transforms = prepared.file_transforms(frame.transforms);
-  result.source_frame = prepared.frame();
+  result.transforms = prepared->file_transforms(frame.transforms);
+  result.source_frame = prepared->frame();
   result.reference_frame = frame.reference_frame;
-  result.source_turned = prepared.turned();
+  result.source_turned = prepared->turned();
   result.reference_turned = frame.reference_turned;
   return result;
 }

@@ -15,6 +15,7 @@
 /// For many references (a sequence) the source is prepared and rigged once
 /// (`PreparedSource`) and the references go through the networks in batches (`pose_frames`).
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct PoseTransferResult {
   bool source_turned = false, reference_turned = false;  ///< turned round to face the networks (facing.h)
 };
 
+/// With the fit on (and PoseFitOptions::also_rolled), a source that may lie is also rigged
+/// turned to stand each way, and the copy whose fit explains the reference clearly best is
+/// kept (lying.h), as for the reference.
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
 
 /// The source's rig as a skin bound in the result's pose (joint frames A_j · translate(s_j)):
@@ -68,7 +72,9 @@ Skin posed_skin(const PoseTransferResult& result);
 class PreparedSource {
  public:
   /// `weight_diffusion`: λ for the weights that skin the source (kDefaultWeightDiffusion).
-  PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion);
+  /// `roll`: turns the source for the networks before it is rigged (lying.h).
+  PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion,
+                 const Eigen::Matrix3f& roll = Eigen::Matrix3f::Identity());
   ~PreparedSource();
   PreparedSource(PreparedSource&&) noexcept;
 
@@ -99,6 +105,9 @@ struct FramePose {
   Rig reference_rig;      ///< in the reference's file frame
   CanonicalFrame reference_frame;
   bool reference_turned = false;  ///< turned round to face the networks (facing.h)
+  /// meters: the mean part-wise distance of the fit that posed it; infinite where the
+  /// networks' result stands (no fit, or none explained the reference).
+  double fit_distance = std::numeric_limits<double>::infinity();
 };
 
 /// The references through the networks; those with equal network vertex counts are run
