@@ -1,5 +1,7 @@
 #include "skinpose/io/assimp_io.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -12,6 +14,7 @@
 #include "skinpose/util/error.h"
 #include "skinpose/util/notice.h"
 #include "support/expect_error.h"
+#include "support/lying_body_gltf.h"
 #include "support/sanitizers.h"
 #include "support/test_meshes.h"
 
@@ -52,6 +55,36 @@ TEST(AssimpIo, ReadsColladaWithNodeTransform) {
   EXPECT_FALSE(mesh.skin.has_value());
   // However the importer split corners, welding recovers the quad's four corners.
   EXPECT_EQ(weld_vertices(mesh).mesh.vertex_count(), 4);
+}
+
+/// The largest distance from a point of `a` to its nearest in `b`.
+float farthest_from(const Vertices& a, const Vertices& b) {
+  float farthest = 0;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) farthest = std::max(farthest, (b.rowwise() - a.row(i)).rowwise().norm().minCoeff());
+  return farthest;
+}
+
+// As viewers show a skinned mesh: every bone's world matrix times its offset (the inverse
+// bind), whatever the stored positions and the mesh node's own transform; the skin is bound
+// to that pose. glTF, read by assimp rather than by our glTF reader, stands for FBX, DAE and
+// X, which the same code places.
+TEST(AssimpIo, ASkinnedCharacterIsReadInThePoseItsBonesShowWithItsSkinBoundThere) {
+  test::ScratchDir dir;
+  const double half = std::sqrt(0.5);
+  const Mesh read = read_with_assimp(test::lying_body_gltf(dir, {-half, 0, 0, half}));  // stored Z-up, shown Y-up
+  const Mesh upright = test::skinned_ellipsoid_body();
+  EXPECT_LT(farthest_from(read.vertices, upright.vertices), 1e-4f);
+  EXPECT_LT(farthest_from(upright.vertices, read.vertices), 1e-4f);
+  ASSERT_TRUE(read.skin.has_value());
+  for (int j = 0; j < upright.skin->joint_count(); ++j) {
+    const auto& names = read.skin->joint_names;
+    const auto found = std::find(names.begin(), names.end(), upright.skin->joint_names[static_cast<std::size_t>(j)]);
+    ASSERT_NE(found, names.end()) << upright.skin->joint_names[static_cast<std::size_t>(j)];
+    const auto k = static_cast<std::size_t>(found - names.begin());
+    const Eigen::Vector3f read_joint = read.skin->inverse_bind_matrices[k].inverse().topRightCorner<3, 1>();
+    const Eigen::Vector3f upright_joint = upright.skin->inverse_bind_matrices[static_cast<std::size_t>(j)].inverse().topRightCorner<3, 1>();
+    EXPECT_LT((read_joint - upright_joint).norm(), 1e-4f) << *found;
+  }
 }
 
 TEST(AssimpIo, KnowsItsExtensions) {

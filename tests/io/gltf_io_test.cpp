@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 #include <vector>
 
 #include <Eigen/LU>
@@ -11,14 +10,13 @@
 #include <assimp/scene.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 
-#include "skinpose/io/gltf_document.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 #include "support/expect_error.h"
 #include "support/hand_written_gltf.h"
+#include "support/lying_body_gltf.h"
 #include "support/mesh_matchers.h"
 #include "support/test_meshes.h"
 
@@ -50,35 +48,10 @@ TEST(GltfIo, ReadsAHandWrittenSkinExactly) {
   }
 }
 
-/// The skinned body lying as Z-up data (up +z, front −y) in a glTF whose scene puts it under
-/// `root_rotation` (x, y, z, w), as DCC exporters write Z-up characters.
-std::filesystem::path lying_body_gltf(const test::ScratchDir& dir, const std::vector<double>& root_rotation) {
-  Mesh body = test::skinned_ellipsoid_body();
-  const Eigen::Matrix3f to_z_up = rotation_to_canonical(Axis::positive_z, Axis::negative_y).transpose();
-  body.vertices = body.vertices * to_z_up.transpose();
-  for (Eigen::Matrix4f& inverse_bind : body.skin->inverse_bind_matrices) {
-    Eigen::Matrix4f bind = inverse_bind.inverse();
-    bind.block<3, 1>(0, 3) = to_z_up * bind.block<3, 1>(0, 3);
-    inverse_bind = bind.inverse();
-  }
-  const std::filesystem::path ours = dir.path("ours.glb");
-  write_gltf(ours, body);
-  tinygltf::Model model = load_gltf_document(ours).model;
-  tinygltf::Node root;
-  root.name = "Armature";
-  root.rotation = root_rotation;
-  root.children = model.scenes[0].nodes;
-  model.nodes.push_back(root);
-  model.scenes[0].nodes = {static_cast<int>(model.nodes.size()) - 1};
-  std::ostringstream json;
-  EXPECT_TRUE(tinygltf::TinyGLTF().WriteGltfSceneToStream(&model, json, /*prettyPrint=*/true, /*writeBinary=*/false));
-  return dir.write("lying.gltf", json.str());
-}
-
 TEST(GltfIo, ASkinnedCharacterUnderARotatedRootStandsAsTheViewerShowsIt) {
   test::ScratchDir dir;
   const double half = std::sqrt(0.5);
-  const Mesh read = read_gltf(lying_body_gltf(dir, {-half, 0, 0, half}));  // −90° about X: Z-up → Y-up
+  const Mesh read = read_gltf(test::lying_body_gltf(dir, {-half, 0, 0, half}));  // −90° about X: Z-up → Y-up
   const Mesh upright = test::skinned_ellipsoid_body();
   ASSERT_EQ(read.vertex_count(), upright.vertex_count());
   EXPECT_LT((read.vertices - upright.vertices).cwiseAbs().maxCoeff(), 1e-5f);
@@ -95,7 +68,7 @@ TEST(GltfIo, ASkinnedCharacterUnderARotatedRootStandsAsTheViewerShowsIt) {
 
 TEST(GltfIo, ASkinnedCharacterWithZUpDataAndNoRootTurnIsFoundZUp) {
   test::ScratchDir dir;
-  const Mesh read = read_gltf(lying_body_gltf(dir, {0, 0, 0, 1}));
+  const Mesh read = read_gltf(test::lying_body_gltf(dir, {0, 0, 0, 1}));
   const Orientation found = detect_orientation(read);
   EXPECT_EQ(found.source, Orientation::Source::skeleton);  // the skeleton beats glTF's own convention
   EXPECT_EQ(axis_name(found.up) + axis_name(found.front), "+z-y");
