@@ -190,10 +190,10 @@ FramePose posed_like(const PreparedSource::State& s, const PreparedMesh& r, cons
   return frame;
 }
 
-/// Whether a turned copy's fit is clearly nearer the reference than `kept`'s (kRollMargin).
-bool clearly_nearer(const FramePose& turned, const FramePose& kept) { return turned.fit_distance < kRollMargin * kept.fit_distance; }
+/// Whether a rolled copy's fit is clearly nearer the reference than `kept`'s (kRollMargin).
+bool clearly_nearer(const FramePose& rolled, const FramePose& kept) { return rolled.fit_distance < kRollMargin * kept.fit_distance; }
 
-/// The reference as read and, where the fit may choose (PoseFitOptions::also_rolled), turned
+/// The reference as read and, where the fit may choose (PoseFitOptions::also_rolled), rolled
 /// each way to stand up if it lies (lying.h): the first copy is the reference as read.
 std::vector<PreparedMesh> reference_copies(PreparedMesh reference, const PoseFitOptions& fit, BodyPlan plan) {
   std::vector<PreparedMesh> copies;
