@@ -10,17 +10,24 @@
 # give each stretch its own SEED for new training pairs.
 # TURN_AROUND=F sets the share of bodies turned round (default 0.3); STYLISED=F the share
 # of bodies restyled to other proportions (default 0; docs/training_data.md, "Bodies");
-# BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters).
+# THICKNESS=T lets restyled bodies' limbs thicken or thin apart from their length, within
+# [1/√T, T] (default 1: not drawn);
+# BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters);
+# LOW_POLY=F the share of batches of low-poly bodies (default 0; docs/training_data.md).
+# LR_SCALE=F the learning rate of the rig and transfer runs, times the paper's (default 5).
 # JOINT_STEPS=N adds a third run: stage 3, both networks end to end from the transfer run's
 # model, at the gentler JOINT_LR_SCALE (default 1; the others run at 5): the rig then learns
 # from the posed result too, not only from the true rigs.
 # RANKS=N trains data-parallel in N local processes (scripts/train_distributed.sh), each with
 # batch 4/N, so the pairs and the result are those of one process; on 2 cores, RANKS=2 makes
 # twice the steps per second (docs/distributed_training.md). A run may resume at another N.
-# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [BOXES=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# SKINPOSE=PATH runs another build's binary (a copy, so that rebuilding does not change a run
+# between its stages).
+# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [THICKNESS=T] [BOXES=F] [LOW_POLY=F] [LR_SCALE=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-skinpose=./build/apps/skinpose/skinpose
+skinpose=${SKINPOSE:-./build/apps/skinpose/skinpose}
+export SKINPOSE=$skinpose  # train_distributed.sh's ranks run the same binary
 from=$1
 out=$2
 rig_steps=${3:-2500}
@@ -29,7 +36,10 @@ seed=${5:-11}
 ranks=${RANKS:-1}
 turn_around=${TURN_AROUND:-0.3}
 stylised=${STYLISED:-0}
+thickness=${THICKNESS:-1}
 boxes=${BOXES:-0}
+low_poly=${LOW_POLY:-0}
+lr_scale=${LR_SCALE:-5}
 joint_steps=${JOINT_STEPS:-0}
 joint_lr_scale=${JOINT_LR_SCALE:-1}
 batch=4
@@ -37,16 +47,16 @@ batch=4
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --turn-around "$turn_around" --tilt 8 --noise 0.002
-      --stylised "$stylised" --box-figures "$boxes")
+      --stylised "$stylised" --stylised-thickness "$thickness" --box-figures "$boxes" --low-poly "$low_poly")
 common=(--batch $(( batch / ranks )) --vertices 1000 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 
 source scripts/train_run.sh
 
-run "$out/rig.pt" 1 "$rig_steps" --lr-scale 5 --init "$from"
+run "$out/rig.pt" 1 "$rig_steps" --lr-scale "$lr_scale" --init "$from"
 # The rig run's best on the native tuning pairs feeds the transfer run; TRANSFER_STEPS=0 skips it
 # (the rig run's model file holds every weight).
 (( transfer_steps > 0 )) || exit 0
-run "$out/model.pt" 2 "$transfer_steps" --lr-scale 5 --init "$from" --init-rigging "$out/rig.pt.best"
+run "$out/model.pt" 2 "$transfer_steps" --lr-scale "$lr_scale" --init "$from" --init-rigging "$out/rig.pt.best"
 (( joint_steps > 0 )) || exit 0
 run "$out/joint.pt" 3 "$joint_steps" --lr-scale "$joint_lr_scale" --init "$out/model.pt"

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "stylised_options.h"
 #include "skinpose/body/body_model.h"
-#include "skinpose/body/proportions.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/util/thread_count.h"
@@ -25,8 +25,7 @@ void add_generate_command(CLI::App& app) {
     float noise = 0.0f;
     float yaw = 0.0f;
     double library = 0.15;
-    double stylised = 0.0;
-    float stylised_scale = 1.6f;
+    StylisedFlags stylised;
     int subdivisions = 0;
     int motion_frames = 0;
     std::string protocol = "generated";
@@ -48,10 +47,7 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(0, 3));
   auto* library = command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
                       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled about their joints (stylised characters, other animals; body/proportions.h)")
-      ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head within [1/√S, S²]; a quadruped's trunk within [1/√S, √S], its tail [1/S², S])")
-      ->check(CLI::Range(1.0f, 4.0f));
+  add_stylised_options(command, options->stylised);
   command->add_option("--protocol", options->protocol,
                       "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
                       "poses, per-bone perturbations, another vertex subset; docs/training_data.md)")
@@ -62,16 +58,13 @@ void add_generate_command(CLI::App& app) {
     // The native protocol's meshes are another simplification than any the networks train on.
     const std::uint64_t subset_seed = native ? mix_seed(options->seed ^ 0x6e6174697665ull) | 1u : 0;
     std::shared_ptr<const BodyModel> body = open_body_model(options->body, options->full_resolution ? 0 : options->vertices, subset_seed);
-if (options->stylised > 0 && scaled_parts(body->skeleton()).empty()) {
-      throw InvalidInputError(fmt::format("--stylised: {} has no parts to scale (body/proportions.h names the human's and the quadruped's)", body->description()));
-    }
     if (native && !body->has_native_skinning()) throw InvalidInputError(fmt::format("--protocol native: {} has no native rig (MakeHuman has)", body->description()));
     PairGeneratorOptions generator_options = native ? native_protocol_options() : PairGeneratorOptions{};
     generator_options.input_noise = options->noise;
     generator_options.poses.max_yaw_degrees = options->yaw;
     if (!native) generator_options.library_probability = options->library;
-    generator_options.stylised_probability = options->stylised;
-    generator_options.stylised_max_scale = options->stylised_scale;
+    options->stylised.apply(*body, generator_options);
+    generator_options.midpoint_subdivisions = options->subdivisions;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {
       write_motion(options->out, generator.generate_motion(options->seed, options->motion_frames));
@@ -81,7 +74,6 @@ if (options->stylised > 0 && scaled_parts(body->skeleton()).empty()) {
     dataset.pairs = options->pairs;
     dataset.seed = options->seed;
     dataset.threads = requested_thread_count();
-    dataset.subdivisions = options->subdivisions;
     dataset.protocol = options->protocol;
     write_pair_dataset(options->out, generator, dataset);
   });

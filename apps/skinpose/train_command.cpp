@@ -10,8 +10,8 @@
 
 #include "commands.h"
 #include "libtorch_commands.h"
+#include "stylised_options.h"
 #include "skinpose/body/body_model.h"
-#include "skinpose/body/proportions.h"
 #include "skinpose/body/box_figure.h"
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
@@ -59,9 +59,9 @@ void add_train_command(CLI::App& app) {
     float yaw = 0.0f;
     float tilt = 0.0f;
     double turn_around = 0.0;
-    double stylised = 0.0;
-    float stylised_scale = 1.6f;
+    StylisedFlags stylised;
     double box_figures = 0.0;
+    double low_poly = 0.0;
     // Data-parallel training (docs/distributed_training.md); unset: from the environment.
     int world_size = -1;
     int rank = -1;
@@ -110,12 +110,12 @@ void add_train_command(CLI::App& app) {
   command->add_option("--tilt", options->tilt, "random tilt of every body about a horizontal axis, up to ± degrees")->check(CLI::Range(0.0f, 45.0f));
   command->add_option("--turn-around", options->turn_around, "probability that a body is turned round 180° about the vertical (faces away)")
       ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised", options->stylised, "probability that a body is restyled: its parts scaled about their joints (stylised characters, other animals; body/proportions.h)")
-      ->check(CLI::Range(0.0, 1.0));
-  command->add_option("--stylised-scale", options->stylised_scale, "restyled bodies: each part scaled within [1/S, S] (a human head within [1/√S, S²]; a quadruped's trunk within [1/√S, √S], its tail [1/S², S])")
-      ->check(CLI::Range(1.0f, 4.0f));
+  add_stylised_options(command, options->stylised);
   command->add_option("--box-figures", options->box_figures,
                       "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike, never restyled")
+      ->check(CLI::Range(0.0, 0.9));
+  command->add_option("--low-poly", options->low_poly,
+                      "share of the training batches drawn from low-poly bodies (150, 300 and 450 vertices, midpoint-subdivided once, as a low-poly file reaches the networks)")
       ->check(CLI::Range(0.0, 0.9));
   command->add_option("--world-size", options->world_size, "processes of a data-parallel run (default: WORLD_SIZE or SLURM_NTASKS, else 1)")
       ->check(CLI::Range(1, 65536));
@@ -150,13 +150,9 @@ void add_train_command(CLI::App& app) {
     generator_options.poses.max_yaw_degrees = options->yaw;
     generator_options.max_tilt_degrees = options->tilt;
     generator_options.turn_around_probability = options->turn_around;
-    generator_options.stylised_probability = options->stylised;
-    generator_options.stylised_max_scale = options->stylised_scale;
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
-    if (options->stylised > 0 && scaled_parts(body->skeleton()).empty()) {
-      throw InvalidInputError(fmt::format("--stylised: {} has no parts to scale (body/proportions.h names the human's and the quadruped's)", body->description()));
-    }
+    options->stylised.apply(*body, generator_options);
     TrainingData data;
     data.validation = std::make_shared<const PairGenerator>(body, generator_options);
     if (options->subsets == 1) data.generators.push_back(data.validation);
@@ -184,6 +180,20 @@ void add_train_command(CLI::App& app) {
         }
       }
       data.box_share = options->box_figures;
+    }
+    // Low-poly bodies: the body simplified to a few hundred vertices, each pair then
+    // subdivided once, as prepare_mesh subdivides a low-poly file (infer/facing.h).
+    if (options->low_poly > 0.0) {
+      if (options->box_figures + options->low_poly > 0.9) throw InvalidInputError("--box-figures and --low-poly: together at most 0.9 of the batches");
+      PairGeneratorOptions low_poly_options = generator_options;
+      low_poly_options.midpoint_subdivisions = 1;
+      int index = 0;
+      for (const int vertices : {150, 300, 450}) {
+        const std::uint64_t subset_seed = mix_seed(options->seed + 0x6c6f77ull + static_cast<std::uint64_t>(index++)) | 1u;
+        data.low_poly_generators.push_back(
+            std::make_shared<const PairGenerator>(std::shared_ptr<const BodyModel>(open_body_model(options->body, vertices, subset_seed)), low_poly_options));
+      }
+      data.low_poly_share = options->low_poly;
     }
     if (body->has_native_skinning()) {
       // Tuning pairs of the native protocol at a subset of their own (never a test seed's).
@@ -233,9 +243,11 @@ void add_train_command(CLI::App& app) {
                                       {"yaw_degrees", options->yaw},
                                       {"tilt_degrees", options->tilt},
                                       {"turn_around", options->turn_around},
-                                      {"stylised", options->stylised},
-                                      {"stylised_scale", options->stylised_scale},
-                                      {"box_figures", options->box_figures}};
+                                      {"stylised", options->stylised.probability},
+                                      {"stylised_scale", options->stylised.max_scale},
+                                      {"stylised_thickness", options->stylised.max_thickness},
+                                      {"box_figures", options->box_figures},
+                                      {"low_poly", options->low_poly}};
     train_options.parallel = parallel.get();
     train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);

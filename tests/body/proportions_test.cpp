@@ -1,5 +1,6 @@
 #include "skinpose/body/proportions.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -48,6 +49,59 @@ TEST_F(ProportionsTest, EachRegionScalesAboutItsJointAndChildrenFollowTheScaledB
   }
   // The head's region doubles about the head joint, which stays where the neck puts it.
   EXPECT_TRUE(out.joints.row(head).isApprox(body.joints.row(head), 1e-6f));
+}
+
+TEST_F(ProportionsTest, AThickenedLimbKeepsItsLengthAndWidensAcrossItsBoneOnly) {
+  Proportions proportions = Proportions::natural(human_skeleton().joint_count());
+  proportions.thickness.assign(proportions.scales.size(), 1.0f);
+  const int left_hip = human_skeleton().index("left_hip"), left_knee = human_skeleton().index("left_knee");
+  proportions.scales[left_hip] = 0.8f;
+  proportions.thickness[left_hip] = 2.0f;  // a short thigh twice as thick for its length
+  const JointIndices joints = JointIndices::Constant(model.vertex_count(), 1, left_hip);
+  const JointWeights weights = JointWeights::Ones(model.vertex_count(), 1);
+  const ShapedBody out = restyled(body, proportions, human_skeleton().joint_parents(), joints, weights);
+  const Eigen::RowVector3f thigh = body.joints.row(left_knee) - body.joints.row(left_hip);
+  EXPECT_TRUE(out.joints.row(left_knee).isApprox(body.joints.row(left_hip) + 0.8f * thigh, 1e-6f));
+  const Eigen::RowVector3f axis = thigh.normalized();
+  for (Eigen::Index v = 0; v < model.vertex_count(); ++v) {
+    const Eigen::RowVector3f before = body.vertices.row(v) - body.joints.row(left_hip), after = out.vertices.row(v) - out.joints.row(left_hip);
+    const Eigen::RowVector3f before_across = before - before.dot(axis) * axis, after_across = after - after.dot(axis) * axis;
+    EXPECT_NEAR(after.dot(axis), 0.8f * before.dot(axis), 1e-5f) << v;
+    EXPECT_TRUE(after_across.isApprox(1.6f * before_across, 1e-4f) || before_across.norm() < 1e-6f) << v;
+  }
+  // A joint with several children (the pelvis) has no one bone: thickness leaves it as scaled.
+  const JointPositions axes = bone_axes(body.joints, human_skeleton().joint_parents());
+  EXPECT_EQ(axes.row(human_skeleton().index("pelvis")).norm(), 0.0f);
+  EXPECT_NEAR(axes.row(human_skeleton().index("left_foot")).norm(), 1.0f, 1e-6f);  // a leaf: from its parent
+}
+
+TEST(Proportions, ThicknessIsDrawnForLimbsOnlyAndLeavesTheScalesAsDrawnWithout) {
+  for (const Skeleton* skeleton : {&human_skeleton(), &quadruped_skeleton()}) {
+    Random with(9), without(9);
+    const float max = 2.0f;
+    for (int draw = 0; draw < 200; ++draw) {
+      const Proportions thick = sample_proportions(with, *skeleton, 1.6f, max);
+      const Proportions plain = sample_proportions(without, *skeleton, 1.6f);
+      EXPECT_EQ(thick.scales, plain.scales);
+      EXPECT_TRUE(plain.thickness.empty());
+      ASSERT_EQ(thick.thickness.size(), thick.scales.size());
+      for (const ScaledPart& part : scaled_parts(*skeleton)) {
+        for (const std::string& joint : part.joints) {
+          const int j = skeleton->index(joint);
+          const float t = thick.thickness[j];
+          if (!part.limb) {
+            EXPECT_EQ(t, 1.0f) << joint;
+            continue;
+          }
+          EXPECT_GE(t, 1.0f / std::sqrt(max) - 1e-6f) << joint;
+          EXPECT_LE(t, max + 1e-6f) << joint;
+          EXPECT_EQ(t, thick.thickness[skeleton->mirrored(j)]) << joint;
+        }
+      }
+      without = with;  // the next draws start alike again
+    }
+  }
+  EXPECT_TRUE(std::any_of(scaled_parts(human_skeleton()).begin(), scaled_parts(human_skeleton()).end(), [](const ScaledPart& part) { return part.limb; }));
 }
 
 TEST(Proportions, DrawsStayInTheirRangesAndBothSidesAlike) {

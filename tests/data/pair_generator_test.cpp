@@ -56,12 +56,15 @@ TEST_F(PairGeneratorTest, TargetVertexIsTheSourceVertexInTheReferencePose) {
 TEST_F(PairGeneratorTest, RestyledBodiesArePosedAsTheirOwnShapeAndRecorded) {
   PairGeneratorOptions options;
   options.stylised_probability = 1.0;
+  options.stylised_max_thickness = 2.0f;
   const PairGenerator generator(body, options);
   const TrainingPair pair = generator.generate(/*seed=*/3, /*index=*/5);
   ASSERT_EQ(pair.source_parameters.proportions.size(), static_cast<std::size_t>(human_skeleton().joint_count()));
   ASSERT_EQ(pair.reference_parameters.proportions.size(), static_cast<std::size_t>(human_skeleton().joint_count()));
   EXPECT_NE(pair.source_parameters.proportions, pair.reference_parameters.proportions);
-  const Proportions proportions{pair.source_parameters.proportions};
+  ASSERT_EQ(pair.source_parameters.thickness.size(), static_cast<std::size_t>(human_skeleton().joint_count()));
+  EXPECT_NE(pair.source_parameters.thickness[human_skeleton().index("left_knee")], 1.0f);
+  const Proportions proportions{pair.source_parameters.proportions, pair.source_parameters.thickness};
   const ShapedBody shape_a = restyled(body->shaped(pair.source_parameters.shape), proportions, body->skeleton().joint_parents(), body->vertex_joints(), body->vertex_weights());
   const Vertices source = grounded(*body, shape_a, pair.source_parameters.pose);
   const Vertices target = grounded(*body, shape_a, pair.reference_parameters.pose);
@@ -72,7 +75,37 @@ TEST_F(PairGeneratorTest, RestyledBodiesArePosedAsTheirOwnShapeAndRecorded) {
   // Without the option nothing is drawn: the pair is the one older sets hold.
   const TrainingPair plain = PairGenerator(body).generate(3, 5);
   EXPECT_TRUE(plain.source_parameters.proportions.empty());
+  EXPECT_TRUE(plain.source_parameters.thickness.empty());
   EXPECT_EQ(plain.source_parameters.pose.rotations[0], pair.source_parameters.pose.rotations[0]);
+}
+
+TEST_F(PairGeneratorTest, ASubdividedPairSplitsSourceAndTargetAlikeAndKeepsTheirVerticesFirst) {
+  PairGeneratorOptions options;
+  options.midpoint_subdivisions = 1;
+  const TrainingPair plain = PairGenerator(body).generate(3, 2);
+  const TrainingPair fine = PairGenerator(body, options).generate(3, 2);
+  const int v = plain.source.vertex_count();
+  ASSERT_GT(fine.source.vertex_count(), v);
+  EXPECT_EQ(fine.source.vertices.topRows(v), plain.source.vertices);
+  EXPECT_EQ(fine.target.vertices.topRows(v), plain.target.vertices);
+  EXPECT_EQ(fine.target.triangles, fine.source.triangles);
+  EXPECT_EQ(fine.source.triangle_count(), 4 * plain.source.triangle_count());
+  EXPECT_EQ(fine.source_rig.vertex_count(), fine.source.vertex_count());
+  EXPECT_EQ(fine.reference_rig.vertex_count(), fine.reference.vertex_count());
+  EXPECT_EQ(fine.source_order[static_cast<std::size_t>(v)], -1);  // a midpoint is no body vertex
+  // A midpoint's target lies midway between its edge's two targets, as a flat face poses.
+  const Eigen::Index m = v;  // the first new vertex, on some edge (a, b) of the source
+  bool found = false;
+  for (int f = 0; f < plain.source.triangle_count() && !found; ++f) {
+    for (int c = 0; c < 3 && !found; ++c) {
+      const int a = plain.source.triangles(f, c), b = plain.source.triangles(f, (c + 1) % 3);
+      if (fine.source.vertices.row(m).isApprox(0.5f * (plain.source.vertices.row(a) + plain.source.vertices.row(b)), 1e-6f)) {
+        EXPECT_TRUE(fine.target.vertices.row(m).isApprox(0.5f * (plain.target.vertices.row(a) + plain.target.vertices.row(b)), 1e-5f));
+        found = true;
+      }
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST_F(PairGeneratorTest, BoxFiguresAreNeverRestyled) {
@@ -95,7 +128,7 @@ TEST_F(PairGeneratorTest, RestyledQuadrupedsArePosedAsTheirOwnShape) {
   options.stylised_probability = 1.0;
   options.stylised_max_scale = 1.4f;
   const TrainingPair pair = PairGenerator(animal, options).generate(/*seed=*/5, /*index=*/2);
-  const Proportions proportions{pair.source_parameters.proportions};
+  const Proportions proportions{pair.source_parameters.proportions, pair.source_parameters.thickness};
   ASSERT_EQ(proportions.scales.size(), static_cast<std::size_t>(quadruped_skeleton().joint_count()));
   EXPECT_GT(*std::max_element(proportions.scales.begin(), proportions.scales.end()) / *std::min_element(proportions.scales.begin(), proportions.scales.end()), 1.1f);
   const ShapedBody shape = restyled(animal->shaped(pair.source_parameters.shape), proportions, quadruped_skeleton().joint_parents(), animal->vertex_joints(),

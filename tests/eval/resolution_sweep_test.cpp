@@ -22,11 +22,12 @@ std::filesystem::path makehuman_directory() {
 
 /// PMD of the model over identity's on 20 pairs of one seed at one resolution.
 double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int vertices, int subdivisions) {
-  const PairGenerator generator(std::shared_ptr<const BodyModel>(open_body_model("makehuman:" + makehuman_directory().string(), vertices)));
+  PairGeneratorOptions fine;
+  fine.midpoint_subdivisions = subdivisions;
+  const PairGenerator generator(std::shared_ptr<const BodyModel>(open_body_model("makehuman:" + makehuman_directory().string(), vertices)), fine);
   PairDatasetOptions data;
   data.pairs = 20;
   data.seed = 20261215;  // the sweep's seed, never used for training
-  data.subdivisions = subdivisions;
   data.show_progress = false;
   write_pair_dataset(dir.path(name), generator, data);
   EvaluationOptions options;

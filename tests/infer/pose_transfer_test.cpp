@@ -252,6 +252,22 @@ TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) 
   expect_valid_rig(result.source_rig, 48);
 }
 
+TEST(PoseTransfer, TheResultKeepsTheSourcesObjects) {
+  ForwardNetworks model = tiny_model(300);
+  Mesh figure = boxes(4);  // legs, trunk, head: objects of their own, as a game figure's file has them
+  figure.objects = {{"legs", 0, 16, 0, 24}, {"trunk", 16, 8, 24, 12}, {"head", 24, 8, 36, 12}};
+  PoseTransferOptions options;
+  options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
+  const PoseTransferResult result = transfer_pose(model, figure, stretched_sphere(3, 1.5f), options);
+  ASSERT_EQ(result.posed.objects.size(), 3u);
+  for (std::size_t o = 0; o < 3; ++o) {
+    EXPECT_EQ(result.posed.objects[o].name, figure.objects[o].name);
+    EXPECT_EQ(result.posed.objects[o].first_vertex, figure.objects[o].first_vertex);
+    EXPECT_EQ(result.posed.objects[o].triangle_count, figure.objects[o].triangle_count);
+  }
+  EXPECT_EQ(result.posed.triangles, figure.triangles);
+}
+
 TEST(PoseTransfer, TooSmallInputIsAnError) {
   ForwardNetworks model = tiny_model(300);
   Mesh tiny;  // one triangle: fewer points than the network's k neighbours

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/weld.h"
 #include "skinpose/util/error.h"
@@ -85,6 +86,21 @@ TEST(AssimpIo, ASkinnedCharacterIsReadInThePoseItsBonesShowWithItsSkinBoundThere
     const Eigen::Vector3f upright_joint = upright.skin->inverse_bind_matrices[static_cast<std::size_t>(j)].inverse().topRightCorner<3, 1>();
     EXPECT_LT((read_joint - upright_joint).norm(), 1e-4f) << *found;
   }
+}
+
+TEST(AssimpIo, EachNodeWithMeshesIsAnObjectNamedAsTheNode) {
+  test::ScratchDir dir;
+  Mesh hair = test::icosphere(0);
+  hair.vertices.col(1).array() += 3.0f;
+  const Mesh scene = test::merged_objects({{"body", test::icosphere(1)}, {"hair", hair}});
+  write_gltf(dir.path("scene.glb"), scene);
+  const Mesh read = read_with_assimp(dir.path("scene.glb"));
+  ASSERT_EQ(read.objects.size(), 2u);
+  EXPECT_EQ(read.objects[0].name, "body");
+  EXPECT_EQ(read.objects[1].name, "hair");
+  const Vertices read_hair = read.vertices.middleRows(read.objects[1].first_vertex, read.objects[1].vertex_count);
+  EXPECT_LT(farthest_from(read_hair, hair.vertices), 1e-5f);
+  EXPECT_LT(farthest_from(hair.vertices, read_hair), 1e-5f);
 }
 
 TEST(AssimpIo, KnowsItsExtensions) {

@@ -127,6 +127,46 @@ TEST_P(GltfRoundTrip, KeepsGeometryAndSkinExactly) {
 
 INSTANTIATE_TEST_SUITE_P(BinaryAndText, GltfRoundTrip, ::testing::Values("skinned.glb", "skinned.gltf"));
 
+/// A body and its hair as two objects, bound to one skin.
+Mesh body_and_hair() {
+  Mesh hair = test::icosphere(0);
+  hair.vertices = hair.vertices * 0.3f;
+  hair.vertices.col(1).array() += 1.5f;
+  Mesh mesh = test::merged_objects({{"body", test::with_arbitrary_floats(test::icosphere(1))}, {"hair", hair}});
+  mesh.skin = test::chain_skin(mesh.vertex_count(), 2);
+  mesh.skin->vertex_joints.bottomRows(hair.vertex_count()).setConstant(1);
+  return mesh;
+}
+
+TEST_P(GltfRoundTrip, ASceneOfSeveralObjectsIsWrittenAsThemAndReadBackAsThem) {
+  test::ScratchDir dir;
+  const Mesh mesh = body_and_hair();
+  write_gltf(dir.path(GetParam()), mesh);
+  const Mesh back = read_gltf(dir.path(GetParam()));
+  EXPECT_TRUE(test::same_geometry(mesh, back));
+  ASSERT_EQ(back.objects.size(), 2u);
+  for (std::size_t o = 0; o < 2; ++o) {
+    EXPECT_EQ(back.objects[o].name, mesh.objects[o].name);
+    EXPECT_EQ(back.objects[o].first_vertex, mesh.objects[o].first_vertex);
+    EXPECT_EQ(back.objects[o].vertex_count, mesh.objects[o].vertex_count);
+    EXPECT_EQ(back.objects[o].first_triangle, mesh.objects[o].first_triangle);
+    EXPECT_EQ(back.objects[o].triangle_count, mesh.objects[o].triangle_count);
+  }
+  ASSERT_TRUE(back.skin.has_value());
+  EXPECT_EQ(back.skin->vertex_joints.leftCols(1), mesh.skin->vertex_joints);
+  // Viewers see two meshes, each its own node bound to the one skin.
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir.path(GetParam()).string(), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumMeshes, 2u);
+  EXPECT_EQ(scene->mMeshes[1]->mNumVertices, static_cast<unsigned>(mesh.objects[1].vertex_count));
+  ASSERT_NE(scene->mRootNode->FindNode("hair"), nullptr);
+  EXPECT_EQ(scene->mRootNode->FindNode("hair")->mNumMeshes, 1u);
+  // A mesh of one object is written as one mesh, as before.
+  write_gltf(dir.path("one.glb"), skinned_icosphere());
+  EXPECT_TRUE(read_gltf(dir.path("one.glb")).objects.empty());
+}
+
 TEST(GltfIo, AssimpReadsOurSkinnedGlb) {
   test::ScratchDir dir;
   const Mesh mesh = skinned_icosphere();

@@ -19,6 +19,7 @@ Mesh textured_skinned_grid() {
   mesh.triangle_texcoords = Triangles::Constant(mesh.triangle_count(), 3, 4);
   mesh.triangle_texcoords(0, 1) = -1;
   mesh.format_y_up_z_front = true;
+  mesh.objects = {{"trunk", 0, 6, 0, 6}, {"arm", 6, 6, 6, 6}};
   return mesh;
 }
 
@@ -34,6 +35,10 @@ TEST(MeshBytes, AMeshWithItsSkinRoundTripsExactly) {
   EXPECT_EQ(back.texcoords, mesh.texcoords);
   EXPECT_EQ(back.triangle_texcoords, mesh.triangle_texcoords);
   EXPECT_TRUE(back.format_y_up_z_front);
+  ASSERT_EQ(back.objects.size(), 2u);
+  EXPECT_EQ(back.objects[1].name, "arm");
+  EXPECT_EQ(back.objects[1].first_vertex, 6);
+  EXPECT_EQ(back.objects[1].triangle_count, 6);
   ASSERT_TRUE(back.skin.has_value());
   EXPECT_EQ(back.skin->joint_names, mesh.skin->joint_names);
   EXPECT_EQ(back.skin->joint_parents, mesh.skin->joint_parents);

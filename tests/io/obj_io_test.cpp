@@ -17,6 +17,27 @@ TEST(ObjIo, RoundTripIsBitExactAndKeepsOrder) {
   EXPECT_TRUE(test::same_geometry(mesh, read_obj(dir.path("sphere.obj"))));
 }
 
+TEST(ObjIo, ObjectsRoundTripAndObjectsSharingVerticesAreReadAsOne) {
+  test::ScratchDir dir;
+  const Mesh mesh = test::merged_objects({{"body", test::icosphere(1)}, {"left eye", test::two_tetrahedra()}});
+  write_obj(dir.path("scene.obj"), mesh);
+  const Mesh back = read_obj(dir.path("scene.obj"));
+  EXPECT_TRUE(test::same_geometry(mesh, back));
+  ASSERT_EQ(back.objects.size(), 2u);
+  EXPECT_EQ(back.objects[1].name, "left eye");
+  EXPECT_EQ(back.objects[1].first_vertex, mesh.objects[1].first_vertex);
+  EXPECT_EQ(back.objects[1].triangle_count, mesh.objects[1].triangle_count);
+  // Legal OBJ, but not objects of their own: the second face uses the first object's vertex 1.
+  const Mesh shared = parse_obj("o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nv 0 0 1\nv 1 0 1\nf 4 5 1\n", "shared.obj");
+  EXPECT_TRUE(shared.objects.empty());
+  EXPECT_EQ(shared.triangle_count(), 2);
+  // Faces before the first `o` make an object of their own.
+  const Mesh leading = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no  cap \nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n", "leading.obj");
+  ASSERT_EQ(leading.objects.size(), 2u);
+  EXPECT_EQ(leading.objects[1].name, "cap");
+  EXPECT_EQ(leading.objects[1].first_vertex, 3);
+}
+
 TEST(ObjIo, PolygonsAreFanTriangulated) {
   const Mesh mesh = parse_obj(
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0\nv 2 0 0\n"

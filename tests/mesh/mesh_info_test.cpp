@@ -37,6 +37,10 @@ TEST(MeshInfo, TextNamesSkinJointCount) {
   const std::string text = mesh_info_text(describe_mesh(mesh, "rigged.glb"));
   EXPECT_NE(text.find("skin          3 joints"), std::string::npos) << text;
   EXPECT_NE(text.find("closed        yes"), std::string::npos) << text;
+  EXPECT_EQ(text.find("objects"), std::string::npos) << text;  // one object: nothing to say
+  const Mesh scene = test::merged_objects({{"body", test::cube()}, {"hair", test::cube()}});
+  EXPECT_NE(mesh_info_text(describe_mesh(scene, "scene.glb")).find("objects       2: body, hair"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(mesh_info_json(describe_mesh(scene, "scene.glb")))["objects"][1], "hair");
 }
 
 }  // namespace

@@ -45,5 +45,19 @@ TEST(ValidateMesh, ChecksSkinShapes) {
   EXPECT_EQ(message_of(mesh), "m.obj: joint 'joint_1' has invalid parent index 1");
 }
 
+TEST(ValidateMesh, ObjectsMustTileTheMeshEachOnItsOwnVertices) {
+  Mesh mesh = test::two_tetrahedra();  // vertices 0–3 and 4–7, triangles 0–3 and 4–7
+  mesh.objects = {{"a", 0, 4, 0, 4}, {"b", 4, 4, 4, 4}};
+  EXPECT_NO_THROW(validate_mesh(mesh, "m.glb"));
+  mesh.objects[1].first_vertex = 5;
+  EXPECT_EQ(message_of(mesh), "m.obj: object 'b' does not follow the one before it");
+  mesh.objects[1] = {"b", 4, 5, 4, 4};
+  EXPECT_EQ(message_of(mesh), "m.obj: object 'b' reaches past the mesh's 8 vertices and 8 triangles");
+  mesh.objects = {{"a", 0, 4, 0, 5}, {"b", 4, 4, 5, 3}};
+  EXPECT_EQ(message_of(mesh), "m.obj: object 'a' has a triangle on another object's vertices");
+  mesh.objects = {{"a", 0, 4, 0, 4}};
+  EXPECT_EQ(message_of(mesh), "m.obj: the objects hold 4 of 8 vertices and 4 of 8 triangles");
+}
+
 }  // namespace
 }  // namespace skinpose

@@ -105,6 +105,25 @@ Mesh seam_split_cube() {
   return split;
 }
 
+Mesh merged_objects(const std::vector<std::pair<std::string, Mesh>>& objects) {
+  Mesh out;
+  int vertices = 0, triangles = 0;
+  for (const auto& [name, mesh] : objects) {
+    out.objects.push_back({name, vertices, mesh.vertex_count(), triangles, mesh.triangle_count()});
+    vertices += mesh.vertex_count();
+    triangles += mesh.triangle_count();
+  }
+  out.vertices.resize(vertices, 3);
+  out.triangles.resize(triangles, 3);
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    const MeshObject& object = out.objects[o];
+    const Mesh& mesh = objects[o].second;
+    out.vertices.middleRows(object.first_vertex, object.vertex_count) = mesh.vertices;
+    out.triangles.middleRows(object.first_triangle, object.triangle_count) = (mesh.triangles.array() + object.first_vertex).matrix();
+  }
+  return out;
+}
+
 Mesh two_tetrahedra() {
   Mesh mesh;
   mesh.vertices.resize(8, 3);

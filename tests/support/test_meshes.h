@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "skinpose/mesh/mesh.h"
 #include "skinpose/mesh/rig.h"
@@ -29,6 +31,10 @@ Mesh seam_split_cube();
 
 /// Two disjoint tetrahedra (8 vertices, 8 triangles, 2 components).
 Mesh two_tetrahedra();
+
+/// The meshes one after another as the objects of one mesh (Mesh::objects), each named, as
+/// a scene of several meshes is read; skins are dropped.
+Mesh merged_objects(const std::vector<std::pair<std::string, Mesh>>& objects);
 
 /// A chain of `joint_count` joints named "joint_0", "joint_1", … (each the parent of the
 /// next), identity inverse bind matrices, every vertex weighted 1 to joint 0.

@@ -93,6 +93,29 @@ TEST_F(SyntheticTraining, BoxFiguresAreDrawnForTheirShareOfTheBatches) {
   for (long long step = 0; step < 200; ++step) EXPECT_NE(&batch_generator(data, 7, step), data.box_generators[0].get());
 }
 
+TEST_F(SyntheticTraining, LowPolyBodiesAreDrawnForTheirShareBesideBoxFigures) {
+  const std::shared_ptr<const BodyModel> body = std::make_shared<SmplBody>(dir.path("smpl.npz"));
+  TrainingData data;
+  data.generators.push_back(std::make_shared<const PairGenerator>(body));
+  data.box_generators.push_back(std::make_shared<const PairGenerator>(body));
+  data.box_share = 0.2;
+  std::vector<const PairGenerator*> box_picks;
+  for (long long step = 0; step < 4000; ++step) box_picks.push_back(&batch_generator(data, 5, step));
+  for (int g = 0; g < 3; ++g) data.low_poly_generators.push_back(std::make_shared<const PairGenerator>(body));
+  data.low_poly_share = 0.3;
+  int boxes = 0, low_poly = 0, boxes_kept = 0;
+  for (long long step = 0; step < 4000; ++step) {
+    const PairGenerator* picked = &batch_generator(data, 5, step);
+    const bool box = picked == data.box_generators[0].get();
+    boxes += box ? 1 : 0;
+    boxes_kept += box && box_picks[static_cast<std::size_t>(step)] == picked ? 1 : 0;
+    for (const auto& generator : data.low_poly_generators) low_poly += picked == generator.get() ? 1 : 0;
+  }
+  EXPECT_NEAR(boxes / 4000.0, 0.2, 0.03);
+  EXPECT_NEAR(low_poly / 4000.0, 0.3, 0.03);
+  EXPECT_EQ(boxes_kept, boxes);  // the box figures keep their batches
+}
+
 TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {
   torch::manual_seed(0);
   at::set_num_threads(2);

@@ -14,12 +14,12 @@ namespace {
 
 std::vector<ScaledPart> human_parts() {
   return {
-      {{"left_hip", "right_hip", "left_knee", "right_knee"}},
+      {{"left_hip", "right_hip", "left_knee", "right_knee"}, -1.0f, 1.0f, true, /*limb=*/true},
       {{"left_ankle", "right_ankle", "left_foot", "right_foot"}},
       {{"pelvis", "spine1", "spine2", "spine3"}},
       {{"neck"}},
       {{"left_collar", "right_collar"}},
-      {{"left_shoulder", "right_shoulder", "left_elbow", "right_elbow"}},
+      {{"left_shoulder", "right_shoulder", "left_elbow", "right_elbow"}, -1.0f, 1.0f, true, /*limb=*/true},
       {{"left_wrist", "right_wrist", "left_hand", "right_hand"}},
       {{"head"}, -0.5f, 2.0f, /*jittered=*/false},
   };
@@ -28,11 +28,11 @@ std::vector<ScaledPart> human_parts() {
 std::vector<ScaledPart> quadruped_parts() {
   std::vector<ScaledPart> parts = {
       {{"pelvis", "spine1", "spine2", "spine3", "spine4"}, -0.5f, 0.5f},
-      {{"neck1", "neck2"}},
+      {{"neck1", "neck2"}, -1.0f, 1.0f, true, /*limb=*/true},
       {{"head", "jaw"}},
       {{"left_ear", "right_ear"}},
-      {{}}, {{}}, {{}},  // the front legs, the hind legs, the feet
-      {{"tail1", "tail2", "tail3", "tail4", "tail5"}, -2.0f, 1.0f},
+      {{}, -1.0f, 1.0f, true, /*limb=*/true}, {{}, -1.0f, 1.0f, true, /*limb=*/true}, {{}},  // the front legs, the hind legs, the feet
+      {{"tail1", "tail2", "tail3", "tail4", "tail5"}, -2.0f, 1.0f, true, /*limb=*/true},
   };
   for (const char* side : {"left", "right"}) {
     for (const char* segment : {"leg1", "leg2", "leg3"}) {
@@ -59,7 +59,7 @@ const std::vector<ScaledPart>& scaled_parts(const Skeleton& skeleton) {
   return none;
 }
 
-Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale) {
+Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale, float max_thickness) {
   Proportions out = Proportions::natural(skeleton.joint_count());
   const double max = std::max(1.0f, max_scale);
   for (const ScaledPart& part : scaled_parts(skeleton)) {
@@ -68,14 +68,49 @@ Proportions sample_proportions(Random& random, const Skeleton& skeleton, float m
       out.scales[skeleton.index(joint)] = static_cast<float>(part.jittered ? scale * log_uniform(random, 1.0 / 1.05, 1.05) : scale);
     }
   }
+  // Drawn after every scale, so that the scales are the ones drawn without thickness.
+  if (max_thickness <= 1.0f || scaled_parts(skeleton).empty()) return out;
+  out.thickness.assign(out.scales.size(), 1.0f);
+  for (const ScaledPart& part : scaled_parts(skeleton)) {
+    if (!part.limb) continue;
+    const float thickness = static_cast<float>(log_uniform(random, power(max_thickness, -0.5f), max_thickness));
+    for (const std::string& joint : part.joints) out.thickness[skeleton.index(joint)] = thickness;
+  }
   return out;
+}
+
+JointPositions bone_axes(const JointPositions& joints, const std::vector<int>& parents) {
+  std::vector<int> children(parents.size(), 0), child(parents.size(), -1);
+  for (std::size_t j = 0; j < parents.size(); ++j) {
+    if (parents[j] < 0) continue;
+    ++children[parents[j]];
+    child[parents[j]] = static_cast<int>(j);
+  }
+  JointPositions axes = JointPositions::Zero(joints.rows(), 3);
+  for (std::size_t j = 0; j < parents.size(); ++j) {
+    Eigen::RowVector3f axis = Eigen::RowVector3f::Zero();
+    if (children[j] == 1) axis = joints.row(child[j]) - joints.row(j);
+    if (children[j] == 0 && parents[j] >= 0) axis = joints.row(j) - joints.row(parents[j]);
+    if (axis.norm() > 1e-8f) axes.row(j) = axis.normalized();
+  }
+  return axes;
 }
 
 ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, const std::vector<int>& parents, const JointIndices& vertex_joints,
                     const JointWeights& vertex_weights) {
   const auto& s = proportions.scales;
-  if (s.size() != parents.size() || static_cast<Eigen::Index>(parents.size()) != body.joints.rows()) {
-    throw InvalidInputError(fmt::format("restyled: {} scales, {} parents, {} joints", s.size(), parents.size(), body.joints.rows()));
+  const auto& t = proportions.thickness;
+  if (s.size() != parents.size() || static_cast<Eigen::Index>(parents.size()) != body.joints.rows() || (!t.empty() && t.size() != s.size())) {
+    throw InvalidInputError(fmt::format("restyled: {} scales, {} thicknesses, {} parents, {} joints", s.size(), t.size(), parents.size(), body.joints.rows()));
+  }
+  // Each joint's linear map, s_j (t_j I + (1 − t_j) a_j a_jᵀ): its region scaled, and
+  // thickened across its bone.
+  const JointPositions axes = bone_axes(body.joints, parents);
+  std::vector<Eigen::Matrix3f> maps(s.size());
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const float thickness = t.empty() ? 1.0f : t[j];
+    const Eigen::Vector3f a = axes.row(static_cast<Eigen::Index>(j)).transpose();
+    maps[j] = s[j] * (thickness * Eigen::Matrix3f::Identity() + (1.0f - thickness) * a * a.transpose());
   }
   JointPositions joints = body.joints;
   for (std::size_t j = 1; j < parents.size(); ++j) {  // parents precede their children
@@ -86,7 +121,7 @@ ShapedBody restyled(const ShapedBody& body, const Proportions& proportions, cons
     Eigen::RowVector3f out = Eigen::RowVector3f::Zero();
     for (Eigen::Index k = 0; k < vertex_joints.cols(); ++k) {
       const int j = vertex_joints(v, k);
-      out += vertex_weights(v, k) * (joints.row(j) + s[j] * (x - body.joints.row(j)));
+      out += vertex_weights(v, k) * (joints.row(j) + (x - body.joints.row(j)) * maps[j].transpose());
     }
     return out;
   };

@@ -1,8 +1,9 @@
 #pragma once
 /// \file proportions.h
 /// Bodies of other proportions than the body model makes: each joint's region scaled about
-/// its joint (a big head, short thick legs, long arms; an animal's long neck, short tail or
-/// big ears), as stylised characters are built (game figures, toys, cartoon builds;
+/// its joint (a big head, short legs, long arms; an animal's long neck, short tail or big
+/// ears), and a limb's girth apart from its length (a game figure's square limbs, a toy's
+/// stubby arms), as stylised characters are built (game figures, toys, cartoon builds;
 /// docs/real_characters.md) and as animals differ beyond the species a model blends
 /// (docs/animals.md). The rest shape
 /// is deformed through the model's own skinning weights, so the surface stays smooth where
@@ -21,7 +22,10 @@ namespace skinpose {
 struct Proportions {
   /// [J] each joint's region scaled by this about the joint; 1 everywhere is the model's body
   std::vector<float> scales;
-  static Proportions natural(int joint_count) { return {std::vector<float>(static_cast<std::size_t>(joint_count), 1.0f)}; }
+  /// [J] and further across its bone (bone_axes below) by this, its length kept: a limb of
+  /// the same length made thicker or thinner. Empty (or 1) keeps each region's shape.
+  std::vector<float> thickness;
+  static Proportions natural(int joint_count) { return {std::vector<float>(static_cast<std::size_t>(joint_count), 1.0f), {}}; }
 };
 
 /// Joints whose regions scale together (a part of the body, both sides), and the range of
@@ -30,6 +34,7 @@ struct ScaledPart {
   std::vector<std::string> joints;
   float lowest = -1.0f, highest = 1.0f;
   bool jittered = true;  ///< each joint's scale then jittered by up to 5 %, so the sides differ a little
+  bool limb = false;     ///< its girth may be drawn apart from its length (`max_thickness`)
 };
 
 /// The parts a skeleton's bodies are restyled by; empty for a skeleton without them (a
@@ -40,14 +45,25 @@ struct ScaledPart {
 ///  - quadruped: the trunk (within [1/√max_scale, √max_scale]), the neck, the head with its
 ///    jaw, the ears, the front legs, the hind legs, the feet and the tail (within
 ///    [max_scale⁻², max_scale]: tails run from bobbed to long).
+/// The limbs are the human's legs and arms and the quadruped's legs, neck and tail.
 const std::vector<ScaledPart>& scaled_parts(const Skeleton& skeleton);
 
 /// A scale per part of scaled_parts(skeleton), log-uniform within its range (then jittered
-/// per joint where the part is); natural for a skeleton without parts.
-Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale);
+/// per joint where the part is); natural for a skeleton without parts. With `max_thickness`
+/// above 1, each limb's thickness is drawn too, log-uniform within [1/√max_thickness,
+/// max_thickness] and alike on both sides (stylised limbs are mostly thick: minetest's are
+/// about twice MakeHuman's girth for their length); at 1 nothing more is drawn, so the
+/// scales are those drawn without it.
+Proportions sample_proportions(Random& random, const Skeleton& skeleton, float max_scale, float max_thickness = 1.0f);
 
-/// `body` with vertex v at Σ_k w_vk (q_j + s_j (v − p_j)) over its joints j = vertex_joints
-/// (v, k): p the rest joints, s the scales, q_j = q_parent + s_parent (p_j − p_parent) the
+/// [J,3] the unit axis of each joint's bone in `joints`: towards its only child, or from its
+/// parent for a joint without children; zero where a joint has several children (a pelvis, a
+/// chest), whose region has no one axis and keeps its shape.
+JointPositions bone_axes(const JointPositions& joints, const std::vector<int>& parents);
+
+/// `body` with vertex v at Σ_k w_vk (q_j + s_j A_j (v − p_j)) over its joints j =
+/// vertex_joints(v, k): p the rest joints, s the scales, A_j = t_j I + (1 − t_j) a_j a_jᵀ
+/// with t the thickness and a the bone axes, q_j = q_parent + s_parent (p_j − p_parent) the
 /// new joints (the root stays). The bone heads of a full native rig move as their nearest
 /// vertex's blend moves them.
 ///   parents [J]; vertex_joints / vertex_weights [V,K] the model's skinning

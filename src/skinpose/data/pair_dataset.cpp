@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/io/obj_io.h"
-#include "skinpose/mesh/subdivide.h"
 #include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/json_file.h"
@@ -27,20 +26,8 @@ std::string stem(long long index) { return fmt::format("{:05}", index); }
 nlohmann::json parameters_json(const BodyModel& body, const BodyParameters& parameters) {
   nlohmann::json json = {{"shape", body.shape_to_json(parameters.shape)}, {"pose", pose_to_json(parameters.pose)}, {"pose_source", parameters.pose_source}};
   if (!parameters.proportions.empty()) json["proportions"] = parameters.proportions;
+  if (!parameters.thickness.empty()) json["thickness"] = parameters.thickness;
   return json;
-}
-
-/// The pair with source, target and reference (and rigs) subdivided once; the target
-/// shares the source's topology, so it splits the same edges.
-void subdivide(TrainingPair& pair) {
-  const Subdivision source = subdivide_midpoints(pair.source);
-  const Subdivision reference = subdivide_midpoints(pair.reference);
-  pair.target.vertices = subdivided_vertices(pair.target.vertices, source);
-  pair.target.triangles = source.mesh.triangles;
-  pair.source_rig = subdivided_rig(pair.source_rig, source);
-  pair.reference_rig = subdivided_rig(pair.reference_rig, reference);
-  pair.source = source.mesh;
-  pair.reference = reference.mesh;
 }
 
 }  // namespace
@@ -57,8 +44,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
   std::atomic<long long> done{0};
   std::mutex progress_mutex;
   parallel_for(options.pairs, options.threads, [&](long long i) {
-    TrainingPair pair = generator.generate(options.seed, static_cast<std::uint64_t>(i));
-    for (int s = 0; s < options.subdivisions; ++s) subdivide(pair);
+    const TrainingPair pair = generator.generate(options.seed, static_cast<std::uint64_t>(i));
     const std::string name = stem(i);
     write_obj(directory / (name + "_source.obj"), pair.source);
     write_obj(directory / (name + "_reference.obj"), pair.reference);
@@ -91,7 +77,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
       {"pairs", options.pairs},
       {"body", generator.body().description()},
       {"vertices", generator.body().vertex_count()},
-      {"subdivisions", options.subdivisions},
+      {"subdivisions", generator.options().midpoint_subdivisions},
       {"units", "meters, Y up, facing +Z, feet on the rest pose's floor"},
       {"generator",
        {{"permute_vertices", generator_options.permute_vertices},

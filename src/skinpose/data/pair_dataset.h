@@ -18,9 +18,6 @@ struct PairDatasetOptions {
   std::uint64_t seed = 1;
   int threads = 1;
   bool show_progress = true;
-  /// Midpoint subdivisions applied to every mesh and rig after generation (0: none): very
-  /// fine versions of the same pairs, for the resolution sweep.
-  int subdivisions = 0;
   /// Recorded in the manifest: "generated" (our training distribution) or "native"
   /// (native_protocol_options()); eval reports it.
   std::string protocol = "generated";

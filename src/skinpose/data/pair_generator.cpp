@@ -7,6 +7,7 @@
 #include "skinpose/body/anatomical_poses.h"
 #include "skinpose/body/proportions.h"
 #include "skinpose/body/skeleton.h"
+#include "skinpose/mesh/subdivide.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"
 #include "skinpose/util/random.h"
@@ -111,8 +112,9 @@ ShapedBody PairGenerator::restyled_at_times(ShapedBody body, Random& random, Bod
   if (options_.stylised_probability <= 0.0 || !body_->restylable() || scaled_parts(skeleton).empty() || !random.chance(options_.stylised_probability)) {
     return body;
   }
-  const Proportions proportions = sample_proportions(random, skeleton, options_.stylised_max_scale);
-  parameters.proportions.assign(proportions.scales.begin(), proportions.scales.end());
+  const Proportions proportions = sample_proportions(random, skeleton, options_.stylised_max_scale, options_.stylised_max_thickness);
+  parameters.proportions = proportions.scales;
+  parameters.thickness = proportions.thickness;
   return restyled(body, proportions, skeleton.joint_parents(), body_->vertex_joints(), body_->vertex_weights());
 }
 
@@ -165,6 +167,19 @@ Pose PairGenerator::sample_pose(Random& random, std::string* source) const {
   return pose;
 }
 
+void subdivide_pair(TrainingPair& pair) {
+  const Subdivision source = subdivide_midpoints(pair.source);
+  const Subdivision reference = subdivide_midpoints(pair.reference);
+  pair.target.vertices = subdivided_vertices(pair.target.vertices, source);
+  pair.target.triangles = source.mesh.triangles;
+  pair.source_rig = subdivided_rig(pair.source_rig, source);
+  pair.reference_rig = subdivided_rig(pair.reference_rig, reference);
+  pair.source = source.mesh;
+  pair.reference = reference.mesh;
+  pair.source_order.resize(static_cast<std::size_t>(pair.source.vertex_count()), -1);
+  pair.reference_order.resize(static_cast<std::size_t>(pair.reference.vertex_count()), -1);
+}
+
 TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) const {
   Random random(item_seed(seed, index));
   TrainingPair pair;
@@ -185,7 +200,10 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   Random target_turns = reference_turns;
 
   const ShapedBody source_body = restyled_at_times(body_->shaped(pair.source_parameters.shape), random, pair.source_parameters);
-  if (same_body) pair.reference_parameters.proportions = pair.source_parameters.proportions;
+  if (same_body) {
+    pair.reference_parameters.proportions = pair.source_parameters.proportions;
+    pair.reference_parameters.thickness = pair.source_parameters.thickness;
+  }
   const ShapedBody reference_body =
       same_body ? source_body : restyled_at_times(body_->shaped(pair.reference_parameters.shape), random, pair.reference_parameters);
   const PosedBody source = posed_on_ground(source_body, pair.source_parameters.pose, pair.native ? &source_turns : nullptr);
@@ -201,6 +219,7 @@ TrainingPair PairGenerator::generate(std::uint64_t seed, std::uint64_t index) co
   add_noise(pair.reference.vertices, options_.input_noise, random);
   pair.source_rig = reordered(body_->rig(source.joints), pair.source_order);
   pair.reference_rig = reordered(body_->rig(reference.joints), pair.reference_order);
+  for (int s = 0; s < options_.midpoint_subdivisions; ++s) subdivide_pair(pair);
   return pair;
 }
 

@@ -62,6 +62,14 @@ struct PairGeneratorOptions {
   /// 0 draws nothing, so older sets keep their bytes.
   double stylised_probability = 0.0;
   float stylised_max_scale = 1.6f;
+  /// Restyled bodies' limbs thickened or thinned apart from their length, within
+  /// [1/√T, T] of this T (sample_proportions); 1 draws nothing, so older sets keep their bytes.
+  float stylised_max_thickness = 1.0f;
+  /// Each pair's meshes (and rigs) midpoint-subdivided this many times after generating:
+  /// a body of a few hundred vertices then reaches the networks as prepare_mesh brings a
+  /// low-poly file to them (infer/facing.h), its flat faces split, not smoothed; or very fine
+  /// test meshes (the resolution sweep).
+  int midpoint_subdivisions = 0;
 };
 
 /// The two ways pairs are made (DESIGN §12): our generator's training distribution, and the
@@ -78,6 +86,8 @@ struct BodyParameters {
   std::string pose_source;
   /// the joint scales of a restyled body (body/proportions.h); empty for the model's own
   std::vector<float> proportions;
+  /// its limbs' thickness (Proportions::thickness); empty where none was drawn
+  std::vector<float> thickness;
 };
 
 struct TrainingPair {
@@ -90,10 +100,15 @@ struct TrainingPair {
   Mesh target;                          ///< shape a in pose q, in the source's vertex order
   Rig source_rig;                       ///< ground truth: shape a's joints in pose p, source order
   Rig reference_rig;                    ///< ground truth: shape b's joints in pose q, reference order
-  /// source_order[i]: the body-model vertex that source vertex i is (likewise reference)
+  /// source_order[i]: the body-model vertex that source vertex i is (likewise reference);
+  /// −1 for a vertex midpoint subdivision added
   std::vector<std::int32_t> source_order;
   std::vector<std::int32_t> reference_order;
 };
+
+/// The pair with source, reference, target and both rigs midpoint-subdivided once; the target
+/// shares the source's topology, so it splits the same edges.
+void subdivide_pair(TrainingPair& pair);
 
 /// A reference motion for sequence transfer: one reference body moving smoothly through key
 /// poses, the source body to pose, and the ground truth (the source in every frame's pose).

@@ -34,6 +34,7 @@ class AssimpReader {
     Mesh mesh;
     mesh.vertices = Eigen::Map<const Vertices>(positions_.data(), static_cast<Eigen::Index>(positions_.size() / 3), 3);
     mesh.triangles = Eigen::Map<const Triangles>(triangles_.data(), static_cast<Eigen::Index>(triangles_.size() / 3), 3);
+    if (objects_.size() > 1) mesh.objects = objects_;
     if (!joint_names_.empty()) mesh.skin = build_skin(mesh.vertex_count());
     return mesh;
   }
@@ -41,9 +42,21 @@ class AssimpReader {
  private:
   void visit(const aiNode& node, const Eigen::Matrix4d& parent_world) {
     const Eigen::Matrix4d world = parent_world * local(node);
+    // A node's meshes (assimp splits an object by material) are one object, named as the node.
+    MeshObject object{node.mName.C_Str(), vertex_total(), 0, triangle_total(), 0};
     for (unsigned m = 0; m < node.mNumMeshes; ++m) append_mesh(*scene_.mMeshes[node.mMeshes[m]], world);
+    object.vertex_count = vertex_total() - object.first_vertex;
+    object.triangle_count = triangle_total() - object.first_triangle;
+    if (node.mNumMeshes > 0) {
+      if (object.name.empty()) object.name = scene_.mMeshes[node.mMeshes[0]]->mName.C_Str();
+      if (object.name.empty()) object.name = fmt::format("mesh_{}", objects_.size());
+      objects_.push_back(std::move(object));
+    }
     for (unsigned c = 0; c < node.mNumChildren; ++c) visit(*node.mChildren[c], world);
   }
+
+  int vertex_total() const { return static_cast<int>(positions_.size() / 3); }
+  int triangle_total() const { return static_cast<int>(triangles_.size() / 3); }
 
   void append_mesh(const aiMesh& mesh, const Eigen::Matrix4d& world) {
     const auto base = static_cast<std::int32_t>(positions_.size() / 3);
@@ -137,6 +150,7 @@ class AssimpReader {
   std::vector<float> positions_;
   std::vector<std::int32_t> triangles_;
   std::vector<std::vector<std::pair<int, float>>> influences_;
+  std::vector<MeshObject> objects_;  ///< one per node with meshes
   std::vector<std::string> joint_names_;
   std::vector<Eigen::Matrix4f> inverse_bind_;
   std::map<std::string, int> joint_of_name_;

@@ -125,12 +125,26 @@ class GltfReader {
         skin_index_ = node.skin;
       }
       const Eigen::Matrix4d placement = node.skin >= 0 ? Eigen::Matrix4d::Identity() : world;
+      MeshObject object{object_name(node_index), vertex_total(), 0, triangle_total(), 0};
       for (const tinygltf::Primitive& primitive : model_.meshes[node.mesh].primitives) {
         append_primitive(primitive, placement);
         vertex_nodes_.resize(positions_.size() / 3, node_index);
       }
+      object.vertex_count = vertex_total() - object.first_vertex;
+      object.triangle_count = triangle_total() - object.first_triangle;
+      objects_.push_back(std::move(object));
     }
     for (const int child : node.children) visit(child, world, depth + 1);
+  }
+
+  int vertex_total() const { return static_cast<int>(positions_.size() / 3); }
+  int triangle_total() const { return static_cast<int>(triangles_.size() / 3); }
+  /// The node's name, else its mesh's, else one made from its index.
+  std::string object_name(int node_index) const {
+    const tinygltf::Node& node = model_.nodes[node_index];
+    if (!node.name.empty()) return node.name;
+    const std::string& mesh = model_.meshes[node.mesh].name;
+    return mesh.empty() ? fmt::format("mesh_{}", node_index) : mesh;
   }
 
   void append_primitive(const tinygltf::Primitive& primitive, const Eigen::Matrix4d& placement) {
@@ -248,6 +262,7 @@ class GltfReader {
     mesh.vertices = Eigen::Map<const Vertices>(positions_.data(), static_cast<Eigen::Index>(positions_.size() / 3), 3);
     mesh.triangles = to_triangles(triangles_);
     mesh.format_y_up_z_front = true;  // glTF 2.0 §3.4: +Y up, the front faces +Z
+    if (objects_.size() > 1) mesh.objects = objects_;
     if (skin_index_ >= 0) mesh.skin = read_skin();
     return mesh;
   }
@@ -256,6 +271,7 @@ class GltfReader {
   const tinygltf::Model& model_;
   const std::vector<int>& parent_of_;
   std::vector<int> vertex_nodes_;
+  std::vector<MeshObject> objects_;  ///< one per mesh node
   std::vector<float> positions_;
   std::vector<std::int32_t> triangles_;
   std::vector<std::vector<std::pair<std::int32_t, float>>> influences_;

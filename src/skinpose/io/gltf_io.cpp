@@ -31,9 +31,10 @@ int add_buffer_view(tinygltf::Model& model, const void* data, std::size_t size, 
   return static_cast<int>(model.bufferViews.size()) - 1;
 }
 
-int add_accessor(tinygltf::Model& model, int view, int component_type, int type, std::size_t count) {
+int add_accessor(tinygltf::Model& model, int view, int component_type, int type, std::size_t count, std::size_t byte_offset = 0) {
   tinygltf::Accessor accessor;
   accessor.bufferView = view;
+  accessor.byteOffset = byte_offset;
   accessor.componentType = component_type;
   accessor.type = type;
   accessor.count = count;
@@ -41,7 +42,9 @@ int add_accessor(tinygltf::Model& model, int view, int component_type, int type,
   return static_cast<int>(model.accessors.size()) - 1;
 }
 
-void add_skin(tinygltf::Model& model, tinygltf::Primitive& primitive, int mesh_node, const Skin& skin) {
+/// The skin's joints as named, parented nodes at their bind pose (scene roots where they
+/// have no parent) and a glTF skin with its inverse bind matrices; returns the skin's index.
+int add_skin(tinygltf::Model& model, const Skin& skin) {
   const int joints = skin.joint_count();
   const int first_joint_node = static_cast<int>(model.nodes.size());
   std::vector<Eigen::Matrix4d> bind_world(joints);
@@ -66,8 +69,17 @@ void add_skin(tinygltf::Model& model, tinygltf::Primitive& primitive, int mesh_n
   gltf_skin.inverseBindMatrices = add_accessor(model, add_buffer_view(model, matrices.data(), matrices.size() * sizeof(float), 0),
                                                TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, static_cast<std::size_t>(joints));
   model.skins.push_back(gltf_skin);
-  model.nodes[mesh_node].skin = 0;
+  return static_cast<int>(model.skins.size()) - 1;
+}
 
+/// The buffer views of every vertex's influences, a JOINTS_n and a WEIGHTS_n view per set
+/// of four slots; each object's accessors read its range of them.
+struct InfluenceViews {
+  std::vector<int> joints, weights;
+};
+
+InfluenceViews add_influence_views(tinygltf::Model& model, const Skin& skin) {
+  InfluenceViews views;
   const Eigen::Index vertices = skin.vertex_joints.rows();
   const Eigen::Index slots = skin.vertex_joints.cols();
   for (Eigen::Index set = 0; set * 4 < slots; ++set) {
@@ -80,13 +92,10 @@ void add_skin(tinygltf::Model& model, tinygltf::Primitive& primitive, int mesh_n
         weight_values[v * 4 + k] = weight;
       }
     }
-    primitive.attributes[fmt::format("JOINTS_{}", set)] = add_accessor(
-        model, add_buffer_view(model, joint_values.data(), joint_values.size() * sizeof(std::uint16_t), TINYGLTF_TARGET_ARRAY_BUFFER),
-        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<std::size_t>(vertices));
-    primitive.attributes[fmt::format("WEIGHTS_{}", set)] = add_accessor(
-        model, add_buffer_view(model, weight_values.data(), weight_values.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER),
-        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, static_cast<std::size_t>(vertices));
+    views.joints.push_back(add_buffer_view(model, joint_values.data(), joint_values.size() * sizeof(std::uint16_t), TINYGLTF_TARGET_ARRAY_BUFFER));
+    views.weights.push_back(add_buffer_view(model, weight_values.data(), weight_values.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER));
   }
+  return views;
 }
 
 }  // namespace
@@ -122,33 +131,52 @@ void write_gltf(const std::filesystem::path& path, const Mesh& mesh) {
   model.scenes.emplace_back();
   model.defaultScene = 0;
 
-  tinygltf::Primitive primitive;
-  primitive.mode = mesh.triangle_count() > 0 ? TINYGLTF_MODE_TRIANGLES : TINYGLTF_MODE_POINTS;
+  // One buffer view per attribute over every vertex, and one accessor per object into it:
+  // each object becomes a mesh of its own, its node named as the object.
   const int position_view = add_buffer_view(model, mesh.vertices.data(), static_cast<std::size_t>(mesh.vertices.size()) * sizeof(float),
                                             TINYGLTF_TARGET_ARRAY_BUFFER);
-  const int position = add_accessor(model, position_view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                    static_cast<std::size_t>(mesh.vertex_count()));
-  const Eigen::Vector3f lower = mesh.vertices.colwise().minCoeff();
-  const Eigen::Vector3f upper = mesh.vertices.colwise().maxCoeff();
-  model.accessors[position].minValues = {lower.x(), lower.y(), lower.z()};  // required for POSITION
-  model.accessors[position].maxValues = {upper.x(), upper.y(), upper.z()};
-  primitive.attributes["POSITION"] = position;
-  if (mesh.triangle_count() > 0) {
-    const int index_view = add_buffer_view(model, mesh.triangles.data(), static_cast<std::size_t>(mesh.triangles.size()) * sizeof(std::int32_t),
-                                           TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    primitive.indices = add_accessor(model, index_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                     static_cast<std::size_t>(mesh.triangles.size()));
+  const std::vector<MeshObject> objects =
+      mesh.objects.empty() ? std::vector<MeshObject>{{"mesh", 0, mesh.vertex_count(), 0, mesh.triangle_count()}} : mesh.objects;
+  Triangles local = mesh.triangles;  // each object's indices count from its first vertex
+  for (const MeshObject& object : objects) local.middleRows(object.first_triangle, object.triangle_count).array() -= object.first_vertex;
+  const int index_view = mesh.triangle_count() > 0 ? add_buffer_view(model, local.data(), static_cast<std::size_t>(local.size()) * sizeof(std::int32_t),
+                                                                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER)
+                                                   : -1;
+  const InfluenceViews influences = mesh.skin ? add_influence_views(model, *mesh.skin) : InfluenceViews{};
+  for (const MeshObject& object : objects) {
+    const auto first = static_cast<std::size_t>(object.first_vertex), count = static_cast<std::size_t>(object.vertex_count);
+    tinygltf::Primitive primitive;
+    primitive.mode = object.triangle_count > 0 ? TINYGLTF_MODE_TRIANGLES : TINYGLTF_MODE_POINTS;
+    const int position = add_accessor(model, position_view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count, first * 3 * sizeof(float));
+    const auto own = mesh.vertices.middleRows(object.first_vertex, object.vertex_count);
+    const Eigen::Vector3f lower = own.colwise().minCoeff(), upper = own.colwise().maxCoeff();
+    model.accessors[position].minValues = {lower.x(), lower.y(), lower.z()};  // required for POSITION
+    model.accessors[position].maxValues = {upper.x(), upper.y(), upper.z()};
+    primitive.attributes["POSITION"] = position;
+    if (object.triangle_count > 0) {
+      primitive.indices = add_accessor(model, index_view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, static_cast<std::size_t>(object.triangle_count) * 3,
+                                       static_cast<std::size_t>(object.first_triangle) * 3 * sizeof(std::int32_t));
+    }
+    for (std::size_t set = 0; set < influences.joints.size(); ++set) {
+      primitive.attributes[fmt::format("JOINTS_{}", set)] =
+          add_accessor(model, influences.joints[set], TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, count, first * 4 * sizeof(std::uint16_t));
+      primitive.attributes[fmt::format("WEIGHTS_{}", set)] =
+          add_accessor(model, influences.weights[set], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, count, first * 4 * sizeof(float));
+    }
+    tinygltf::Mesh gltf_mesh;
+    gltf_mesh.name = object.name;
+    gltf_mesh.primitives.push_back(primitive);
+    model.meshes.push_back(gltf_mesh);
+    tinygltf::Node node;
+    node.name = object.name;
+    node.mesh = static_cast<int>(model.meshes.size()) - 1;
+    model.nodes.push_back(node);
+    model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
-  tinygltf::Node mesh_node;
-  mesh_node.name = "mesh";
-  mesh_node.mesh = 0;
-  model.nodes.push_back(mesh_node);
-  model.scenes[0].nodes.push_back(0);
-  if (mesh.skin) add_skin(model, primitive, /*mesh_node=*/0, *mesh.skin);
-  tinygltf::Mesh gltf_mesh;
-  gltf_mesh.name = "mesh";
-  gltf_mesh.primitives.push_back(primitive);
-  model.meshes.push_back(gltf_mesh);
+  if (mesh.skin) {
+    const int skin = add_skin(model, *mesh.skin);
+    for (std::size_t o = 0; o < objects.size(); ++o) model.nodes[o].skin = skin;
+  }
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
 
   write_file_atomically(path, [&](std::ostream& stream) {

@@ -29,6 +29,12 @@ void put_mesh(ByteWriter& out, const Mesh& mesh) {
   put_matrix(out, mesh.texcoords);
   put_matrix(out, mesh.triangle_texcoords);
   out.put<std::uint8_t>(mesh.format_y_up_z_front);
+  out.put<std::uint64_t>(mesh.objects.size());
+  for (const MeshObject& object : mesh.objects) {
+    out.put_string(object.name);
+    const std::int32_t ranges[4] = {object.first_vertex, object.vertex_count, object.first_triangle, object.triangle_count};
+    out.put_array(ranges, 4);
+  }
   out.put<std::uint8_t>(mesh.skin.has_value());
   if (!mesh.skin) return;
   const Skin& skin = *mesh.skin;
@@ -49,6 +55,15 @@ Mesh get_mesh(ByteReader& in) {
   get_matrix(in, mesh.texcoords);
   get_matrix(in, mesh.triangle_texcoords);
   mesh.format_y_up_z_front = in.get<std::uint8_t>() != 0;
+  // Each object takes at least its name's count and its ranges' count.
+  mesh.objects.resize(in.get_count(2 * sizeof(std::uint64_t)));
+  for (MeshObject& object : mesh.objects) {
+    object.name = in.get_string();
+    std::int32_t ranges[4];
+    if (in.get_count(sizeof(std::int32_t)) != 4) throw ParseError("a mesh's bytes hold a cut object");
+    in.get_values(ranges, 4);
+    object = {std::move(object.name), ranges[0], ranges[1], ranges[2], ranges[3]};
+  }
   if (in.get<std::uint8_t>() == 0) return mesh;
   Skin& skin = mesh.skin.emplace();
   skin.joint_names.resize(in.get_count(sizeof(std::uint64_t)));

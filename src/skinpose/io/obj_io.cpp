@@ -26,6 +26,28 @@ std::int32_t resolve_index(std::string_view token, long long count, const char* 
   return static_cast<std::int32_t>(resolved);
 }
 
+/// The `o` objects with their counts, where they tile the mesh as Mesh::objects asks (each
+/// object's faces on its own vertices); otherwise none, the file's objects sharing vertices
+/// (legal OBJ), and the mesh one object.
+std::vector<MeshObject> obj_objects(std::vector<MeshObject> starts, const Mesh& mesh) {
+  if (!starts.empty() && (starts.front().first_vertex > 0 || starts.front().first_triangle > 0)) starts.insert(starts.begin(), MeshObject{"object", 0, 0, 0, 0});
+  std::vector<MeshObject> objects;
+  for (std::size_t o = 0; o < starts.size(); ++o) {
+    MeshObject object = starts[o];
+    object.vertex_count = (o + 1 < starts.size() ? starts[o + 1].first_vertex : mesh.vertex_count()) - object.first_vertex;
+    object.triangle_count = (o + 1 < starts.size() ? starts[o + 1].first_triangle : mesh.triangle_count()) - object.first_triangle;
+    const std::size_t kept = object.name.find_first_not_of(" \t\r");
+    object.name = kept == std::string::npos ? fmt::format("object_{}", o) : object.name.substr(kept, object.name.find_last_not_of(" \t\r") - kept + 1);
+    if (object.vertex_count > 0 || object.triangle_count > 0) objects.push_back(std::move(object));
+  }
+  Mesh tiled;
+  tiled.vertices.resize(mesh.vertex_count(), 3);
+  tiled.triangles = mesh.triangles;
+  tiled.objects = objects;
+  if (objects.size() < 2 || !objects_problem(tiled).empty()) return {};
+  return objects;
+}
+
 }  // namespace
 
 Mesh parse_obj(std::string_view text, const std::string& source) {
@@ -37,6 +59,7 @@ Mesh parse_obj(std::string_view text, const std::string& source) {
   std::vector<std::int32_t> polygon_uvs;
   bool any_uv_corner = false;
   long long normal_count = 0;
+  std::vector<MeshObject> objects;  // where each `o` starts; counts filled in at the end
 
   TextLines lines(text, source);
   while (lines.next()) {
@@ -84,9 +107,12 @@ Mesh parse_obj(std::string_view text, const std::string& source) {
       }
       append_triangle_fan(polygon, triangles);
       append_triangle_fan(polygon_uvs, triangle_uvs);
+    } else if (keyword == "o") {
+      objects.push_back({std::string(lines.line().substr(lines.line().find('o') + 1)), static_cast<int>(positions.size() / 3), 0,
+                         static_cast<int>(triangles.size() / 3), 0});
     }
-    // Other statements (vn, vp, g, o, s, usemtl, mtllib, l, p, comments) carry nothing a
-    // pose transfer keeps.
+    // Other statements (vn, vp, g, s, usemtl, mtllib, l, p, comments) carry nothing a pose
+    // transfer keeps.
   }
 
   Mesh mesh;
@@ -96,6 +122,7 @@ Mesh parse_obj(std::string_view text, const std::string& source) {
     mesh.texcoords = Eigen::Map<const TexCoords>(uvs.data(), static_cast<Eigen::Index>(uvs.size() / 2), 2);
     mesh.triangle_texcoords = to_triangles(triangle_uvs);
   }
+  mesh.objects = obj_objects(std::move(objects), mesh);
   validate_mesh(mesh, source);
   return mesh;
 }
@@ -109,10 +136,6 @@ void write_obj(const std::filesystem::path& path, const Mesh& mesh) {
     fmt::memory_buffer out;
     fmt::format_to(std::back_inserter(out), "# skinpose: {} vertices, {} triangles\n",
                    mesh.vertex_count(), mesh.triangle_count());
-    for (int v = 0; v < mesh.vertex_count(); ++v) {
-      fmt::format_to(std::back_inserter(out), "v {} {} {}\n", mesh.vertices(v, 0),
-                     mesh.vertices(v, 1), mesh.vertices(v, 2));
-    }
     const bool has_uvs = mesh.triangle_texcoords.rows() == mesh.triangles.rows() &&
                          mesh.triangle_texcoords.rows() > 0;
     if (has_uvs) {
@@ -120,17 +143,27 @@ void write_obj(const std::filesystem::path& path, const Mesh& mesh) {
         fmt::format_to(std::back_inserter(out), "vt {} {}\n", mesh.texcoords(t, 0), mesh.texcoords(t, 1));
       }
     }
-    for (int f = 0; f < mesh.triangle_count(); ++f) {
-      out.push_back('f');
-      for (int c = 0; c < 3; ++c) {
-        const int uv = has_uvs ? mesh.triangle_texcoords(f, c) : -1;
-        if (uv >= 0) {
-          fmt::format_to(std::back_inserter(out), " {}/{}", mesh.triangles(f, c) + 1, uv + 1);
-        } else {
-          fmt::format_to(std::back_inserter(out), " {}", mesh.triangles(f, c) + 1);
-        }
+    // Each object as exporters write one: `o`, its vertices, its faces (indices stay global).
+    const std::vector<MeshObject> objects =
+        mesh.objects.empty() ? std::vector<MeshObject>{{"", 0, mesh.vertex_count(), 0, mesh.triangle_count()}} : mesh.objects;
+    for (const MeshObject& object : objects) {
+      if (!mesh.objects.empty()) fmt::format_to(std::back_inserter(out), "o {}\n", object.name);
+      for (int v = object.first_vertex; v < object.first_vertex + object.vertex_count; ++v) {
+        fmt::format_to(std::back_inserter(out), "v {} {} {}\n", mesh.vertices(v, 0),
+                       mesh.vertices(v, 1), mesh.vertices(v, 2));
       }
-      out.push_back('\n');
+      for (int f = object.first_triangle; f < object.first_triangle + object.triangle_count; ++f) {
+        out.push_back('f');
+        for (int c = 0; c < 3; ++c) {
+          const int uv = has_uvs ? mesh.triangle_texcoords(f, c) : -1;
+          if (uv >= 0) {
+            fmt::format_to(std::back_inserter(out), " {}/{}", mesh.triangles(f, c) + 1, uv + 1);
+          } else {
+            fmt::format_to(std::back_inserter(out), " {}", mesh.triangles(f, c) + 1);
+          }
+        }
+        out.push_back('\n');
+      }
     }
     stream.write(out.data(), static_cast<std::streamsize>(out.size()));
   });

@@ -41,6 +41,16 @@ struct Skin {
   int joint_count() const { return static_cast<int>(joint_names.size()); }
 };
 
+/// One object of the scene a mesh was merged from (a glTF mesh node, an assimp node's
+/// meshes, an OBJ `o`): a contiguous range of the mesh's vertices and one of its triangles,
+/// in file order, whose triangles use only its own vertices. Writers that keep objects
+/// (glTF, OBJ) write each as its own, so a posed result opens as the parts it came from.
+struct MeshObject {
+  std::string name;
+  int first_vertex = 0, vertex_count = 0;
+  int first_triangle = 0, triangle_count = 0;
+};
+
 struct Mesh {
   /// vertices  [V,3] float32, in the file's units and axes until put in a canonical frame
   Vertices vertices;
@@ -55,6 +65,9 @@ struct Mesh {
   std::optional<Skin> skin;
   /// the file's format fixes its axes at +Y up, +Z front (glTF does); orientation.h trusts it
   bool format_y_up_z_front = false;
+  /// the scene's objects, tiling vertices and triangles in order; empty: the mesh is one
+  /// object. A reader keeps them only for two or more.
+  std::vector<MeshObject> objects;
 
   int vertex_count() const { return static_cast<int>(vertices.rows()); }
   int triangle_count() const { return static_cast<int>(triangles.rows()); }

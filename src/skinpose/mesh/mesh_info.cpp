@@ -1,6 +1,9 @@
 #include "skinpose/mesh/mesh_info.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "skinpose/mesh/topology.h"
@@ -26,6 +29,7 @@ MeshInfo describe_mesh(const Mesh& mesh, const std::string& file, const FrameOpt
   info.euler_characteristic = euler_characteristic(mesh.triangles);
   info.closed = info.triangles > 0 && info.boundary_edges == 0;
   info.skin_joints = mesh.skin ? mesh.skin->joint_count() : 0;
+  for (const MeshObject& object : mesh.objects) info.objects.push_back(object.name);
   info.orientation = resolve_orientation(mesh, frame);
   try {
     info.meters_per_unit = canonical_frame(mesh, frame, file).scale;
@@ -53,6 +57,7 @@ std::string mesh_info_json(const MeshInfo& info) {
       {"closed", info.closed},
       {"skin", info.skin_joints > 0},
       {"skin_joints", info.skin_joints},
+      {"objects", info.objects},
       {"up", axis_name(info.orientation.up)},
       {"front", axis_name(info.orientation.front)},
       {"orientation", info.orientation.evidence},
@@ -77,6 +82,11 @@ std::string mesh_info_text(const MeshInfo& info) {
                       info.closed ? "yes" : "no", info.boundary_edges, info.non_manifold_edges, info.euler_characteristic);
   text += fmt::format("  degenerate    {} triangles\n", info.degenerate_triangles);
   text += fmt::format("  skin          {}\n", info.skin_joints > 0 ? fmt::format("{} joints", info.skin_joints) : "none");
+  if (!info.objects.empty()) {
+    constexpr std::size_t kNamed = 6;
+    const std::vector<std::string> named(info.objects.begin(), info.objects.begin() + static_cast<std::ptrdiff_t>(std::min(kNamed, info.objects.size())));
+    text += fmt::format("  objects       {}: {}{}\n", info.objects.size(), fmt::join(named, ", "), info.objects.size() > kNamed ? ", …" : "");
+  }
   text += fmt::format("  frame         up {}, front {} ({}); {}\n", axis_name(info.orientation.up), axis_name(info.orientation.front),
                       info.orientation.evidence, info.meters_per_unit > 0 ? fmt::format("{:g} m per unit", info.meters_per_unit) : "no size");
   return text;

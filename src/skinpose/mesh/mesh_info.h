@@ -4,6 +4,7 @@
 /// rigging or transferring it.
 
 #include <string>
+#include <vector>
 
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/geometry.h"
@@ -26,6 +27,7 @@ struct MeshInfo {
   long long euler_characteristic = 0;
   bool closed = false;  ///< has triangles and no boundary edge
   int skin_joints = 0;  ///< 0 when the file has no skin
+  std::vector<std::string> objects;  ///< the names of the scene's objects (Mesh::objects); empty: one
   Orientation orientation;     ///< the axes `rig` and `transfer` would use, and what told them
   float meters_per_unit = 0;   ///< the units they would use; 0 when nothing tells (no size)
 };

@@ -60,6 +60,26 @@ void validate_skin(const Skin& skin, int vertex_count, const std::string& source
 
 }  // namespace
 
+std::string objects_problem(const Mesh& mesh) {
+  long long next_vertex = 0, next_triangle = 0;  // summed as read: no overflow on a wild count
+  for (const MeshObject& object : mesh.objects) {
+    if (object.first_vertex != next_vertex || object.first_triangle != next_triangle || object.vertex_count < 0 || object.triangle_count < 0) {
+      return fmt::format("object '{}' does not follow the one before it", object.name);
+    }
+    next_vertex += object.vertex_count;
+    next_triangle += object.triangle_count;
+    if (next_vertex > mesh.vertex_count() || next_triangle > mesh.triangle_count()) {
+      return fmt::format("object '{}' reaches past the mesh's {} vertices and {} triangles", object.name, mesh.vertex_count(), mesh.triangle_count());
+    }
+    const auto own = mesh.triangles.middleRows(object.first_triangle, object.triangle_count).array();
+    if ((own < object.first_vertex).any() || (own >= next_vertex).any()) return fmt::format("object '{}' has a triangle on another object's vertices", object.name);
+  }
+  if (!mesh.objects.empty() && (next_vertex != mesh.vertex_count() || next_triangle != mesh.triangle_count())) {
+    return fmt::format("the objects hold {} of {} vertices and {} of {} triangles", next_vertex, mesh.vertex_count(), next_triangle, mesh.triangle_count());
+  }
+  return {};
+}
+
 void validate_mesh(const Mesh& mesh, const std::string& source) {
   const int vertex_count = mesh.vertex_count();
   if (vertex_count == 0) throw InvalidInputError(fmt::format("{}: mesh has no vertices", source));
@@ -93,6 +113,7 @@ void validate_mesh(const Mesh& mesh, const std::string& source) {
     }
   }
   if (mesh.skin) validate_skin(*mesh.skin, vertex_count, source);
+  if (const std::string problem = objects_problem(mesh); !problem.empty()) throw InvalidInputError(fmt::format("{}: {}", source, problem));
 }
 
 }  // namespace skinpose

@@ -111,12 +111,13 @@ void copy_matching_parameters(const torch::nn::Module& from, torch::nn::Module& 
 
 const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step) {
   // The pick depends on the step alone (every rank's shard has the same vertex count), and
-  // without box figures it is what it always was, so older runs resume onto the same pairs.
+  // without box figures or low-poly bodies it is what it always was, so older runs resume
+  // onto the same pairs.
   const std::uint64_t draw = item_seed(seed ^ 0x737562736574ull, static_cast<std::uint64_t>(step));
-  if (!data.box_generators.empty()) {
-    const double uniform = static_cast<double>(item_seed(seed ^ 0x626f78ull, static_cast<std::uint64_t>(step)) >> 11) * 0x1.0p-53;
-    if (uniform < data.box_share) return *data.box_generators[draw % data.box_generators.size()];
-  }
+  const double uniform = static_cast<double>(item_seed(seed ^ 0x626f78ull, static_cast<std::uint64_t>(step)) >> 11) * 0x1.0p-53;
+  const double boxes = data.box_generators.empty() ? 0.0 : data.box_share;
+  if (uniform < boxes) return *data.box_generators[draw % data.box_generators.size()];
+  if (!data.low_poly_generators.empty() && uniform < boxes + data.low_poly_share) return *data.low_poly_generators[draw % data.low_poly_generators.size()];
   return *data.generators[draw % data.generators.size()];
 }
 

@@ -78,10 +78,15 @@ struct TrainingData {
   /// batches; empty: every batch comes from `generators`.
   std::vector<std::shared_ptr<const PairGenerator>> box_generators;
   double box_share = 0.0;
+  /// Generators of low-poly bodies (a few hundred vertices, midpoint-subdivided as
+  /// prepare_mesh brings such a file to the networks), drawn for a share `low_poly_share`.
+  std::vector<std::shared_ptr<const PairGenerator>> low_poly_generators;
+  double low_poly_share = 0.0;
 };
 
 /// The generator batch `step` of the stage stream `seed` draws from: a box figure's with
-/// probability `box_share`, otherwise one of `generators`, each uniformly.
+/// probability `box_share`, a low-poly body's with `low_poly_share`, otherwise one of
+/// `generators`; within each kind uniformly.
 const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step);
 
 /// Runs the stages; returns the last validation. Throws skinpose errors for bad options or
