@@ -166,23 +166,60 @@ def main():
                         "-o", posed_glb], check=True, capture_output=True)
         for glb in (rig_glb, posed_glb):
             check_imported_rig(glb)
+    check_posed_objects(cli, work)
+
+
+def check_posed_objects(cli, work):
+    """A body and a hat as two objects of one OBJ come back from `transfer` as two Blender objects
+    under one armature, each with its own vertices, and the hat follows the head."""
+    body_mesh = skinpose.load_mesh(os.path.join(work, "00000_source.obj"))
+    top = body_mesh.vertices[np.argmax(body_mesh.vertices[:, 1])]
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (0, 1) for z in (-1, 1)], dtype=np.float32) * 0.06 + top
+    box = [(0, 2, 1), (1, 2, 3), (4, 5, 6), (5, 7, 6), (0, 1, 4), (1, 5, 4), (2, 6, 3), (3, 6, 7), (0, 4, 2), (2, 4, 6), (1, 3, 5), (3, 7, 5)]
+    scene_obj, posed_glb = os.path.join(work, "body_and_hat.obj"), os.path.join(work, "body_and_hat_posed.glb")
+    with open(scene_obj, "w") as out:
+        for name, vertices, faces, base in (("body", body_mesh.vertices, body_mesh.faces, 0), ("hat", corners, box, len(body_mesh.vertices))):
+            out.write(f"o {name}\n" + "".join(f"v {x} {y} {z}\n" for x, y, z in vertices))
+            out.write("".join(f"f {a + base + 1} {b + base + 1} {c + base + 1}\n" for a, b, c in faces))
+    subprocess.run([cli, "transfer", "--source", scene_obj, "--reference", os.path.join(work, "00000_reference.obj"), "--up", "y",
+                    "-o", posed_glb], check=True, capture_output=True)
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.import_scene.gltf(filepath=posed_glb)
+    armatures = [o for o in bpy.data.objects if o.type == "ARMATURE"]
+    meshes = {o.name: o for o in bpy.data.objects if o.type == "MESH"}
+    check(len(armatures) == 1 and sorted(meshes) == ["body", "hat"], f"{posed_glb}: {len(armatures)} armatures, meshes {sorted(meshes)}")
+    check(len(meshes["body"].data.vertices) == len(body_mesh.vertices) and len(meshes["hat"].data.vertices) == 8, f"{posed_glb}: vertex counts")
+    for obj in meshes.values():
+        check(any(m.type == "ARMATURE" and m.object == armatures[0] for m in obj.modifiers), f"{posed_glb}: {obj.name} has no Armature modifier")
+    rest = evaluated_local(meshes["hat"])
+    head = armatures[0].pose.bones["head"]
+    head.rotation_mode = "XYZ"
+    head.rotation_euler = (math.radians(30), 0, 0)
+    bpy.context.view_layer.update()
+    moved = np.linalg.norm(evaluated_local(meshes["hat"]) - rest, axis=1)
+    check(moved.min() > 0.005, f"{posed_glb}: turning the head moves the hat's corners only {moved.min() * 100:.2f} cm")
+    print(f"{os.path.basename(posed_glb)}: objects body ({len(body_mesh.vertices)} vertices) and hat (8) under one armature; "
+          f"a 30 degree head turn moves the hat {np.median(moved) * 100:.1f} cm")
 
 
 def check_imported_rig(path):
-    """A GLB as Blender's glTF importer reads it: an armature of 24 named bones, a vertex group
-    per bone, an Armature modifier; a knee turn moves the foot, and no foot bone drives more
-    than a plausible share of the body."""
+    """A GLB as Blender's glTF importer reads it: an armature of 24 named bones, and each of the
+    file's objects a mesh with vertex groups of those bones and an Armature modifier; a knee
+    turn moves the foot, and no foot bone drives more than a plausible share of the body."""
     bpy.ops.wm.read_factory_settings(use_empty=True)
     bpy.ops.import_scene.gltf(filepath=path)
     armatures = [o for o in bpy.data.objects if o.type == "ARMATURE"]
     meshes = [o for o in bpy.data.objects if o.type == "MESH"]
-    check(len(armatures) == 1 and len(meshes) == 1, f"{path}: {len(armatures)} armatures, {len(meshes)} meshes")
-    armature, mesh = armatures[0], meshes[0]
+    check(len(armatures) == 1 and len(meshes) >= 1, f"{path}: {len(armatures)} armatures, {len(meshes)} meshes")
+    armature = armatures[0]
     names = [b.name for b in armature.data.bones]
     check(len(names) == 24 and "left_ankle" in names and "left_knee" in names, f"{path}: bones {names}")
-    check(set(g.name for g in mesh.vertex_groups) <= set(names) and len(mesh.vertex_groups) >= 20, f"{path}: vertex groups")
-    check(any(m.type == "ARMATURE" and m.object == armature for m in mesh.modifiers), f"{path}: no Armature modifier")
-    rest = evaluated_local(mesh)
+    groups = set(g.name for mesh in meshes for g in mesh.vertex_groups)
+    check(groups <= set(names) and len(groups) >= 20, f"{path}: vertex groups")
+    for mesh in meshes:
+        check(any(m.type == "ARMATURE" and m.object == armature for m in mesh.modifiers), f"{path}: {mesh.name} has no Armature modifier")
+    everything = lambda: np.concatenate([evaluated_local(mesh) for mesh in meshes])
+    rest = everything()
     height = float(np.ptp(rest, axis=0).max())
     shares = {}
     for bone in ("left_ankle", "left_knee"):
@@ -190,13 +227,13 @@ def check_imported_rig(path):
         pose_bone.rotation_mode = "XYZ"
         pose_bone.rotation_euler = (math.radians(45), 0, 0)
         bpy.context.view_layer.update()
-        moved = np.linalg.norm(evaluated_local(mesh) - rest, axis=1) > 1e-4 * height
+        moved = np.linalg.norm(everything() - rest, axis=1) > 1e-4 * height
         pose_bone.rotation_euler = (0, 0, 0)
         bpy.context.view_layer.update()
         shares[bone] = float(moved.mean())
     check(0 < shares["left_ankle"] < 0.15, f"{path}: turning the left ankle moves {shares['left_ankle'] * 100:.1f} % of the vertices")
     check(shares["left_ankle"] < shares["left_knee"] < 0.35, f"{path}: turning the left knee moves {shares['left_knee'] * 100:.1f} % of the vertices")
-    print(f"{os.path.basename(path)}: 24 bones, {len(mesh.vertex_groups)} groups; the left ankle moves {shares['left_ankle'] * 100:.1f} % "
+    print(f"{os.path.basename(path)}: 24 bones, {len(groups)} groups, {len(meshes)} objects; the left ankle moves {shares['left_ankle'] * 100:.1f} % "
           f"of {len(rest)} vertices, the left knee {shares['left_knee'] * 100:.1f} %")
 
 
