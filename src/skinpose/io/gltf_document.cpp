@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <map>
 #include <set>
@@ -292,10 +293,16 @@ GltfDocument load_gltf_document(const std::filesystem::path& path) {
   std::string warning;
   const std::string base_dir = std::filesystem::absolute(path).parent_path().string();
   const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-  const bool loaded =
-      binary ? loader.LoadBinaryFromMemory(&document.model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                           static_cast<unsigned int>(bytes.size()), base_dir)
-             : loader.LoadASCIIFromString(&document.model, &error, &warning, bytes.data(), static_cast<unsigned int>(bytes.size()), base_dir);
+  bool loaded = false;
+  try {
+    loaded = binary ? loader.LoadBinaryFromMemory(&document.model, &error, &warning, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                  static_cast<unsigned int>(bytes.size()), base_dir)
+                    : loader.LoadASCIIFromString(&document.model, &error, &warning, bytes.data(), static_cast<unsigned int>(bytes.size()), base_dir);
+  } catch (const std::exception& thrown) {
+    // tinygltf indexes some arrays unchecked with at(): a GLB whose JSON names a missing
+    // element throws std::out_of_range from inside the parser (found by fuzz_glb).
+    throw ParseError(fmt::format("{}: not a readable glTF file: its parser stopped ({})", document.source, first_line(thrown.what())));
+  }
   if (!loaded) throw ParseError(fmt::format("{}: not a readable glTF file: {}", document.source, first_line(error.empty() ? warning : error)));
 
   const int nodes = static_cast<int>(document.model.nodes.size());
