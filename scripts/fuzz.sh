@@ -12,6 +12,8 @@
 # CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time, and a
 # slow-unit report that replays fast alone is set aside as the cores' wait (set_aside_starved).
 # MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
+# A campaign may run two instances at once on different targets (one a core), the second
+# started once the first has built: each has its own seeds, and a target's files are its own.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
@@ -23,7 +25,9 @@ flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefin
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
   -DSKINPOSE_BUILD_FUZZERS=ON -DSKINPOSE_BUILD_TESTS=OFF -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > build-fuzz/configure.log
 cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_make_corpus "${targets[@]/#/fuzz_}" > build-fuzz/build.log
-rm -rf build-fuzz/seeds && build-fuzz/fuzz/fuzz_make_corpus build-fuzz/seeds
+seeds=build-fuzz/seeds.$$
+trap 'rm -rf "$seeds"' EXIT
+build-fuzz/fuzz/fuzz_make_corpus "$seeds"
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
 failed=()
 # final_stat NAME LOG: a number from libFuzzer's -print_final_stats lines.
@@ -47,7 +51,7 @@ for target in "${targets[@]}"; do
   rm -rf "$corpus"  # every run starts from the same seeds
   rm -rf "$findings"  # a finding is a file written by this run
   mkdir -p "$corpus" "$findings" "fuzz/corpus/$target"
-  cp -n fuzz/corpus/"$target"/* build-fuzz/seeds/"$target"/* "$corpus"/ 2> /dev/null || true
+  cp -n fuzz/corpus/"$target"/* "$seeds/$target"/* "$corpus"/ 2> /dev/null || true
   log=build-fuzz/findings/$target.log
   # A fixed seed makes the run a fixed sequence of inputs: a shorter run (CI's) is a prefix
   # of a longer one, so a clean long run here means a clean smoke there.

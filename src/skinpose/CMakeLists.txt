@@ -189,6 +189,7 @@ skinpose_enable_warnings(skinpose_infer)
 add_library(skinpose_eval
   eval/evaluation.cpp
   eval/metrics.cpp
+  eval/part_integrity.cpp
   eval/real_characters.cpp)
 target_link_libraries(skinpose_eval PUBLIC skinpose_infer skinpose_data skinpose_nn nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_eval)

@@ -51,7 +51,11 @@ TEST(RealCharacters, TheShippedModelPosesBothCharactersBetterThanLeavingThem) {
   ASSERT_EQ(report.pairs.size(), 8u);
   ASSERT_EQ(report.pair_meshes.size(), 2u);
   EXPECT_EQ(report.pair_meshes[0].size(), 16u);  // source, reference, result, truth per pair
-  for (const RealPairScore& score : report.pairs) EXPECT_GE(score.identity_rms, 1000 * options.min_change);
+  for (const RealPairScore& score : report.pairs) {
+    EXPECT_GE(score.identity_rms, 1000 * options.min_change);
+    ASSERT_EQ(score.model_parts.size(), 1u);
+    EXPECT_GE(score.model_parts[0].parts, 1);
+  }
   // Measured: every BCN pair beats identity by 30x and more, the player's by 2x and more.
   EXPECT_LT(report.geometric_mean_ratio(0), 0.5);
   EXPECT_GE(report.pairs_beating_identity(0), 6);

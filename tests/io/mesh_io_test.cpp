@@ -1,5 +1,7 @@
 #include "skinpose/io/mesh_io.h"
 
+#include "skinpose/io/assimp_io.h"
+
 #include <gtest/gtest.h>
 
 #include "skinpose/util/error.h"
@@ -23,8 +25,11 @@ INSTANTIATE_TEST_SUITE_P(Formats, MeshIoRoundTrip, ::testing::Values("a.obj", "b
 
 TEST(MeshIo, MissingFileAndDirectoryAreIoErrors) {
   test::ScratchDir dir;
-  const std::string message = test::error_message<IoError>([&] { read_mesh(dir.path("nope.obj")); });
-  EXPECT_EQ(message, dir.path("nope.obj").string() + ": no such file");
+  // Whatever reader the extension picks, and for .pmd before the file's tag says whose it is.
+  for (const char* name : {"nope.obj", "nope.glb", "nope.pmd", "nope.fbx"}) {
+    const std::string message = test::error_message<IoError>([&] { read_mesh(dir.path(name)); });
+    EXPECT_EQ(message, dir.path(name).string() + ": no such file");
+  }
   std::filesystem::create_directory(dir.path("folder.obj"));
   EXPECT_THROW(read_mesh(dir.path("folder.obj")), IoError);
 }
@@ -35,6 +40,11 @@ TEST(MeshIo, UnknownExtensionIsIoError) {
   const std::string message = test::error_message<IoError>([&] { read_mesh(path); });
   EXPECT_TRUE(test::starts_with(message, path.string() + ": unknown mesh format '.xyz'"));
   EXPECT_THROW(write_mesh(dir.path("out.stl"), test::cube()), IoError);
+  // A .pmd that is not 0 A.D.'s (MikuMikuDance's starts "Pmd"), where assimp reads no .pmd.
+  if (!is_assimp_extension(".pmd")) {
+    const auto other = dir.write("model.pmd", "Pmd not a PSMD file");
+    EXPECT_TRUE(test::starts_with(test::error_message<IoError>([&] { read_mesh(other); }), other.string() + ": unknown mesh format '.pmd'"));
+  }
 }
 
 TEST(MeshIo, FailedWriteLeavesNoFileBehind) {

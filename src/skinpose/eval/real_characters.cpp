@@ -76,6 +76,13 @@ std::vector<std::pair<int, int>> draw_pairs(const Character& character, int coun
   return pairs;
 }
 
+/// One count of each model's PartIntegrity, for the JSON.
+std::vector<int> parts_counted(const RealPairScore& pair, int PartIntegrity::*count) {
+  std::vector<int> out;
+  for (const PartIntegrity& parts : pair.model_parts) out.push_back(parts.*count);
+  return out;
+}
+
 std::string model_label(const std::filesystem::path& path) {
   const std::string folder = path.parent_path().filename().string();
   return folder.empty() ? path.filename().string() : folder + "/" + path.filename().string();
@@ -104,6 +111,12 @@ double RealCharacterReport::mean_self_rms(std::size_t model) const {
   double sum = 0;
   for (const double rms : self_rms[model]) sum += rms;
   return self_rms[model].empty() ? 0.0 : sum / static_cast<double>(self_rms[model].size());
+}
+
+double RealCharacterReport::broken_part_share(std::size_t model) const {
+  double broken = 0, parts = 0;
+  for (const RealPairScore& pair : pairs) broken += pair.model_parts[model].broken, parts += pair.model_parts[model].parts;
+  return parts > 0 ? broken / parts : 0.0;
 }
 
 RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options) {
@@ -156,6 +169,7 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
       for (std::size_t m = 0; m < models.size(); ++m) {
         const PoseTransferResult result = transfer_pose(*models[m], frames[a], frames[b], transfer);
         score.model_rms.push_back(rms_per_height(result.posed.vertices, frames[b].vertices, character.height));
+        score.model_parts.push_back(part_integrity(frames[a], result.posed.vertices, frames[b].vertices, character.height));
         if (m == 0) {
           if (p == 0) report.pair_meshes.emplace_back();
           std::vector<Mesh>& meshes = report.pair_meshes.back();
@@ -179,18 +193,22 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
 }
 
 std::string format_real_report(const RealCharacterReport& report) {
-  std::string out = fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10} {:>9} {:>9}\n", "character", "model", "pairs", "beat id", "PMD/id gm",
-                                "RMS mm/m", "self mm/m");
-  const auto row = [&](const std::string& character, std::size_t m, const std::vector<std::size_t>& rows, double self) {
-    double log_sum = 0, rms = 0;
+  std::string out = fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10} {:>9} {:>9} {:>6} {:>7}\n", "character", "model", "pairs", "beat id", "PMD/id gm",
+                                "RMS mm/m", "self mm/m", "parts", "broken");
+  // `parts`: as the character has them (the same in every pair), or "-" for several characters.
+  const auto row = [&](const std::string& character, std::size_t m, const std::vector<std::size_t>& rows, double self, const std::string& parts) {
+    double log_sum = 0, rms = 0, broken = 0, scored = 0;
     int beat = 0;
     for (const std::size_t p : rows) {
       log_sum += std::log(report.ratio(p, m));
       rms += report.pairs[p].model_rms[m];
       beat += report.ratio(p, m) < 1.0 ? 1 : 0;
+      broken += report.pairs[p].model_parts[m].broken;
+      scored += report.pairs[p].model_parts[m].parts;
     }
     const double n = static_cast<double>(rows.size());
-    out += fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10.3f} {:>9.1f} {:>9.1f}\n", character, report.models[m], rows.size(), beat, std::exp(log_sum / n), rms / n, self);
+    out += fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10.3f} {:>9.1f} {:>9.1f} {:>6} {:>6.1f}%\n", character, report.models[m], rows.size(), beat,
+                       std::exp(log_sum / n), rms / n, self, parts, 100 * broken / scored);
   };
   std::vector<std::size_t> all;
   for (std::size_t c = 0; c < report.characters.size(); ++c) {
@@ -199,11 +217,14 @@ std::string format_real_report(const RealCharacterReport& report) {
     for (std::size_t p = 0; p < report.pairs.size(); ++p) {
       if (report.pairs[p].character == static_cast<int>(c)) rows.push_back(p), all.push_back(p), identity += report.pairs[p].identity_rms;
     }
-    for (std::size_t m = 0; m < report.models.size(); ++m) row(report.characters[c], m, rows, report.self_rms[m][c]);
-    out += fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10.3f} {:>9.1f} {:>9}\n", report.characters[c], "identity", rows.size(), "-", 1.0,
-                       identity / static_cast<double>(rows.size()), "0.0");
+    const std::string parts = std::to_string(report.pairs[rows.front()].model_parts.front().parts);
+    for (std::size_t m = 0; m < report.models.size(); ++m) row(report.characters[c], m, rows, report.self_rms[m][c], parts);
+    out += fmt::format("{:<28} {:<30} {:>5} {:>7} {:>10.3f} {:>9.1f} {:>9} {:>6} {:>7}\n", report.characters[c], "identity", rows.size(), "-", 1.0,
+                       identity / static_cast<double>(rows.size()), "0.0", parts, "0.0%");
   }
-  for (std::size_t m = 0; m < report.models.size(); ++m) row(fmt::format("all {} characters", report.characters.size()), m, all, report.mean_self_rms(m));
+  for (std::size_t m = 0; m < report.models.size(); ++m) {
+    row(fmt::format("all {} characters", report.characters.size()), m, all, report.mean_self_rms(m), "-");
+  }
   return out;
 }
 
@@ -214,7 +235,12 @@ nlohmann::json real_report_json(const RealCharacterReport& report) {
                      {"source_time", pair.source_time},
                      {"reference_time", pair.reference_time},
                      {"identity_rms_mm_per_m", pair.identity_rms},
-                     {"model_rms_mm_per_m", pair.model_rms}});
+                     {"model_rms_mm_per_m", pair.model_rms},
+                     {"parts", pair.model_parts.empty() ? 0 : pair.model_parts.front().parts},
+                     {"model_parts_torn", parts_counted(pair, &PartIntegrity::torn)},
+                     {"model_parts_apart", parts_counted(pair, &PartIntegrity::apart)},
+                     {"edges", pair.model_parts.empty() ? 0 : pair.model_parts.front().edges},
+                     {"model_torn_edges", parts_counted(pair, &PartIntegrity::torn_edges)}});
   }
   nlohmann::json models = nlohmann::json::array();
   for (std::size_t m = 0; m < report.models.size(); ++m) {
@@ -222,7 +248,8 @@ nlohmann::json real_report_json(const RealCharacterReport& report) {
                       {"geometric_mean_pmd_over_identity", report.geometric_mean_ratio(m)},
                       {"pairs_beating_identity", report.pairs_beating_identity(m)},
                       {"self_rms_mm_per_m", report.self_rms[m]},
-                      {"mean_self_rms_mm_per_m", report.mean_self_rms(m)}});
+                      {"mean_self_rms_mm_per_m", report.mean_self_rms(m)},
+                      {"broken_part_share", report.broken_part_share(m)}});
   }
   return {{"format", "skinpose-eval-real"}, {"version", 1}, {"characters", report.characters}, {"models", models}, {"pairs", pairs}};
 }

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "skinpose/eval/part_integrity.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/mesh/mesh.h"
 
@@ -40,6 +41,7 @@ struct RealPairScore {
   double source_time = 0, reference_time = 0;  ///< seconds into the animation
   double identity_rms = 0;                     ///< the source unchanged against the truth
   std::vector<double> model_rms;               ///< [models]
+  std::vector<PartIntegrity> model_parts;      ///< [models] whether the result kept the parts whole
 };
 
 struct RealCharacterReport {
@@ -55,12 +57,15 @@ struct RealCharacterReport {
   double geometric_mean_ratio(std::size_t model) const;
   int pairs_beating_identity(std::size_t model) const;
   double mean_self_rms(std::size_t model) const;
+  /// Broken parts (torn or apart) over all parts of all pairs, under model m.
+  double broken_part_share(std::size_t model) const;
 };
 
 RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options);
 
-/// Per character and model: pairs, beats identity, geometric mean of PMD / identity, self RMS;
-/// then the totals.
+/// Per character and model: pairs, beats identity, geometric mean of PMD / identity, RMS, self
+/// RMS, separate parts and the share of them broken (torn or apart) over the pairs; then the
+/// totals.
 std::string format_real_report(const RealCharacterReport& report);
 nlohmann::json real_report_json(const RealCharacterReport& report);
 

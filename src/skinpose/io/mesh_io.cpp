@@ -11,6 +11,7 @@
 #include "skinpose/mesh/validate.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
+#include "skinpose/util/read_file.h"
 
 namespace skinpose {
 
@@ -25,9 +26,13 @@ Mesh read_mesh(const std::filesystem::path& path) {
   if (extension == ".ply") return read_ply(path);
   if (extension == ".off") return read_off(path);
   if (extension == ".gltf" || extension == ".glb") return read_gltf(path);
-  if (extension == ".pmd" && is_zero_ad_pmd(path)) return read_pmd(path);  // else MikuMikuDance's, which assimp reads
+  if (extension == ".pmd") {
+    require_readable_file(path);  // a missing file is that, not an unknown format
+    if (is_zero_ad_pmd(path)) return read_pmd(path);
+    // else MikuMikuDance's, which some builds of assimp read
+  }
   if (is_assimp_extension(extension)) return read_with_assimp(path);
-  throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb or one of the {} formats of assimp, "
+  throw IoError(fmt::format("{}: unknown mesh format '{}' (expected .obj, .ply, .off, .gltf, .glb, 0 A.D.'s .pmd or one of the {} formats of assimp, "
                             "such as .fbx, .dae, .x, .b3d, .iqm, .smd, .md5mesh)",
                             path.string(), extension, assimp_extensions().size()));
 }
