@@ -27,6 +27,7 @@ skinpose_add_tests(mesh_tests
   mesh/rig_test.cpp
   mesh/simplify_test.cpp
   mesh/subdivide_test.cpp
+  mesh/tear_repair_test.cpp
   mesh/subset_interpolation_test.cpp
   mesh/topology_test.cpp
   mesh/validate_test.cpp

@@ -89,6 +89,7 @@ void run_real_benchmark(const Options& options) {
   real.pairs_per_character = options.real_pairs;
   real.residual_smoothing = options.residual_smoothing;
   real.weight_diffusion = options.weight_diffusion;
+  real.repair_tears = options.repair_tears;
   real.fit = options.fit;
   const RealCharacterReport report = evaluate_real_characters(real);
   fmt::print("{}", format_real_report(report));
@@ -115,6 +116,7 @@ void add_eval_command(CLI::App& app) {
     int max_pairs = -1;
     int residual_smoothing = kDefaultResidualSmoothing;
     float weight_diffusion = kDefaultWeightDiffusion;
+    bool repair_tears = true;
     bool detect_facing = false;
     std::vector<double> noise_percent;
     bool noise_on_source = false;
@@ -134,6 +136,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--json", options->json, "also write the report as JSON");
   command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
   command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
+  command->add_flag("!--no-tear-repair", options->repair_tears, "as for transfer: leave the result torn where skinning tore it");
   command->add_flag("--detect-facing", options->detect_facing, "as for transfer: turn round a mesh whose rig faces away");
   command->add_option("--noise", options->noise_percent, "Gaussian noise on the reference, sigma in % of its height; several (0,0.5,1,2) sweep a curve")
       ->delimiter(',')
@@ -175,6 +178,7 @@ void add_eval_command(CLI::App& app) {
     evaluation.max_pairs = options->max_pairs;
     evaluation.residual_smoothing = options->residual_smoothing;
     evaluation.weight_diffusion = options->weight_diffusion;
+    evaluation.repair_tears = options->repair_tears;
     evaluation.detect_facing = options->detect_facing;
     evaluation.fit = options->fit;
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);

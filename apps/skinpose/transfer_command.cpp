@@ -57,6 +57,7 @@ void run_sequence(const Options& options) {
   sequence.smoothing_frames = options.smoothing;
   sequence.residual_smoothing = options.residual_smoothing;
   sequence.weight_diffusion = options.weight_diffusion;
+  sequence.repair_tears = options.repair_tears;
   sequence.fit.iterations = options.fit_iterations;
   sequence.fit.also_rolled = options.fit_rolls;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
@@ -79,6 +80,7 @@ void add_transfer_command(CLI::App& app) {
     float weight_diffusion = kDefaultWeightDiffusion;
     int fit_iterations = kDefaultFitIterations;
     bool fit_rolls = true;
+    bool repair_tears = true;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -98,6 +100,8 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--fit-iterations", options->fit_iterations,
                       "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));
+  command->add_flag("!--no-tear-repair", options->repair_tears,
+                    "leave the result as skinning posed it where it tore the surface (edges over 2x their rest length), not mended as-rigid-as-possible");
   command->add_flag("!--no-fit-rolls", options->fit_rolls,
                     "four-legged models: rig the meshes only as they lie, not also rolled a quarter turn each way to stand (about 3x faster)");
   command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
@@ -134,6 +138,7 @@ void add_transfer_command(CLI::App& app) {
     transfer.reference_name = options->reference;
     transfer.residual_smoothing = options->residual_smoothing;
     transfer.weight_diffusion = options->weight_diffusion;
+    transfer.repair_tears = options->repair_tears;
     transfer.fit.iterations = options->fit_iterations;
     transfer.fit.also_rolled = options->fit_rolls;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);

@@ -36,6 +36,7 @@ add_library(skinpose_mesh
   mesh/simplify.cpp
   mesh/subdivide.cpp
   mesh/subset_interpolation.cpp
+  mesh/tear_repair.cpp
   mesh/topology.cpp
   mesh/triangulate.cpp
   mesh/validate.cpp

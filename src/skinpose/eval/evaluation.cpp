@@ -92,6 +92,7 @@ PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOpt
   PoseTransferOptions options;
   options.residual_smoothing = evaluation.residual_smoothing;
   options.weight_diffusion = evaluation.weight_diffusion;
+  options.repair_tears = evaluation.repair_tears;
   options.fit = evaluation.fit;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
   options.source_frame.detect_facing = options.reference_frame.detect_facing = evaluation.detect_facing;

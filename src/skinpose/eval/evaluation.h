@@ -42,6 +42,7 @@ struct EvaluationOptions {
   int max_pairs = -1;                        ///< -1: all
   int residual_smoothing = kDefaultResidualSmoothing;  ///< PoseTransferOptions::residual_smoothing
   float weight_diffusion = kDefaultWeightDiffusion;  ///< PoseTransferOptions::weight_diffusion
+  bool repair_tears = true;                          ///< PoseTransferOptions::repair_tears
   bool detect_facing = false;  ///< FrameOptions::detect_facing, for both meshes
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< PoseTransferOptions::fit (0: the networks alone)
   /// Gaussian noise on the reference, the paper's Fig. 12: σ as a fraction of the reference's

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -157,6 +158,7 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
     transfer.source_frame = transfer.reference_frame = character.frame;
     transfer.residual_smoothing = options.residual_smoothing;
     transfer.weight_diffusion = options.weight_diffusion;
+    transfer.repair_tears = options.repair_tears;
     transfer.fit = options.fit;
     transfer.source_name = transfer.reference_name = options.characters[c].string();
     for (std::size_t p = 0; p < pairs[c].size(); ++p) {
@@ -170,6 +172,7 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
         const PoseTransferResult result = transfer_pose(*models[m], frames[a], frames[b], transfer);
         score.model_rms.push_back(rms_per_height(result.posed.vertices, frames[b].vertices, character.height));
         score.model_parts.push_back(part_integrity(frames[a], result.posed.vertices, frames[b].vertices, character.height));
+        if (std::getenv("DUMP")) { write_mesh(fmt::format("/tmp/dump/{}_{}_src.obj", c, p), frames[a]); write_mesh(fmt::format("/tmp/dump/{}_{}_res.obj", c, p), result.posed); write_mesh(fmt::format("/tmp/dump/{}_{}_tru.obj", c, p), frames[b]); }
         if (m == 0) {
           if (p == 0) report.pair_meshes.emplace_back();
           std::vector<Mesh>& meshes = report.pair_meshes.back();

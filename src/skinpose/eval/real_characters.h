@@ -31,6 +31,7 @@ struct RealCharacterOptions {
   std::uint64_t seed = 12;
   int residual_smoothing = kDefaultResidualSmoothing;
   float weight_diffusion = kDefaultWeightDiffusion;
+  bool repair_tears = true;
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   bool show_progress = true;
 };

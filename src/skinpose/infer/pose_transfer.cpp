@@ -13,6 +13,7 @@
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/mesh_parts.h"
+#include "skinpose/mesh/tear_repair.h"
 #include "skinpose/mesh/topology.h"
 #include "skinpose/mesh/weld.h"
 
@@ -150,11 +151,12 @@ JointPositions PreparedSource::canonical_joints() const { return state_->rig.joi
 
 Transforms PreparedSource::file_transforms(const Transforms& canonical) const { return from_canonical(state_->frame, canonical); }
 
-Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual) const {
+Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears) const {
   const State& s = *state_;
   const Vertices skinned = skin_vertices(s.welded.mesh.vertices, s.rig.vertex_joints, s.rig.vertex_weights, canonical_transforms);
   Vertices posed = skinned + s.interpolator->interpolate(kept_residual);
   make_parts_rigid(s.welded.mesh.vertices, posed, s.rigid_parts);
+  if (repair_tears) skinpose::repair_tears(s.welded.mesh, posed);
   Mesh out = s.file_mesh;
   out.vertices = from_canonical(s.frame, unweld(posed, s.welded.original_to_welded));
   return out;
@@ -296,7 +298,7 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
     if (!prepared || clearly_nearer(posed, frame)) prepared.emplace(std::move(copy)), frame = std::move(posed);
   }
   PoseTransferResult result;
-  result.posed = prepared->assemble(frame.transforms, frame.kept_residual);
+  result.posed = prepared->assemble(frame.transforms, frame.kept_residual, options.repair_tears);
   result.source_rig = prepared->file_rig();
   result.reference_rig = std::move(frame.reference_rig);
   result.transforms = prepared->file_transforms(frame.transforms);

@@ -48,6 +48,8 @@ struct PoseTransferOptions {
   /// Test-time pose fitting after the networks (iterations 0: off). When on, the result is
   /// the source's articulated LBS under the fitted transforms, without the network's residual.
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
+  /// Mend where skinning tore the result (mesh/tear_repair.h).
+  bool repair_tears = true;
 };
 
 struct PoseTransferResult {
@@ -87,8 +89,9 @@ class PreparedSource {
   JointPositions canonical_joints() const;
   /// Canonical-frame transforms → the file's frame.
   Transforms file_transforms(const Transforms& canonical) const;
-  /// The posed file mesh from canonical transforms and the residual at the kept vertices.
-  Mesh assemble(const Transforms& canonical_transforms, const Vertices& kept_residual) const;
+  /// The posed file mesh from canonical transforms and the residual at the kept vertices;
+  /// with `repair_tears`, mended where skinning tore it (mesh/tear_repair.h).
+  Mesh assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears) const;
 
   struct State;
   const State& state() const { return *state_; }

@@ -109,7 +109,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   SequenceResult result;
   result.raw_jitter_mm = joint_jitter_mm(posed_joints_per_frame(frames, rest));
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
-  for (const FramePose& f : smooth) result.frames.push_back(prepared.assemble(f.transforms, f.kept_residual));
+  for (const FramePose& f : smooth) result.frames.push_back(prepared.assemble(f.transforms, f.kept_residual, options.repair_tears));
   result.source_rig = prepared.file_rig();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));

@@ -22,6 +22,7 @@ struct SequenceOptions {
   double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
   int residual_smoothing = kDefaultResidualSmoothing;  ///< as PoseTransferOptions
   float weight_diffusion = kDefaultWeightDiffusion;    ///< as PoseTransferOptions
+  bool repair_tears = true;                            ///< as PoseTransferOptions
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< as PoseTransferOptions
   bool show_progress = true;
 };
