@@ -103,6 +103,7 @@ struct TransferKeywords {
   int fit_iterations = kDefaultFitIterations;
   float weight_diffusion = kDefaultWeightDiffusion;
   int residual_smoothing = kDefaultResidualSmoothing;
+  bool repair_tears = true;
 };
 
 class PyModel {
@@ -133,6 +134,7 @@ class PyModel {
     options.fit.iterations = keywords.fit_iterations;
     options.weight_diffusion = keywords.weight_diffusion;
     options.residual_smoothing = keywords.residual_smoothing;
+    options.repair_tears = keywords.repair_tears;
     return options;
   }
 
@@ -186,6 +188,7 @@ TransferKeywords keywords_of(const py::kwargs& kwargs) {
     else if (name == "fit_iterations") keywords.fit_iterations = value.cast<int>();
     else if (name == "weight_diffusion") keywords.weight_diffusion = value.cast<float>();
     else if (name == "residual_smoothing") keywords.residual_smoothing = value.cast<int>();
+    else if (name == "repair_tears") keywords.repair_tears = value.cast<bool>();
     else throw InvalidInputError(fmt::format("transfer: unknown option '{}'", name));
   }
   if (keywords.fit_iterations < 0) throw InvalidInputError("fit_iterations: expected >= 0");
@@ -222,6 +225,7 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
   options.fit = single.fit;
   options.weight_diffusion = single.weight_diffusion;
   options.residual_smoothing = single.residual_smoothing;
+  options.repair_tears = single.repair_tears;
   options.smoothing_frames = smoothing;
   options.show_progress = false;
   const std::vector<Mesh> posed = model.transfer_sequence(source, references, options);
@@ -292,7 +296,7 @@ PYBIND11_MODULE(skinpose, m) {
       .def("transfer", &transfer_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
            "The source posed like the reference, [V,3] in the source's vertex order. Options: up, front, meters_per_unit, "
            "reference_up, reference_front, reference_meters_per_unit (default: the source's), fit (bool) or fit_iterations, "
-           "weight_diffusion, residual_smoothing.")
+           "weight_diffusion, residual_smoothing, repair_tears (bool: mend where skinning tore the result, default True).")
       .def("transfer_sequence", &transfer_sequence_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("frames"),
            py::arg("smoothing") = 1.0,
            "The source posed like every frame, [T,V,3]. frames: (vertices, faces) pairs, or vertex arrays sharing the source's faces. "

@@ -125,6 +125,10 @@ def test_sequence_gives_one_posed_source_per_frame(model, pair):
     assert frames.shape == (2,) + source.vertices.shape and frames.dtype == np.float32
     single = model.transfer(source.vertices, source.faces, reference.vertices, reference.faces)
     assert np.abs(frames[0] - single).mean() < 0.005  # batched networks, same pose
+    # The mend of torn skin is on unless asked off, as in the CLI.
+    assert np.array_equal(model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, repair_tears=True), single)
+    raw = model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, repair_tears=False)
+    assert raw.shape == single.shape and np.isfinite(raw).all()
     assert np.abs(frames[1] - source.vertices).mean() < np.abs(frames[0] - source.vertices).mean()
 
 
