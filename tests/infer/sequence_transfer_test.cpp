@@ -1,10 +1,14 @@
 #include "skinpose/infer/sequence_transfer.h"
 
+#include <filesystem>
+
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "skinpose/io/animation.h"
 #include "skinpose/mesh/geometry.h"
+#include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "support/test_meshes.h"
 #include "support/tiny_forward_networks.h"
@@ -60,6 +64,27 @@ TEST(SequenceTransfer, SmoothingLowersJitter) {
   EXPECT_GT(result.raw_jitter_mm, 0.0);
   EXPECT_LT(result.jitter_mm, result.raw_jitter_mm);
   for (const Mesh& frame : result.frames) EXPECT_TRUE(frame.vertices.allFinite());
+}
+
+TEST(SequenceTransfer, TornSkinIsMendedUnderSmoothingAsInASingleTransfer) {
+  // assimp's BCN_Epileptic.X (BSD; assimp-testmodels, which scripts/setup.sh installs) posed
+  // like a later frame of its own animation: the shipped model tears its hands there.
+  const std::filesystem::path bcn = "/usr/share/assimp/models/X/BCN_Epileptic.X";
+  if (!std::filesystem::exists(bcn)) GTEST_SKIP() << "assimp-testmodels not installed (apt-get install assimp-testmodels)";
+  const AnimationFrames animation = sample_animation(bcn, 10, 0, 20);
+  const Mesh& source = animation.frames.front();
+  const std::vector<Mesh> still(3, animation.frames.back());  // a pose held: smoothing changes nothing
+  const std::vector<std::string> names(3, "still");
+  const std::unique_ptr<PoseNetworks> model = open_networks(SKINPOSE_DEFAULT_MODEL);
+  PoseTransferOptions torn;
+  torn.repair_tears = false;
+  const PoseTransferResult mended = transfer_pose(*model, source, still.front());
+  ASSERT_GT((transfer_pose(*model, source, still.front(), torn).posed.vertices - mended.posed.vertices).cwiseAbs().maxCoeff(), 1e-3f);
+  SequenceOptions options;
+  options.smoothing_frames = 1.5;
+  options.show_progress = false;
+  const SequenceResult result = transfer_sequence(*model, source, still, names, options);
+  for (const Mesh& frame : result.frames) EXPECT_LT((frame.vertices - mended.posed.vertices).cwiseAbs().maxCoeff(), 1e-4f);
 }
 
 TEST(SequenceTransfer, JitterOfAConstantVelocityIsZero) {

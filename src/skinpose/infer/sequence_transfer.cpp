@@ -1,5 +1,6 @@
 #include "skinpose/infer/sequence_transfer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -70,6 +71,34 @@ std::vector<FramePose> smoothed(const std::vector<FramePose>& frames, const Join
   return out;
 }
 
+/// Each frame mended where skinning tore it (mesh/tear_repair.h), the mend itself smoothed over
+/// frames like the pose: a patch that a frame's stretch crosses into would otherwise jump in
+/// and out from one frame to the next.
+std::vector<Mesh> assembled(const PreparedSource& prepared, const std::vector<FramePose>& frames, bool repair_tears, double sigma) {
+  std::vector<Mesh> out, mended;
+  for (const FramePose& f : frames) {
+    out.push_back(prepared.assemble(f.transforms, f.kept_residual, repair_tears && sigma <= 0));
+    if (repair_tears && sigma > 0) mended.push_back(prepared.assemble(f.transforms, f.kept_residual, true));
+  }
+  if (mended.empty()) return out;
+  const std::vector<double> window = gaussian_window(sigma);
+  const int radius = static_cast<int>(window.size() / 2);
+  const auto count = static_cast<int>(frames.size());
+  std::vector<Vertices> mend;
+  for (int t = 0; t < count; ++t) mend.push_back(mended[static_cast<std::size_t>(t)].vertices - out[static_cast<std::size_t>(t)].vertices);
+  for (int t = 0; t < count; ++t) {
+    double total = 0;
+    Vertices sum = Vertices::Zero(mend.front().rows(), 3);
+    for (int u = std::max(0, t - radius); u <= std::min(count - 1, t + radius); ++u) {
+      const double w = window[static_cast<std::size_t>(u - t + radius)];
+      total += w;
+      sum += static_cast<float>(w) * mend[static_cast<std::size_t>(u)];
+    }
+    out[static_cast<std::size_t>(t)].vertices += sum / static_cast<float>(total);
+  }
+  return out;
+}
+
 }  // namespace
 
 double joint_jitter_mm(const std::vector<JointPositions>& joints) {
@@ -109,7 +138,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   SequenceResult result;
   result.raw_jitter_mm = joint_jitter_mm(posed_joints_per_frame(frames, rest));
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
-  for (const FramePose& f : smooth) result.frames.push_back(prepared.assemble(f.transforms, f.kept_residual, options.repair_tears));
+  result.frames = assembled(prepared, smooth, options.repair_tears, options.smoothing_frames);
   result.source_rig = prepared.file_rig();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));

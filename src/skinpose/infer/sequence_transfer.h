@@ -5,7 +5,8 @@
 /// they are assembled. Smoothing acts on what varies smoothly in a motion: each joint's
 /// rotation (sign-aligned quaternions, weighted mean, renormalised), its posed position (the
 /// translation follows from it), and the residual over LBS — a Gaussian window over frames,
-/// truncated at 3σ and renormalised at the sequence ends. Jitter is the mean norm of the
+/// truncated at 3σ and renormalised at the sequence ends; so is the mend of torn skin
+/// (tear_repair.h), each frame's mend being what it moves. Jitter is the mean norm of the
 /// posed joints' second difference, |p(t+1) − 2p(t) + p(t−1)|, in millimetres per frame².
 
 #include <string>
