@@ -10,7 +10,7 @@ function(skinpose_add_tests name)
   set_property(GLOBAL APPEND PROPERTY skinpose_test_executables ${name})
 endfunction()
 
-skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/npz_test.cpp util/random_test.cpp)
+skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/json_file_test.cpp util/npz_test.cpp util/random_test.cpp)
 
 skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)

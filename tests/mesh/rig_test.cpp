@@ -38,6 +38,15 @@ TEST(Rig, JsonOfTheWrongShapeIsAParseErrorNeverTheJsonLibrarys) {
   EXPECT_THROW(read_rig(dir.write("overflow.json", "{\"format\": 9999E9999999999999999999999999999999}")), ParseError);
   EXPECT_THROW(read_rig(dir.write("array.json", "{\"format\": [1, 2], \"version\": {}}")), ParseError);
   EXPECT_THROW(read_rig(dir.write("list.json", "[1, 2, 3]")), ParseError);
+  // A joint index or parent no int holds (fuzz/corpus/rig_json/regression-crash-0405…): cast, it was undefined behaviour.
+  const std::string rig = R"({"format":"skinpose-rig","version":1,"joint_names":["root","tip"],"joint_parents":[-1,0],"joints":[[0,0,0],[0,1,0]],)"
+                          R"("vertex_joints":[[JOINT,1]],"vertex_weights":[[0.25,0.75]]})";
+  for (const std::string joint : {"19000000139052983700", "4294967296", "1e300"}) {
+    std::string text = rig;
+    text.replace(text.find("JOINT"), 5, joint);
+    const auto path = dir.write("huge.json", text);
+    EXPECT_TRUE(test::starts_with(test::error_message<ParseError>([&] { read_rig(path); }), path.string() + ": malformed rig")) << joint;
+  }
 }
 
 TEST(Rig, ValidationNamesTheProblem) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/util/error.h"
+#include "skinpose/util/json_file.h"
 
 namespace skinpose {
 
@@ -66,7 +67,7 @@ nlohmann::json skeleton_to_json(const Skeleton& skeleton) {
 Skeleton skeleton_from_json(const nlohmann::json& json) {
   try {
     return Skeleton(json.at("family").get<std::string>(), json.at("joint_names").get<std::vector<std::string>>(),
-                    json.at("joint_parents").get<std::vector<int>>());
+                    json_ints(json.at("joint_parents")));
   } catch (const nlohmann::json::exception& error) {
     throw InvalidInputError(fmt::format("skeleton: {}", error.what()));
   }

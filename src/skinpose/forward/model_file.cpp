@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "skinpose/util/fingerprint.h"
+#include "skinpose/util/json_file.h"
 #include "skinpose/util/npz.h"
 #include "skinpose/util/zip_archive.h"
 
@@ -86,7 +87,7 @@ ModelFile read_model_file(const std::filesystem::path& path) {
   std::string stored_fingerprint;
   try {
     const nlohmann::json header = nlohmann::json::parse(header_entry->second);
-    const int format = header.at("format_version").get<int>();
+    const int format = json_int(header.at("format_version"));
     if (format != kModelFormatVersion) {
       throw InvalidInputError(fmt::format("{}: model format version {}, this skinpose reads version {}", source, format, kModelFormatVersion));
     }

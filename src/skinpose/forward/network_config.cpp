@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/util/error.h"
+#include "skinpose/util/json_file.h"
 
 namespace skinpose {
 
@@ -20,7 +21,7 @@ namespace {
 Skeleton config_skeleton(const nlohmann::json& json) {
   if (json.contains("skeleton")) return skeleton_from_json(json.at("skeleton"));
   const auto names = json.at("joint_names").get<std::vector<std::string>>();
-  const auto parents = json.at("joint_parents").get<std::vector<int>>();
+  const auto parents = json_ints(json.at("joint_parents"));
   if (names != human_skeleton().joint_names() || parents != human_skeleton().joint_parents()) {
     throw InvalidInputError("network config: no skeleton, and its joints are not the human skeleton's");
   }
@@ -52,16 +53,16 @@ NetworkConfig config_from_json(const nlohmann::json& json) {
   NetworkConfig c;
   try {
     c.skeleton = config_skeleton(json);
-    c.network_vertices = json.at("network_vertices").get<int>();
-    c.knn = json.at("knn").get<int>();
-    c.sparse_top_k = json.at("sparse_top_k").get<int>();
-    c.rig_widths = json.at("rig_widths").get<std::vector<int>>();
-    c.rig_global_width = json.at("rig_global_width").get<int>();
-    c.rig_head_width = json.at("rig_head_width").get<int>();
-    c.joint_skeleton_widths = json.at("joint_skeleton_widths").get<std::vector<int>>();
-    c.transfer_widths = json.at("transfer_widths").get<std::vector<int>>();
-    c.transfer_skeleton_widths = json.at("transfer_skeleton_widths").get<std::vector<int>>();
-    c.decoder_width = json.at("decoder_width").get<int>();
+    c.network_vertices = json_int(json.at("network_vertices"));
+    c.knn = json_int(json.at("knn"));
+    c.sparse_top_k = json_int(json.at("sparse_top_k"));
+    c.rig_widths = json_ints(json.at("rig_widths"));
+    c.rig_global_width = json_int(json.at("rig_global_width"));
+    c.rig_head_width = json_int(json.at("rig_head_width"));
+    c.joint_skeleton_widths = json_ints(json.at("joint_skeleton_widths"));
+    c.transfer_widths = json_ints(json.at("transfer_widths"));
+    c.transfer_skeleton_widths = json_ints(json.at("transfer_skeleton_widths"));
+    c.decoder_width = json_int(json.at("decoder_width"));
     c.transfer_prior = json.value("transfer_prior", std::string("source"));  // absent in files before it existed
     const auto& ablation = json.at("ablation");
     c.ablation.plain_softmax = ablation.at("plain_softmax").get<bool>();

@@ -119,7 +119,7 @@ Rig read_rig(const std::filesystem::path& path) {
   Rig rig;
   try {
     rig.joint_names = json.at("joint_names").get<std::vector<std::string>>();
-    rig.joint_parents = json.at("joint_parents").get<std::vector<int>>();
+    rig.joint_parents = json_ints(json.at("joint_parents"));
     const auto& joints = json.at("joints");
     rig.joints.resize(static_cast<Eigen::Index>(joints.size()), 3);
     for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -136,7 +136,7 @@ Rig read_rig(const std::filesystem::path& path) {
         throw InvalidInputError(fmt::format("{}: vertex {} has a different number of influences", source, v));
       }
       for (std::size_t k = 0; k < slots; ++k) {
-        rig.vertex_joints(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(k)) = vertex_joints.at(v).at(k).get<int>();
+        rig.vertex_joints(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(k)) = json_int(vertex_joints.at(v).at(k));
         rig.vertex_weights(static_cast<Eigen::Index>(v), static_cast<Eigen::Index>(k)) = vertex_weights.at(v).at(k).get<float>();
       }
     }

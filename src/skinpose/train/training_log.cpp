@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/util/atomic_file.h"
+#include "skinpose/util/json_file.h"
 
 namespace skinpose {
 
@@ -16,8 +17,12 @@ void trim_training_log(const std::filesystem::path& log, const std::vector<int>&
   std::ifstream in(log);
   for (std::string line; std::getline(in, line);) {
     const nlohmann::json json = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (json.is_discarded() || !json.contains("stage") || !json.contains("step")) continue;  // cut short by a kill
-    const auto stage = std::find(stages.begin(), stages.end(), json["stage"].get<int>());
+    // A line cut short by a kill, or one that is not ours, is passed over.
+    if (json.is_discarded() || !json.contains("stage") || !json.contains("step") || !json["stage"].is_number_integer() ||
+        !json["step"].is_number_integer()) {
+      continue;
+    }
+    const auto stage = std::find(stages.begin(), stages.end(), json_int(json["stage"]));
     const auto index = static_cast<long long>(stage - stages.begin());
     const long long step = json["step"].get<long long>();
     if (index > position.stage_index || (index == position.stage_index && step > position.step)) break;  // after the checkpoint

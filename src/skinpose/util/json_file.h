@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,5 +19,14 @@ nlohmann::json read_json_file(const std::filesystem::path& path);
 std::string string_field(const nlohmann::json& json, const std::string& key, const std::string& fallback = "");
 /// `json[key]` when `json` is an object and the field an integer; otherwise `fallback`.
 long long integer_field(const nlohmann::json& json, const std::string& key, long long fallback = 0);
+
+/// `value` as an int, as the JSON library's get<int>() reads it (a float is cut to a whole
+/// number), but checked: a number outside int's range, or anything that is not a number,
+/// throws the library's type_error, which readers catch and name the file with. get<int>()
+/// itself casts any float, and a float past int's range is undefined behaviour (the rig_json
+/// fuzzer's finding: a joint index of 1.9e19).
+int json_int(const nlohmann::json& value);
+/// An array of them.
+std::vector<int> json_ints(const nlohmann::json& array);
 
 }  // namespace skinpose
