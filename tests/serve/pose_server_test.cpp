@@ -259,10 +259,13 @@ long resident_kilobytes() {
   return -1;
 }
 
-TEST(PoseServer, BadTrafficNeitherCrashesItNorKeepsOtherClientsOut) {
+TEST(PoseServer, StalledClientsKeepNoOtherClientOut) {
   ServerOptions options;
   options.port = 0;
-  options.timeout = std::chrono::seconds(3);
+  // Long, so that clients kept waiting behind the stalled connections would wait it out (the
+  // stalled ones are closed at the end, not timed out); at 3 s a loaded CI machine took 7.8 s
+  // to serve the 100 clients with nothing in the way.
+  options.timeout = std::chrono::seconds(30);
   PoseServer server(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
   const int port = server.bind();
   std::thread serving([&server] { server.run(); });
@@ -282,7 +285,7 @@ TEST(PoseServer, BadTrafficNeitherCrashesItNorKeepsOtherClientsOut) {
   for (int i = 0; i < 100; ++i) {
     clients.emplace_back([&served, port] {
       httplib::Client client("127.0.0.1", port);
-      client.set_read_timeout(20);
+      client.set_read_timeout(40);
       const auto result = client.Get("/health");
       if (result && result->status == 200) ++served;
     });
@@ -290,7 +293,21 @@ TEST(PoseServer, BadTrafficNeitherCrashesItNorKeepsOtherClientsOut) {
   for (std::thread& client : clients) client.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_EQ(served.load(), 100);
-  EXPECT_LT(seconds, static_cast<double>(options.timeout.count())) << "clients waited behind the stalled connections";
+  EXPECT_LT(seconds, 0.5 * static_cast<double>(options.timeout.count())) << "clients waited behind the stalled connections";
+  stalled.clear();
+  EXPECT_LT(resident_kilobytes() - before, 100 * 1024) << "KB grown";
+  server.stop();
+  serving.join();
+}
+
+TEST(PoseServer, MalformedRequestsAndAHugeUploadAreAnsweredNeverACrash) {
+  ServerOptions options;
+  options.port = 0;
+  options.timeout = std::chrono::seconds(3);  // the 413 comes once the body's read gives up
+  PoseServer server(open_forward_networks(SKINPOSE_DEFAULT_MODEL), options);
+  const int port = server.bind();
+  std::thread serving([&server] { server.run(); });
+  const long before = resident_kilobytes();
   // Malformed HTTP and a declared 1 TB upload get an answer (or a close), never a crash.
   for (int i = 0; i < 10; ++i) {
     const RawConnection garbage(port);
@@ -305,8 +322,12 @@ TEST(PoseServer, BadTrafficNeitherCrashesItNorKeepsOtherClientsOut) {
     huge.send("POST /transfer HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: multipart/form-data; boundary=x\r\nContent-Length: 1099511627776\r\n\r\n--x\r\n");
     EXPECT_EQ(huge.answer().substr(0, 12), "HTTP/1.1 413");
   }
-  stalled.clear();
   EXPECT_LT(resident_kilobytes() - before, 100 * 1024) << "KB grown";
+  // The server still serves.
+  httplib::Client client("127.0.0.1", port);
+  const auto health = client.Get("/health");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
   server.stop();
   serving.join();
 }
