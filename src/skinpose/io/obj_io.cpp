@@ -40,11 +40,7 @@ std::vector<MeshObject> obj_objects(std::vector<MeshObject> starts, const Mesh& 
     object.name = kept == std::string::npos ? fmt::format("object_{}", o) : object.name.substr(kept, object.name.find_last_not_of(" \t\r") - kept + 1);
     if (object.vertex_count > 0 || object.triangle_count > 0) objects.push_back(std::move(object));
   }
-  Mesh tiled;
-  tiled.vertices.resize(mesh.vertex_count(), 3);
-  tiled.triangles = mesh.triangles;
-  tiled.objects = objects;
-  if (objects.size() < 2 || !objects_problem(tiled).empty()) return {};
+  if (objects.size() < 2 || !objects_problem(objects, mesh.vertex_count(), mesh.triangles).empty()) return {};
   return objects;
 }
 

@@ -60,22 +60,22 @@ void validate_skin(const Skin& skin, int vertex_count, const std::string& source
 
 }  // namespace
 
-std::string objects_problem(const Mesh& mesh) {
+std::string objects_problem(const std::vector<MeshObject>& objects, int vertex_count, const Triangles& triangles) {
   long long next_vertex = 0, next_triangle = 0;  // summed as read: no overflow on a wild count
-  for (const MeshObject& object : mesh.objects) {
+  for (const MeshObject& object : objects) {
     if (object.first_vertex != next_vertex || object.first_triangle != next_triangle || object.vertex_count < 0 || object.triangle_count < 0) {
       return fmt::format("object '{}' does not follow the one before it", object.name);
     }
     next_vertex += object.vertex_count;
     next_triangle += object.triangle_count;
-    if (next_vertex > mesh.vertex_count() || next_triangle > mesh.triangle_count()) {
-      return fmt::format("object '{}' reaches past the mesh's {} vertices and {} triangles", object.name, mesh.vertex_count(), mesh.triangle_count());
+    if (next_vertex > vertex_count || next_triangle > triangles.rows()) {
+      return fmt::format("object '{}' reaches past the mesh's {} vertices and {} triangles", object.name, vertex_count, triangles.rows());
     }
-    const auto own = mesh.triangles.middleRows(object.first_triangle, object.triangle_count).array();
+    const auto own = triangles.middleRows(object.first_triangle, object.triangle_count).array();
     if ((own < object.first_vertex).any() || (own >= next_vertex).any()) return fmt::format("object '{}' has a triangle on another object's vertices", object.name);
   }
-  if (!mesh.objects.empty() && (next_vertex != mesh.vertex_count() || next_triangle != mesh.triangle_count())) {
-    return fmt::format("the objects hold {} of {} vertices and {} of {} triangles", next_vertex, mesh.vertex_count(), next_triangle, mesh.triangle_count());
+  if (!objects.empty() && (next_vertex != vertex_count || next_triangle != triangles.rows())) {
+    return fmt::format("the objects hold {} of {} vertices and {} of {} triangles", next_vertex, vertex_count, next_triangle, triangles.rows());
   }
   return {};
 }
@@ -113,7 +113,7 @@ void validate_mesh(const Mesh& mesh, const std::string& source) {
     }
   }
   if (mesh.skin) validate_skin(*mesh.skin, vertex_count, source);
-  if (const std::string problem = objects_problem(mesh); !problem.empty()) throw InvalidInputError(fmt::format("{}: {}", source, problem));
+  if (const std::string problem = objects_problem(mesh.objects, mesh.vertex_count(), mesh.triangles); !problem.empty()) throw InvalidInputError(fmt::format("{}: {}", source, problem));
 }
 
 }  // namespace skinpose

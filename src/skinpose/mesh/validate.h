@@ -18,9 +18,10 @@ inline constexpr long long kMaxVertexCount = 5'000'000;
 /// Degenerate triangles are legal (see count_degenerate_triangles).
 void validate_mesh(const Mesh& mesh, const std::string& source);
 
-/// What is wrong with the mesh's objects (Mesh::objects), or empty when they tile its
-/// vertices and triangles in order and each object's triangles use only its own vertices.
-std::string objects_problem(const Mesh& mesh);
+/// What is wrong with a mesh's objects (Mesh::objects) for a mesh of `vertex_count` vertices
+/// and `triangles`, or empty when they tile its vertices and triangles in order and each
+/// object's triangles use only its own vertices.
+std::string objects_problem(const std::vector<MeshObject>& objects, int vertex_count, const Triangles& triangles);
 
 /// Throws InvalidInputError when `count` exceeds kMaxVertexCount.
 void check_vertex_count(long long count, const std::string& source);
