@@ -5,9 +5,11 @@
 
 #include "apps/cli_run.h"
 #include "skinpose/forward/model_file.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/io/ply_io.h"
 #include "skinpose/util/read_file.h"
+#include "support/hand_written_gltf.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
 
@@ -118,6 +120,27 @@ TEST(Cli, ConvertRewritesAMeshInAnotherFormat) {
   EXPECT_TRUE(converted.triangles == original.triangles);
   EXPECT_LT((converted.vertices - original.vertices).cwiseAbs().maxCoeff(), 1e-6f);
   expect_one_line_error(run_cli(dir, fmt::format("convert '{}' '{}'", dir.path("in.obj").string(), dir.path("out.xyz").string())), "out.xyz");
+}
+
+// The arm's "bend" turns its elbow 90° over 1 s: --time writes the frame playback gives at
+// that time, and a time past the end, or a file without animation, is a one-line error.
+TEST(Cli, ConvertWritesTheFrameOfAnAnimationAtATime) {
+  test::ScratchDir dir;
+  const auto arm = dir.write("arm.gltf", test::HandWrittenSkin().json(/*animated=*/true));
+  const AnimationFrames played = sample_animation(arm, 4);  // 0, 0.25, …, 1 s
+  ASSERT_EQ(played.frames.size(), 5u);
+  for (const auto& [time, frame] : {std::pair{"0.75", 3}, std::pair{"0", 0}, std::pair{"1", 4}}) {
+    const CliRun run = run_cli(dir, fmt::format("convert '{}' '{}' --time {}", arm.string(), dir.path("frame.obj").string(), time));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const Mesh written = read_mesh(dir.path("frame.obj"));
+    EXPECT_LT((written.vertices - played.frames[static_cast<std::size_t>(frame)].vertices).cwiseAbs().maxCoeff(), 1e-5f) << "at " << time << " s";
+  }
+  EXPECT_GT((read_mesh(dir.path("frame.obj")).vertices - read_mesh(arm).vertices).cwiseAbs().maxCoeff(), 0.5f);  // the elbow has turned
+  expect_one_line_error(run_cli(dir, fmt::format("convert '{}' '{}' --time 1.5", arm.string(), dir.path("late.obj").string())), "past the end");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("late.obj")));
+  write_mesh(dir.path("still.obj"), test::cube());
+  expect_one_line_error(run_cli(dir, fmt::format("convert '{}' '{}' --time 0", dir.path("still.obj").string(), dir.path("out.obj").string())), "still.obj");
+  expect_one_line_error(run_cli(dir, fmt::format("convert '{}' '{}' --animation 1", arm.string(), dir.path("out.obj").string())), "--time");
 }
 
 TEST(Cli, BadArgumentsAreOneLineErrors) {

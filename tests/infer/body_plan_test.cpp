@@ -37,11 +37,11 @@ TEST(BodyPlan, AModelsPlanSetsTheUnitsAndTheFrontItsBodiesReadBy) {
   given.detect_axes = true;
   const FrameOptions animal = with_body_plan(given, NetworkConfig::standard(quadruped_skeleton()));
   EXPECT_EQ(animal.stance, Stance::four_legged);
-  EXPECT_EQ(animal.body_areas.high, kQuadrupedAreas.high);
+  EXPECT_EQ(animal.body_sizes.high_area, kQuadrupedSizes.high_area);
   EXPECT_TRUE(animal.detect_axes);  // the rest as given
   const FrameOptions person = with_body_plan(animal, NetworkConfig::standard());
   EXPECT_EQ(person.stance, Stance::upright);
-  EXPECT_EQ(person.body_areas.high, kHumanAreas.high);
+  EXPECT_EQ(person.body_sizes.high_area, kHumanSizes.high_area);
 }
 
 TEST(BodyPlan, AModelRefusesAMeshOfTheOtherPlanAndTakesTheRest) {

@@ -10,27 +10,58 @@ namespace skinpose {
 namespace {
 
 TEST(CanonicalUnits, TellsMetersCentimetersMillimetersFromAPersonsArea) {
-  EXPECT_EQ(meters_per_unit_from_area(1.8), 1.0f);           // an adult in meters
-  EXPECT_EQ(meters_per_unit_from_area(0.5), 1.0f);           // a child
-  EXPECT_EQ(meters_per_unit_from_area(1.8e4), 0.01f);        // cm
-  EXPECT_EQ(meters_per_unit_from_area(1.8e6), 0.001f);       // mm
-  EXPECT_EQ(meters_per_unit_from_area(180.0), 0.1f);         // MakeHuman's decimeters
-  EXPECT_EQ(meters_per_unit_from_area(577.0), 0.1f);         // a blocky figure of boxes, 17 dm tall
-  EXPECT_NEAR(meters_per_unit_from_area(1e10), std::sqrt(1.7 / 1e10), 1e-9);  // nothing fits: an adult's area
+  EXPECT_EQ(meters_per_unit_from_size(1.8, 1.75), 1.0f);           // an adult in meters
+  EXPECT_EQ(meters_per_unit_from_size(0.5, 1.1), 1.0f);            // a child
+  EXPECT_EQ(meters_per_unit_from_size(1.8e4, 175.0), 0.01f);       // cm
+  EXPECT_EQ(meters_per_unit_from_size(1.8e4, 120.0), 0.01f);       // cm, sitting
+  EXPECT_EQ(meters_per_unit_from_size(1.8e6, 1750.0), 0.001f);     // mm
+  EXPECT_EQ(meters_per_unit_from_size(180.0, 17.5), 0.1f);         // MakeHuman's decimeters
+  EXPECT_EQ(meters_per_unit_from_size(577.0, 17.0), 0.1f);         // a blocky figure of boxes, 17 dm tall
+  EXPECT_NEAR(meters_per_unit_from_size(1e10, 1e5), std::sqrt(1.7 / 1e10), 1e-9);  // nothing fits: an adult's area
+}
+
+// Minetest's armoured player: shells over every box, a shield and a wielded item give its
+// 18 dm body 6162 dm², which centimeters would fit (0.62 m², 18 cm tall); the extent says dm.
+TEST(CanonicalUnits, AFigureWhoseShellsMultiplyItsAreaIsReadByItsExtent) {
+  EXPECT_EQ(meters_per_unit_from_size(6162.0, 18.0), 0.1f);
+  EXPECT_EQ(meters_per_unit_from_size(6162.0, 14.06), 0.1f);        // sitting
+  EXPECT_EQ(meters_per_unit_from_size(6162.0e2, 180.0), 0.01f);     // in cm
+  EXPECT_EQ(meters_per_unit_from_size(1.8e4, 90.0), 0.01f);         // one surface crouching (ratio 2.2): the area
+  EXPECT_EQ(meters_per_unit_from_size(1.7, 8.0), 1.0f);             // a body holding a long pole: the area still tells
+  EXPECT_NEAR(meters_per_unit_from_size(1e4, 4.0), 1.7 / 4.0, 1e-6);  // layered, and no unit fits its extent: 1.7 m
+}
+
+// Twelve shells, one over the other, of a 1.8 m box: 12 times its area, which decimeters
+// would fit; the extent says meters, and the frame's line says why.
+TEST(CanonicalUnits, ALayeredMeshIsReadByItsExtentAndTheFrameSaysSo) {
+  const Mesh box = test::cube();
+  Mesh shells;
+  shells.vertices.resize(12 * box.vertex_count(), 3);
+  shells.triangles.resize(12 * box.triangle_count(), 3);
+  for (int k = 0; k < 12; ++k) {
+    const float size = 1.8f * (1.0f + 0.004f * static_cast<float>(k));
+    shells.vertices.middleRows(k * box.vertex_count(), box.vertex_count()) = (size * box.vertices).array() - 0.5f * size;
+    shells.triangles.middleRows(k * box.triangle_count(), box.triangle_count()) = box.triangles.array() + k * box.vertex_count();
+  }
+  EXPECT_EQ(canonical_frame(shells, FrameOptions{}, "shells.obj").scale, 1.0f);
+  EXPECT_NE(describe_frame(shells, FrameOptions{}, "shells.obj").find("1 m per unit (from the extent: the area is of layers"), std::string::npos)
+      << describe_frame(shells, FrameOptions{}, "shells.obj");
+  EXPECT_NE(describe_frame(box, FrameOptions{}, "box.obj").find("(from the area)"), std::string::npos);
 }
 
 TEST(CanonicalUnits, AnAnimalsAreaIsReadAgainstAnimalsAreas) {
-  EXPECT_EQ(meters_per_unit_from_area(7.5, kQuadrupedAreas), 1.0f);  // a cow in meters
-  EXPECT_NE(meters_per_unit_from_area(7.5), 1.0f);                   // as a human it would not be
-  EXPECT_EQ(meters_per_unit_from_area(7.5e4, kQuadrupedAreas), 0.01f);
-  EXPECT_NEAR(meters_per_unit_from_area(0.15, kQuadrupedAreas), std::sqrt(2.9 / 0.15), 1e-5);  // a house cat: to a dog's size
+  EXPECT_EQ(meters_per_unit_from_size(7.5, 3.2, kQuadrupedSizes), 1.0f);  // a cow in meters
+  EXPECT_NE(meters_per_unit_from_size(7.5, 3.2), 1.0f);                   // as a human it would not be
+  EXPECT_EQ(meters_per_unit_from_size(7.5e4, 320.0, kQuadrupedSizes), 0.01f);
+  EXPECT_NEAR(meters_per_unit_from_size(0.15, 0.5, kQuadrupedSizes), std::sqrt(2.9 / 0.15), 1e-5);  // a house cat: to a dog's size
 }
 
 TEST(CanonicalUnits, TellsUnitsFromAPointCloudsHeight) {
-  EXPECT_EQ(meters_per_unit_from_height(1.75), 1.0f);
-  EXPECT_EQ(meters_per_unit_from_height(175.0), 0.01f);
-  EXPECT_EQ(meters_per_unit_from_height(1750.0), 0.001f);
-  EXPECT_EQ(meters_per_unit_from_height(17.5), 0.1f);
+  EXPECT_EQ(meters_per_unit_from_extent(1.75), 1.0f);
+  EXPECT_EQ(meters_per_unit_from_extent(175.0), 0.01f);
+  EXPECT_EQ(meters_per_unit_from_extent(1750.0), 0.001f);
+  EXPECT_EQ(meters_per_unit_from_extent(17.5), 0.1f);
+  EXPECT_EQ(meters_per_unit_from_extent(4.0, kQuadrupedSizes), 1.0f);  // a horse nose to tail; a person would not be
 }
 
 TEST(CanonicalUnits, RotationToCanonicalTakesUpAndFrontWhereTheyBelong) {

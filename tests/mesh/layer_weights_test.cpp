@@ -1,5 +1,6 @@
 #include "skinpose/mesh/layer_weights.h"
 
+#include <cmath>
 #include <tuple>
 #include <vector>
 
@@ -60,6 +61,9 @@ TEST(PointGrid, FindsTheNearestPointAsBruteForceDoes) {
     const PointGrid::Nearest found = grid.nearest(p);
     EXPECT_EQ(found.index, brute);
     EXPECT_FLOAT_EQ(found.squared, squared);
+    const float distance = std::sqrt(squared);
+    EXPECT_EQ(grid.nearest(p, distance * 1.01f).index, brute);  // within reach: the same point
+    EXPECT_EQ(grid.nearest(p, distance * 0.99f).index, -1);     // beyond it: none
   }
 }
 
@@ -91,6 +95,25 @@ TEST(LayerWeights, AShellOnTheBodyTakesItsWeightsAndAPartReachingAwayKeepsItsOwn
   EXPECT_EQ(untouched, own_joints);
   JointIndices wrong(3, 2);
   EXPECT_THROW(give_layers_the_weights_beneath(mesh, 0.05f, wrong, weights), InvalidInputError);
+}
+
+// Minetest's figures: boxes of 8 corners. An arm hanging flush against the trunk has half its
+// corners on it but one side of six; a shell around the trunk's top half lies on it with all
+// but its bottom, which is inside.
+TEST(LayerWeights, ABoxFiguresArmAgainstItsTrunkIsNoLayerAndAShellOverItIs) {
+  const Mesh box = test::cube();
+  Mesh shell = box;
+  shell.vertices = (shell.vertices.array().rowwise() * Eigen::Array3f(1.02f, 0.5f, 1.02f).transpose()).matrix();
+  const Mesh figure = joined({{box, 1.0f, {0, 0, 0}}, {box, 0.4f, {1.0f, 0.3f, 0.3f}}, {shell, 1.0f, {-0.01f, 0.51f, -0.01f}}});
+  JointIndices joints(figure.vertex_count(), 1);
+  JointWeights weights = JointWeights::Ones(figure.vertex_count(), 1);
+  for (Eigen::Index v = 0; v < figure.vertex_count(); ++v) joints(v, 0) = static_cast<std::int32_t>(v);
+  const JointIndices own = joints;
+  const LayeredParts layered = give_layers_the_weights_beneath(figure, 0.03f, joints, weights);
+  EXPECT_EQ(layered.parts, 1);
+  EXPECT_EQ(layered.vertices, 8);
+  EXPECT_EQ(joints.middleRows(8, 8), own.middleRows(8, 8));  // the arm keeps its own
+  for (const int top : {2, 3, 6, 7}) EXPECT_EQ(joints(16 + top, 0), own(top, 0)) << top;  // the shell's top corners: the trunk's beneath
 }
 
 }  // namespace

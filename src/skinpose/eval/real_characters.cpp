@@ -48,7 +48,7 @@ Character load_character(const std::filesystem::path& path, double frames_per_se
   const Orientation orientation = resolve_orientation(rest, detect);
   character.frame.up = orientation.up;
   character.frame.front = orientation.front;
-  character.frame.meters_per_unit = meters_per_unit_from_area(surface_area(rest), detect.body_areas);
+  character.frame.meters_per_unit = meters_per_unit_from_size(surface_area(rest), bounding_box(rest.vertices).extent().maxCoeff(), detect.body_sizes);
   const Vertices canonical = to_canonical(canonical_frame(rest, character.frame, path.string()), rest.vertices);
   character.height = (canonical.col(1).maxCoeff() - canonical.col(1).minCoeff()) / character.frame.meters_per_unit;
   character.animation = sample_animation(path, frames_per_second, 0, kMaxFrames);

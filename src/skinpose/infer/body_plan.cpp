@@ -73,7 +73,7 @@ void require_body_plan(const Mesh& mesh, const NetworkConfig& config, const std:
 }
 
 FrameOptions with_body_plan(FrameOptions options, BodyPlan plan) {
-  options.body_areas = plan == BodyPlan::quadruped ? kQuadrupedAreas : kHumanAreas;
+  options.body_sizes = plan == BodyPlan::quadruped ? kQuadrupedSizes : kHumanSizes;
   options.stance = plan == BodyPlan::quadruped ? Stance::four_legged : Stance::upright;
   return options;
 }

@@ -1,6 +1,7 @@
 #include "skinpose/mesh/canonical_frame.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <string>
@@ -43,22 +44,26 @@ Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
   return r;
 }
 
-float meters_per_unit_from_area(double surface_area, const BodyAreas& areas) {
+/// Meters, centimeters, millimeters, decimeters and inches, in the order a file's units are tried.
+constexpr std::array<double, 5> kUnits{1.0, 0.01, 0.001, 0.1, 0.0254};
+
+float meters_per_unit_from_size(double surface_area, double extent, const BodySizes& sizes) {
   if (!(surface_area > 0) || !std::isfinite(surface_area)) return 1.0f;
-  for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
+  if (extent > 0 && surface_area > kLayeredAreaRatio * extent * extent) return meters_per_unit_from_extent(extent, sizes);
+  for (const double unit : kUnits) {
     const double square_meters = surface_area * unit * unit;
-    if (square_meters >= areas.low && square_meters <= areas.high) return static_cast<float>(unit);
+    if (square_meters >= sizes.low_area && square_meters <= sizes.high_area) return static_cast<float>(unit);
   }
-  return static_cast<float>(std::sqrt(areas.typical / surface_area));
+  return static_cast<float>(std::sqrt(sizes.typical_area / surface_area));
 }
 
-float meters_per_unit_from_height(double extent) {
+float meters_per_unit_from_extent(double extent, const BodySizes& sizes) {
   if (!(extent > 0) || !std::isfinite(extent)) return 1.0f;
-  for (const double unit : {1.0, 0.01, 0.001, 0.1, 0.0254}) {
+  for (const double unit : kUnits) {
     const double meters = extent * unit;
-    if (meters >= 0.5 && meters <= 2.5) return static_cast<float>(unit);
+    if (meters >= sizes.low_extent && meters <= sizes.high_extent) return static_cast<float>(unit);
   }
-  return static_cast<float>(1.7 / extent);
+  return static_cast<float>(sizes.typical_extent / extent);
 }
 
 Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options) {
@@ -81,11 +86,23 @@ Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options) {
   return out;
 }
 
+namespace {
+
+/// What told canonical_frame the mesh's units.
+std::string_view units_evidence(const Mesh& mesh, const FrameOptions& options) {
+  if (options.meters_per_unit > 0) return "as given";
+  if (mesh.triangle_count() == 0) return "from the extent";
+  const double extent = bounding_box(mesh.vertices).extent().maxCoeff();
+  return surface_area(mesh) > kLayeredAreaRatio * extent * extent ? "from the extent: the area is of layers over the body" : "from the area";
+}
+
+}  // namespace
+
 std::string describe_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
   const Orientation orientation = resolve_orientation(mesh, options);
   const CanonicalFrame frame = canonical_frame(mesh, options, name);
   return fmt::format("{}: up {}, front {} ({}); {:g} m per unit ({})", name, axis_name(orientation.up), axis_name(orientation.front),
-                     orientation.evidence, frame.scale, options.meters_per_unit > 0 ? "as given" : mesh.triangle_count() > 0 ? "from the area" : "from the height");
+                     orientation.evidence, frame.scale, units_evidence(mesh, options));
 }
 
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name) {
@@ -97,11 +114,11 @@ CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, co
   } else if (mesh.triangle_count() > 0) {
     const double area = surface_area(mesh);
     if (!(area > 0)) throw InvalidInputError(fmt::format("{}: no surface area to tell its units from (give --meters-per-unit)", name));
-    frame.scale = meters_per_unit_from_area(area, options.body_areas);
+    frame.scale = meters_per_unit_from_size(area, bounding_box(mesh.vertices).extent().maxCoeff(), options.body_sizes);
   } else {
     const double extent = mesh.vertex_count() > 0 ? bounding_box(mesh.vertices).extent().maxCoeff() : 0.0;
     if (!(extent > 0)) throw InvalidInputError(fmt::format("{}: all points in one place; no size to tell its units from", name));
-    frame.scale = meters_per_unit_from_height(extent);
+    frame.scale = meters_per_unit_from_extent(extent, options.body_sizes);
   }
   return frame;
 }

@@ -32,29 +32,41 @@ struct CanonicalFrame {
 /// The frame of vertices [V,3] (V > 0) whose up axis is `up`: the bounding-box centre.
 CanonicalFrame canonical_frame(const Vertices& vertices, Axis up = Axis::positive_y);
 
-/// The surface areas (m²) bodies of one plan have, to read a file's units from its area.
-struct BodyAreas {
-  double low, high;  ///< the range a body of this plan falls in, in meters
-  double typical;    ///< what a body outside every unit's range is scaled to
+/// The sizes bodies of one plan have, to read a file's units from its area or extent.
+struct BodySizes {
+  double low_area, high_area;      ///< m²: the range a body of this plan falls in
+  double typical_area;             ///< m²: what a body outside every unit's range is scaled to
+  double low_extent, high_extent;  ///< m: the longest side of its bounding box, in any pose
+  double typical_extent;           ///< m: what a body outside every unit's range is scaled to
 };
 /// A small child to a blocky low-poly figure, whose boxes have about three times a real
-/// body's area (minetest's 1.7 m character has 5.8 m²); an adult has 1.7 m².
-inline constexpr BodyAreas kHumanAreas{0.25, 6.0, 1.7};
+/// body's area (minetest's 1.7 m character has 5.8 m²); an adult has 1.7 m². Half a metre
+/// (a child sitting) to 2.5 m (an adult reaching up).
+inline constexpr BodySizes kHumanSizes{0.25, 6.0, 1.7, 0.5, 2.5, 1.7};
 /// The procedural quadruped spans 0.5 m² (a large cat) to 8 m² (a large cow); a smaller
-/// animal is scaled up to a dog's size, which the networks know.
-inline constexpr BodyAreas kQuadrupedAreas{0.3, 12.0, 2.9};
+/// animal is scaled up to a dog's size, which the networks know. A cat curled up (0.3 m) to
+/// a horse from nose to tail (5 m).
+inline constexpr BodySizes kQuadrupedSizes{0.3, 12.0, 2.9, 0.3, 5.0, 1.2};
 
-/// Meters per file unit for a body of this surface area (in squared file units), from the
-/// area alone, so any pose gives the same answer: the first of meters, centimeters,
-/// millimeters, decimeters (MakeHuman's own unit) and inches that puts the area in `areas`'
-/// range; failing all, the scale that makes it `areas.typical`.
-float meters_per_unit_from_area(double surface_area, const BodyAreas& areas = kHumanAreas);
+/// Area over squared extent (unitless) beyond which a mesh is more than one surface: a body
+/// has 0.6 standing, about 2 as a figure of boxes and 3 as one sitting, a cube 6; shells,
+/// layers and props stacked on it give more (minetest's armoured player, 19).
+inline constexpr double kLayeredAreaRatio = 8.0;
+
+/// Meters per file unit for a body of this surface area (squared file units) and longest
+/// bounding-box side (file units). The area speaks, as it hardly changes with the pose: the
+/// first of meters, centimeters, millimeters, decimeters (MakeHuman's own unit) and inches
+/// that puts it in `sizes`' range, failing all the scale that makes it `sizes.typical_area`.
+/// Where the mesh is layered (kLayeredAreaRatio) the extent speaks instead
+/// (meters_per_unit_from_extent): the armoured player's 18 dm and 6162 dm² read by area
+/// made it a figure 18 cm tall.
+float meters_per_unit_from_size(double surface_area, double extent, const BodySizes& sizes = kHumanSizes);
 
 struct FrameOptions {
   Axis up = Axis::positive_y;
   std::optional<Axis> front;  ///< default: default_front(up)
-  float meters_per_unit = 0;  ///< 0: from the surface area (meters_per_unit_from_area)
-  BodyAreas body_areas = kHumanAreas;  ///< what the body's area tells of its units
+  float meters_per_unit = 0;  ///< 0: from the surface area and extent (meters_per_unit_from_size)
+  BodySizes body_sizes = kHumanSizes;  ///< what the body's area and extent tell of its units
   Stance stance = Stance::upright;     ///< what the body's shape tells of its front
   /// Up and front from detect_orientation instead of `up` (a given `front` still wins).
   bool detect_axes = false;
@@ -75,14 +87,14 @@ Orientation resolve_orientation(const Mesh& mesh, const FrameOptions& options);
 /// One line on the frame `options` give the mesh: axes and where they came from, units.
 std::string describe_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 
-/// Meters per file unit for a human this tall (the largest bounding-box extent, in file
-/// units), for point clouds, which have no area: the first of m, cm, mm, dm and inches that
-/// puts it between 0.5 and 2.5 m; failing all, the scale that makes it 1.7 m. Less reliable
-/// than the area (a pose changes the extent), so meshes use the area.
-float meters_per_unit_from_height(double extent);
+/// Meters per file unit for a body of this longest bounding-box side (file units), for point
+/// clouds, which have no area, and layered meshes: the first of m, cm, mm, dm and inches that
+/// puts it in `sizes`' range; failing all, the scale that makes it `sizes.typical_extent`.
+/// Less reliable than the area (a pose changes the extent).
+float meters_per_unit_from_extent(double extent, const BodySizes& sizes = kHumanSizes);
 
 /// The frame of a mesh: axes from resolve_orientation, bounding-box centre, and scale (from
-/// the area, or for a point cloud from its extent). Throws InvalidInputError (starting with `name`)
+/// its area and extent, meters_per_unit_from_size, or for a point cloud its extent). Throws InvalidInputError (starting with `name`)
 /// when neither gives a scale (all points in one place).
 CanonicalFrame canonical_frame(const Mesh& mesh, const FrameOptions& options, const std::string& name);
 

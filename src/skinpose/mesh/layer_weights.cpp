@@ -1,9 +1,11 @@
 #include "skinpose/mesh/layer_weights.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "skinpose/mesh/mesh_parts.h"
@@ -12,6 +14,40 @@
 
 namespace skinpose {
 
+namespace {
+
+/// At most this many surface samples in all: a finer spacing would only cost time.
+constexpr double kMaxSamples = 2e5;
+
+/// Points spread over triangles, each with its share of their area and the corner of its
+/// triangle it lies nearest (whose weights it stands for).
+struct SurfaceSamples {
+  std::vector<Eigen::RowVector3f> points;
+  std::vector<double> areas;
+  std::vector<Eigen::Index> corners;
+
+  /// Adds a barycentric grid over triangle `t` of `mesh`, no two neighbours further apart
+  /// than `spacing`.
+  void add_triangle(const Mesh& mesh, Eigen::Index t, float spacing) {
+    const Eigen::Index a = mesh.triangles(t, 0), b = mesh.triangles(t, 1), c = mesh.triangles(t, 2);
+    const Eigen::RowVector3f pa = mesh.vertices.row(a), pb = mesh.vertices.row(b), pc = mesh.vertices.row(c);
+    const float longest = std::max({(pb - pa).norm(), (pc - pb).norm(), (pa - pc).norm()});
+    const int n = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
+    const double area = 0.5 * static_cast<double>((pb - pa).cross(pc - pa).norm());
+    const double share = area / (static_cast<double>(n + 1) * (n + 2) / 2);
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const int k = n - i - j;  // the weights of a, b, c are i, j, k over n
+        points.push_back((static_cast<float>(i) * pa + static_cast<float>(j) * pb + static_cast<float>(k) * pc) / static_cast<float>(n));
+        areas.push_back(share);
+        corners.push_back(i >= j && i >= k ? a : j >= k ? b : c);
+      }
+    }
+  }
+};
+
+}  // namespace
+
 LayeredParts give_layers_the_weights_beneath(const Mesh& mesh, float distance, JointIndices& joints, JointWeights& weights) {
   const Eigen::Index v_count = mesh.vertex_count();
   if (joints.rows() != v_count || weights.rows() != v_count || joints.cols() != weights.cols()) {
@@ -19,36 +55,50 @@ LayeredParts give_layers_the_weights_beneath(const Mesh& mesh, float distance, J
   }
   const MeshParts parts = mesh_parts(mesh);
   LayeredParts out;
-  if (parts.vertices.size() < 2) return out;
+  if (parts.vertices.size() < 2 || !(distance > 0)) return out;
   std::vector<std::size_t> by_area(parts.vertices.size());
   std::iota(by_area.begin(), by_area.end(), 0);
   std::stable_sort(by_area.begin(), by_area.end(), [&](std::size_t a, std::size_t b) { return parts.areas[a] > parts.areas[b]; });
+  std::vector<std::size_t> part_of(static_cast<std::size_t>(v_count));
+  for (std::size_t p = 0; p < parts.vertices.size(); ++p) {
+    for (const Eigen::Index v : parts.vertices[p]) part_of[static_cast<std::size_t>(v)] = p;
+  }
+  std::vector<std::vector<Eigen::Index>> part_triangles(parts.vertices.size());
+  for (Eigen::Index t = 0; t < mesh.triangle_count(); ++t) part_triangles[part_of[static_cast<std::size_t>(mesh.triangles(t, 0))]].push_back(t);
+  // Half the reach apart, so a point within it of a surface is within it of a sample there
+  // give or take the spacing; the whole surface in at most kMaxSamples.
+  const auto spacing = static_cast<float>(std::max(0.5 * distance, std::sqrt(2.0 * parts.total_area / kMaxSamples)));
 
-  const float reach = distance * distance;
-  std::vector<Eigen::Index> larger;  // the vertices of every component bigger than the one at hand
+  SurfaceSamples larger;  // the surface of every part bigger than the one at hand
   for (std::size_t rank = 0; rank < by_area.size(); ++rank) {
-    const std::vector<Eigen::Index>& part = parts.vertices[by_area[rank]];
-    if (rank > 0 && part.size() >= 3 && !larger.empty()) {
-      Vertices beneath(static_cast<Eigen::Index>(larger.size()), 3);
-      for (std::size_t k = 0; k < larger.size(); ++k) beneath.row(static_cast<Eigen::Index>(k)) = mesh.vertices.row(larger[k]);
+    const std::size_t p = by_area[rank];
+    const std::vector<Eigen::Index>& part = parts.vertices[p];
+    SurfaceSamples own;
+    for (const Eigen::Index t : part_triangles[p]) own.add_triangle(mesh, t, spacing);
+    if (rank > 0 && part.size() >= 3 && !larger.points.empty() && !own.points.empty()) {
+      Vertices beneath(static_cast<Eigen::Index>(larger.points.size()), 3);
+      for (std::size_t k = 0; k < larger.points.size(); ++k) beneath.row(static_cast<Eigen::Index>(k)) = larger.points[k];
       const PointGrid grid(beneath);
-      std::vector<PointGrid::Nearest> nearest(part.size());
-      std::size_t close = 0;
-      for (std::size_t k = 0; k < part.size(); ++k) {
-        nearest[k] = grid.nearest(mesh.vertices.row(part[k]));
-        if (nearest[k].squared <= reach) ++close;
+      // A layer lies on the larger parts over at least half its area: a box figure's arm
+      // touches its trunk with one side of six and is no layer, a shell over it is.
+      double close = 0, total = 0;
+      for (std::size_t k = 0; k < own.points.size(); ++k) {
+        total += own.areas[k];
+        if (grid.nearest(own.points[k], distance).index >= 0) close += own.areas[k];
       }
-      if (2 * close >= part.size()) {
-        for (std::size_t k = 0; k < part.size(); ++k) {
-          const Eigen::Index under = larger[static_cast<std::size_t>(nearest[k].index)];
-          joints.row(part[k]) = joints.row(under);
-          weights.row(part[k]) = weights.row(under);
+      if (total > 0 && 2 * close >= total) {
+        for (const Eigen::Index v : part) {
+          const Eigen::Index under = larger.corners[static_cast<std::size_t>(grid.nearest(mesh.vertices.row(v)).index)];
+          joints.row(v) = joints.row(under);
+          weights.row(v) = weights.row(under);
         }
         ++out.parts;
         out.vertices += static_cast<int>(part.size());
       }
     }
-    larger.insert(larger.end(), part.begin(), part.end());
+    larger.points.insert(larger.points.end(), own.points.begin(), own.points.end());
+    larger.areas.insert(larger.areas.end(), own.areas.begin(), own.areas.end());
+    larger.corners.insert(larger.corners.end(), own.corners.begin(), own.corners.end());
   }
   return out;
 }

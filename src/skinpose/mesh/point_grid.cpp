@@ -23,7 +23,7 @@ PointGrid::PointGrid(const Vertices& points) : points_(points) {
   for (Eigen::Index i = 0; i < points.rows(); ++i) order_[static_cast<std::size_t>(count[static_cast<std::size_t>(flat(cell_of(points.row(i))))]++)] = static_cast<int>(i);
 }
 
-PointGrid::Nearest PointGrid::nearest(const Eigen::RowVector3f& p) const {
+PointGrid::Nearest PointGrid::nearest(const Eigen::RowVector3f& p, float within) const {
   const Eigen::Vector3i c = cell_of(p);
   Nearest best{-1, std::numeric_limits<float>::infinity()};
   const int most = std::max({size_[0], size_[1], size_[2]});
@@ -44,9 +44,9 @@ PointGrid::Nearest PointGrid::nearest(const Eigen::RowVector3f& p) const {
     }
     // Every point beyond shell r is at least r cells away from p's cell.
     const float reach = static_cast<float>(r) * cell_;
-    if (best.squared <= reach * reach) break;
+    if (best.squared <= reach * reach || reach > within) break;
   }
-  return best;
+  return best.squared <= within * within ? best : Nearest{-1, std::numeric_limits<float>::infinity()};
 }
 
 Eigen::Vector3i PointGrid::cell_of(const Eigen::RowVector3f& p) const {

@@ -4,6 +4,7 @@
 /// queries in about constant time (metrics compare meshes of 50k vertices; layered parts
 /// look for the surface beneath them).
 
+#include <limits>
 #include <vector>
 
 #include "skinpose/mesh/mesh.h"
@@ -19,7 +20,9 @@ class PointGrid {
     Eigen::Index index = -1;  ///< row of the nearest point
     float squared = 0;        ///< its squared distance
   };
-  Nearest nearest(const Eigen::RowVector3f& p) const;
+  /// The nearest point, or with `within`, the nearest no further than that (index -1 when
+  /// none is: a search that stops there, however far the nearest would be).
+  Nearest nearest(const Eigen::RowVector3f& p, float within = std::numeric_limits<float>::infinity()) const;
 
  private:
   Eigen::Vector3i cell_of(const Eigen::RowVector3f& p) const;
