@@ -153,6 +153,8 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--fit-bones", options->fit.bone_weight, "weight of the fit's bone directions")->check(CLI::Range(0.0f, 1e6f));
   command->add_option("--fit-robust-scale", options->fit.robust_scale, "Geman-McClure scale of the fit's surface term (meters)")
       ->check(CLI::Range(1e-4f, 10.0f));
+  command->add_option("--fit-wide-scale", options->fit.wide_scale, "how many times the robust scale is wider for the fit's first half of steps (1: never)")
+      ->check(CLI::Range(1.0f, 100.0f));
   command->add_flag("!--no-fit-from-rest", options->fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
   command->add_flag("!--no-fit-rolls", options->fit.also_rolled, "rig the source and the reference only as they lie, not also rolled a quarter turn each way (four-legged models; infer/lying.h)");
   auto* accept = command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")

@@ -166,6 +166,32 @@ TEST(PoseFitting, ABodyPosedLikeItselfIsFoundFromRestWhereTheStartIsLost) {
   for (const Eigen::Matrix4f& t : best.transforms) EXPECT_TRUE(t.isApprox(Eigen::Matrix4f::Identity(), 1e-4f));
 }
 
+// A leg swung 80° forward (a sitting reference) from a standing start: 30–70 cm from its
+// counterpart, where the fine scale's weights have all but vanished and the prior holds it.
+// The wide first half pulls it round (the surface and the prior under test: no bone term).
+TEST(PoseFitting, AWideFirstHalfBringsAFarLimbRoundThatTheFineScaleLeaves) {
+  PoseFitProblem problem = tube_problem();
+  std::vector<Eigen::Matrix3f> rotations(human_skeleton().joint_count(), Eigen::Matrix3f::Identity());
+  rotations[static_cast<std::size_t>(human_skeleton().index("left_hip"))] = rotation_from_euler_degrees({-80.0f, 0.0f, 0.0f});
+  const Transforms truth = skinning_transforms(problem.source_rest, problem.parents, rotations);
+  problem.reference = skinned(problem, truth);
+  problem.reference_parts.resize(static_cast<std::size_t>(problem.source.rows()));
+  for (Eigen::Index v = 0; v < problem.source.rows(); ++v) problem.reference_parts[static_cast<std::size_t>(v)] = problem.source_joints(v, 0);
+  problem.reference_joints = posed_joints(problem.source_rest, truth);
+  PoseFitOptions options;
+  options.iterations = 10;
+  options.bone_weight = 0.0f;
+  options.abandon_distance = 1.0f;
+  options.also_from_rest = false;
+  const Transforms rest(truth.size(), Eigen::Matrix4f::Identity());
+  options.wide_scale = 1.0f;
+  const double fine_only = fit_pose(problem, rest, options).mean_distance;
+  options.wide_scale = 3.0f;
+  const double wide_first = fit_pose(problem, rest, options).mean_distance;
+  EXPECT_GT(fine_only, 0.02) << "the fine scale alone should leave the leg behind";
+  EXPECT_LT(wide_first, 0.2 * fine_only);
+}
+
 TEST(PoseFitting, MismatchedInputIsAnError) {
   PoseFitProblem problem = tube_problem();
   problem.reference = problem.source;

@@ -318,12 +318,15 @@ double mean_distance(const FitState& state, const std::vector<FitState::Match>& 
 
 }  // namespace
 
-PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start, const PoseFitOptions& options) {
+PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start, const PoseFitOptions& given) {
   check(problem, network_start);
+  // Wide first (PoseFitOptions::wide_scale), then fine: `options` is what the step at hand uses.
+  const int wide_steps = given.iterations / 2;
+  PoseFitOptions options = given;
+  if (wide_steps > 0) options.robust_scale *= given.wide_scale;
   const Transforms start = options.iterations > 0 ? articulated(network_start, problem.source_rest, problem.parents) : network_start;
   FitState state(problem, start);
   const int n = state.unknowns(), joints = state.joints();
-  const double scale2 = static_cast<double>(options.robust_scale) * options.robust_scale;
   Transforms current = start;
   Eigen::VectorXd turns = Eigen::VectorXd::Zero(3 * joints);
   std::vector<FitState::Match> forward, backward;
@@ -331,6 +334,11 @@ PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start,
   state.match(forward, backward);
   double current_energy = energy(state, forward, backward, turns, problem, options);
   for (int iteration = 0; iteration < options.iterations; ++iteration) {  // none: the start's distance
+    if (iteration == wide_steps && options.robust_scale != given.robust_scale) {
+      options.robust_scale = given.robust_scale;
+      current_energy = energy(state, forward, backward, turns, problem, options);
+    }
+    const double scale2 = static_cast<double>(options.robust_scale) * options.robust_scale;
     Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
     // Surface: IRLS on the Geman-McClure cost, each direction a mean.

@@ -22,6 +22,12 @@ namespace skinpose {
 struct PoseFitOptions {
   int iterations = 0;           ///< Gauss-Newton steps; 0: off
   float robust_scale = 0.05f;   ///< meters: the Geman-McClure scale of the surface term
+  /// The first half of the steps use a scale this many times wider, so that parts far from
+  /// their counterpart (a leg folded forward against a straight one) still pull before the
+  /// fine scale settles the fit. 3 (15 cm) against 1, `eval`, shipped model: native test
+  /// 2002 v 56.78 → 54.42, generated test 11.13 → 10.00, the quadruped's native test
+  /// 49.56 → 39.61, real characters 0.227 → 0.203 (docs/inference.md, "A wide start").
+  float wide_scale = 3.0f;
   float bone_weight = 0.2f;     ///< per bone, against the surface term's mean per point
   float prior_weight = 0.005f;   ///< per joint, on the turn (radians) away from the start
   float damping = 1e-3f;        ///< Levenberg-Marquardt, relative to the system's diagonal
