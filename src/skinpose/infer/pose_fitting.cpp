@@ -1,7 +1,10 @@
 #include "skinpose/infer/pose_fitting.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -34,6 +37,9 @@ std::vector<std::vector<char>> subtree_table(const std::vector<int>& parents) {
   return table;
 }
 
+/// Influences a source vertex may have (rigs keep 4): the Jacobian's buffers are fixed.
+constexpr Eigen::Index kMaxInfluences = 8;
+
 void check_source(const PoseFitProblem& problem, const Transforms& transforms) {
   const auto joints = problem.parents.size();
   if (transforms.size() != joints || static_cast<std::size_t>(problem.source_rest.rows()) != joints) {
@@ -41,6 +47,9 @@ void check_source(const PoseFitProblem& problem, const Transforms& transforms) {
   }
   if (problem.source_joints.rows() != problem.source.rows() || problem.source_weights.rows() != problem.source.rows()) {
     throw InvalidInputError("pose fit: source influences of another length than its vertices");
+  }
+  if (problem.source_joints.cols() > kMaxInfluences || problem.source_weights.cols() != problem.source_joints.cols()) {
+    throw InvalidInputError(fmt::format("pose fit: {} influences a vertex; at most {}", problem.source_joints.cols(), kMaxInfluences));
   }
   for (std::size_t j = 0; j < joints; ++j) {
     if (problem.parents[j] >= static_cast<int>(j)) throw InvalidInputError("pose fit: parents must precede children");
@@ -70,26 +79,52 @@ Eigen::MatrixXd posed_joint_points(const PoseFitProblem& problem, const Transfor
   return posed;
 }
 
-/// d(posed vertex v)/d(increments) [3, 3J+3]: a turn ω_j of joint j's subtree about the
-/// posed joint moves v by ω_j × Σ_{k in subtree(j)} w_k (A_k v − c_j).
-Eigen::MatrixXd skinned_vertex_jacobian(const PoseFitProblem& problem, const std::vector<std::vector<char>>& in_subtree,
-                                        const Eigen::MatrixXd& posed_joints, const Transforms& transforms, int v) {
+/// One nonzero 3×3 block of a vertex's Jacobian: the unknowns of joint `joint` (the root's
+/// translation is joint J).
+struct JacobianBlock {
+  int joint;
+  Eigen::Matrix3d block;
+};
+
+/// The nonzero blocks of d(posed vertex v)/d(increments), in joint order: a turn ω_j of joint
+/// j's subtree about the posed joint moves v by ω_j × Σ_{k in subtree(j)} w_k (A_k v − c_j),
+/// so only the joints above v's influences (and the translation) have one. `blocks` is
+/// cleared first (a buffer, so that the fit's inner loop allocates nothing).
+void vertex_jacobian_blocks(const PoseFitProblem& problem, const std::vector<std::vector<char>>& in_subtree, const Eigen::MatrixXd& posed_joints,
+                            const Transforms& transforms, int v, std::vector<JacobianBlock>& blocks) {
   const auto joints = static_cast<int>(problem.parents.size());
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(3, 3 * joints + 3);
   const Eigen::Vector3d rest = problem.source.row(v).transpose().cast<double>();
+  std::array<std::pair<int, Eigen::Vector3d>, kMaxInfluences> influences;  // joint, weight × posed point
+  std::array<double, kMaxInfluences> shares{};
+  std::size_t count = 0;
+  for (Eigen::Index k = 0; k < problem.source_joints.cols(); ++k) {
+    const auto w = static_cast<double>(problem.source_weights(v, k));
+    if (w == 0.0) continue;
+    const int joint = problem.source_joints(v, k);
+    influences[count] = {joint, w * apply(transforms[static_cast<std::size_t>(joint)], rest)};
+    shares[count++] = w;
+  }
+  blocks.clear();
   for (int j = 0; j < joints; ++j) {
     Eigen::Vector3d lever = Eigen::Vector3d::Zero();
     bool touched = false;
-    for (Eigen::Index k = 0; k < problem.source_joints.cols(); ++k) {
-      const int joint = problem.source_joints(v, k);
-      const float w = problem.source_weights(v, k);
-      if (w == 0.0f || !in_subtree[static_cast<std::size_t>(j)][static_cast<std::size_t>(joint)]) continue;
-      lever += w * (apply(transforms[static_cast<std::size_t>(joint)], rest) - posed_joints.row(j).transpose());
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!in_subtree[static_cast<std::size_t>(j)][static_cast<std::size_t>(influences[i].first)]) continue;
+      lever += influences[i].second - shares[i] * posed_joints.row(j).transpose();
       touched = true;
     }
-    if (touched) jacobian.block<3, 3>(0, 3 * j) = -skew(lever);
+    if (touched) blocks.push_back({j, -skew(lever)});
   }
-  jacobian.block<3, 3>(0, 3 * joints) = Eigen::Matrix3d::Identity();
+  blocks.push_back({joints, Eigen::Matrix3d::Identity()});
+}
+
+/// d(posed vertex v)/d(increments) [3, 3J+3], dense (vertex_jacobian_blocks).
+Eigen::MatrixXd skinned_vertex_jacobian(const PoseFitProblem& problem, const std::vector<std::vector<char>>& in_subtree,
+                                        const Eigen::MatrixXd& posed_joints, const Transforms& transforms, int v) {
+  std::vector<JacobianBlock> blocks;
+  vertex_jacobian_blocks(problem, in_subtree, posed_joints, transforms, v, blocks);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(3, 3 * static_cast<Eigen::Index>(problem.parents.size()) + 3);
+  for (const JacobianBlock& b : blocks) jacobian.block<3, 3>(0, 3 * b.joint) = b.block;
   return jacobian;
 }
 
@@ -182,8 +217,15 @@ class FitState {
     }
   }
 
-  Eigen::MatrixXd vertex_jacobian(int v, const Transforms& transforms) const {
-    return skinned_vertex_jacobian(problem_, in_subtree_, posed_joints_, transforms, v);
+  /// Adds w·JᵀJ and w·Jᵀr of posed vertex `v`'s residual `r` to the normal equations, block by
+  /// nonzero block of its Jacobian J (vertex_jacobian_blocks).
+  void accumulate(int v, const Transforms& transforms, double w, const Eigen::Vector3d& r, Eigen::MatrixXd& normal, Eigen::VectorXd& gradient) const {
+    vertex_jacobian_blocks(problem_, in_subtree_, posed_joints_, transforms, v, blocks_);
+    for (const JacobianBlock& a : blocks_) {
+      const Eigen::Matrix3d weighted = w * a.block.transpose();
+      gradient.segment<3>(3 * a.joint) += weighted * r;
+      for (const JacobianBlock& b : blocks_) normal.block<3, 3>(3 * a.joint, 3 * b.joint) += weighted * b.block;
+    }
   }
 
   const Eigen::MatrixXd& posed() const { return posed_; }
@@ -199,6 +241,7 @@ class FitState {
   Eigen::MatrixXd reference_;
   std::vector<Eigen::Vector3d> bone_directions_;
   Eigen::MatrixXd posed_, posed_joints_;
+  mutable std::vector<JacobianBlock> blocks_;  // accumulate's buffer
 };
 
 double geman_mcclure(double squared, double scale2) { return scale2 * squared / (squared + scale2); }
@@ -347,10 +390,7 @@ PoseFit fit_pose(const PoseFitProblem& problem, const Transforms& network_start,
       const double share = 1.0 / static_cast<double>(matches->size());
       for (const FitState::Match& m : *matches) {
         const Eigen::Vector3d r = state.posed().row(m.vertex).transpose() - m.target;
-        const double w = share * geman_mcclure_weight(r.squaredNorm(), scale2);
-        const Eigen::MatrixXd jacobian = state.vertex_jacobian(m.vertex, current);
-        normal.noalias() += w * jacobian.transpose() * jacobian;
-        gradient.noalias() += w * jacobian.transpose() * r;
+        state.accumulate(m.vertex, current, share * geman_mcclure_weight(r.squaredNorm(), scale2), r, normal, gradient);
       }
     }
     // Bones: the posed bone against its length along the reference's direction.
