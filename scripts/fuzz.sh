@@ -21,10 +21,13 @@ shift || true
 targets=("$@")
 ((${#targets[@]} > 0)) || targets=(obj ply off glb gltf assimp npz bvh morph_target mhskel mhw model_file rig_json pair_manifest pmd psa)
 mkdir -p build-fuzz
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
-  -DSKINPOSE_BUILD_FUZZERS=ON -DSKINPOSE_BUILD_TESTS=OFF -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > build-fuzz/configure.log
-cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_make_corpus "${targets[@]/#/fuzz_}" > build-fuzz/build.log
+# SKIP_BUILD=1 (scripts/fuzz_campaign.sh after its first round) runs what is built.
+if [[ ${SKIP_BUILD:-0} != 1 ]]; then
+  flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" \
+    -DSKINPOSE_BUILD_FUZZERS=ON -DSKINPOSE_BUILD_TESTS=OFF -DSKINPOSE_BUILD_BENCHMARKS=OFF -DSKINPOSE_BUILD_PYTHON=OFF > build-fuzz/configure.log
+  cmake --build build-fuzz --parallel "$(nproc)" --target fuzz_make_corpus "${targets[@]/#/fuzz_}" > build-fuzz/build.log
+fi
 seeds=build-fuzz/seeds.$$
 trap 'rm -rf "$seeds"' EXIT
 build-fuzz/fuzz/fuzz_make_corpus "$seeds"

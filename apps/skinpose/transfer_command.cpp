@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -144,6 +145,10 @@ void add_transfer_command(CLI::App& app) {
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
+    }
+    if (transfer.fit.iterations > 0 && !std::isfinite(result.fit_distance)) {
+      fmt::print("note: the pose fit came no nearer the reference than {:g} cm, so the result is the networks' alone: look at it before using it\n",
+                 100.0 * transfer.fit.accept_distance);
     }
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

@@ -1,5 +1,7 @@
 #include "skinpose/infer/pose_transfer.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/infer/facing.h"
@@ -58,6 +60,21 @@ TEST(PoseTransfer, AtTheNetworkResolutionTheResultIsTheNetworkOutput) {
   }
   expect_valid_rig(result.source_rig, source.vertex_count());
   expect_valid_rig(result.reference_rig, reference.vertex_count());
+  EXPECT_FALSE(std::isfinite(result.fit_distance));  // no fit: the networks' result stands
+}
+
+// The result says whether the fit posed it: with every fit accepted its distance is there,
+// with none accepted the networks' result stands and says so.
+TEST(PoseTransfer, TheResultSaysWhetherTheFitExplainedTheReference) {
+  ForwardNetworks model = tiny_model(1000);
+  const Mesh source = stretched_sphere(3, 2.0f), reference = stretched_sphere(3, 1.5f);
+  PoseTransferOptions options;
+  options.fit.accept_distance = options.fit.abandon_distance = 10.0f;
+  const PoseTransferResult fitted = transfer_pose(model, source, reference, options);
+  EXPECT_TRUE(std::isfinite(fitted.fit_distance));
+  EXPECT_LE(fitted.fit_distance, 10.0);
+  options.fit.accept_distance = options.fit.abandon_distance = 0.0f;
+  EXPECT_FALSE(std::isfinite(transfer_pose(model, source, reference, options).fit_distance));
 }
 
 TEST(PoseTransfer, AFinerSourceKeepsItsTopologyAndAgreesWhereVerticesWereKept) {

@@ -306,6 +306,7 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.reference_frame = frame.reference_frame;
   result.source_turned = prepared->turned();
   result.reference_turned = frame.reference_turned;
+  result.fit_distance = frame.fit_distance;
   return result;
 }
 

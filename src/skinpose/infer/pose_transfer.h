@@ -59,6 +59,10 @@ struct PoseTransferResult {
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
   CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
   bool source_turned = false, reference_turned = false;  ///< turned round to face the networks (facing.h)
+  /// meters: the mean part-wise distance to the reference of the fit that posed the result;
+  /// infinite where the networks' result stands (the fit off, or none explained the
+  /// reference within PoseFitOptions::accept_distance: a result to look at before using).
+  double fit_distance = std::numeric_limits<double>::infinity();
 };
 
 /// With the fit on (and PoseFitOptions::also_rolled), a source that may lie is also rigged
