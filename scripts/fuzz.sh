@@ -36,18 +36,21 @@ failed=()
 # final_stat NAME LOG: a number from libFuzzer's -print_final_stats lines.
 final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$'; }
 # set_aside_starved TARGET FINDINGS: a "slow-unit" report (an input over 10 s, which does not
-# stop the run) that replays alone in under a second was the niced fuzzer waiting for the
-# cores, not a slow input: it moves to build-fuzz/starved/TARGET with a line saying so.
+# stop the run) or a time-out (over TIMEOUT, which stops it) that replays alone in under a
+# second was the niced fuzzer waiting for the cores, not a slow input: it moves to
+# build-fuzz/starved/TARGET with a line saying so. Prints "stopped" when a time-out was one.
 set_aside_starved() {
   local unit milliseconds
-  for unit in "$2"/slow-unit-*; do
+  for unit in "$2"/slow-unit-* "$2"/timeout-*; do
     [[ -e $unit ]] || continue
     milliseconds=$(build-fuzz/fuzz/fuzz_"$1" "$unit" 2>&1 | grep -o 'Executed .* in [0-9]* ms' | grep -o '[0-9]* ms$' | grep -o '[0-9]*')
     if [[ -n $milliseconds ]] && ((milliseconds < 1000)); then
       mkdir -p "build-fuzz/starved/$1" && mv "$unit" "build-fuzz/starved/$1/"
-      echo "fuzz: $1: $(basename "$unit") was slow beside other work and replays alone in $milliseconds ms: not a finding"
+      echo "fuzz: $1: $(basename "$unit") was slow beside other work and replays alone in $milliseconds ms: not a finding" >&2
+      [[ $(basename "$unit") != timeout-* ]] || echo stopped
     fi
   done
+  return 0
 }
 for target in "${targets[@]}"; do
   corpus=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
@@ -60,9 +63,13 @@ for target in "${targets[@]}"; do
   # of a longer one, so a clean long run here means a clean smoke there.
   # The CPU time it got (user + system, the fuzzer and its children): beside other work, a
   # niced campaign gets less than its wall time.
-  if { TIMEFORMAT='%3U %3S'; time build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" \
-         -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; } 2> "$log.cpu" \
-     && set_aside_starved "$target" "$findings" && [[ -z $(ls -A "$findings") ]]; then
+  status=0
+  { TIMEFORMAT='%3U %3S'; time build-fuzz/fuzz/fuzz_"$target" "$corpus" -seed=1 -max_total_time="$seconds" -timeout="${TIMEOUT:-1}" \
+      -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1; } 2> "$log.cpu" || status=$?
+  starved=$(set_aside_starved "$target" "$findings")
+  # Clean: no finding left, and the fuzzer ran to its time or stopped only for a starved time-out.
+  if [[ -z $(ls -A "$findings") ]] && { ((status == 0)) || [[ $starved == *stopped* ]]; }; then
+    [[ -z $starved ]] || echo "fuzz: $target: stopped early by a time-out that was the cores' wait; run it again for the rest of its time"
     echo "fuzz: $target: $(final_stat number_of_executed_units "$log") runs in $(awk '{printf "%.0f", $1 + $2}' "$log.cpu") CPU-seconds, no finding," \
       "slowest input $(final_stat slowest_unit_time_sec "$log") s, $(ls "$corpus" | wc -l) inputs in the corpus"
     if [[ ${MERGE:-0} == 1 ]]; then
