@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -70,25 +72,42 @@ LayeredParts give_layers_the_weights_beneath(const Mesh& mesh, float distance, J
   const auto spacing = static_cast<float>(std::max(0.5 * distance, std::sqrt(2.0 * parts.total_area / kMaxSamples)));
 
   SurfaceSamples larger;  // the surface of every part bigger than the one at hand
+  // A grid over larger's first `built` samples, rebuilt when those after it (searched one by
+  // one) pass a twentieth of them: a mesh of thousands of small parts then costs a few
+  // hundred grids, not one a part.
+  Vertices beneath;
+  std::unique_ptr<PointGrid> grid;
+  std::size_t built = 0;
+  const auto nearest_larger = [&](const Eigen::RowVector3f& p, float within) {
+    PointGrid::Nearest best = grid ? grid->nearest(p, within) : PointGrid::Nearest{-1, std::numeric_limits<float>::infinity()};
+    for (std::size_t k = built; k < larger.points.size(); ++k) {
+      const float d = (larger.points[k] - p).squaredNorm();
+      if (d < best.squared && d <= within * within) best = {static_cast<Eigen::Index>(k), d};
+    }
+    return best;
+  };
   for (std::size_t rank = 0; rank < by_area.size(); ++rank) {
     const std::size_t p = by_area[rank];
     const std::vector<Eigen::Index>& part = parts.vertices[p];
     SurfaceSamples own;
     for (const Eigen::Index t : part_triangles[p]) own.add_triangle(mesh, t, spacing);
     if (rank > 0 && part.size() >= 3 && !larger.points.empty() && !own.points.empty()) {
-      Vertices beneath(static_cast<Eigen::Index>(larger.points.size()), 3);
-      for (std::size_t k = 0; k < larger.points.size(); ++k) beneath.row(static_cast<Eigen::Index>(k)) = larger.points[k];
-      const PointGrid grid(beneath);
+      if (20 * (larger.points.size() - built) > std::max<std::size_t>(built, 20 * 256)) {
+        beneath.resize(static_cast<Eigen::Index>(larger.points.size()), 3);
+        for (std::size_t k = 0; k < larger.points.size(); ++k) beneath.row(static_cast<Eigen::Index>(k)) = larger.points[k];
+        grid = std::make_unique<PointGrid>(beneath);
+        built = larger.points.size();
+      }
       // A layer lies on the larger parts over at least half its area: a box figure's arm
       // touches its trunk with one side of six and is no layer, a shell over it is.
       double close = 0, total = 0;
       for (std::size_t k = 0; k < own.points.size(); ++k) {
         total += own.areas[k];
-        if (grid.nearest(own.points[k], distance).index >= 0) close += own.areas[k];
+        if (nearest_larger(own.points[k], distance).index >= 0) close += own.areas[k];
       }
       if (total > 0 && 2 * close >= total) {
         for (const Eigen::Index v : part) {
-          const Eigen::Index under = larger.corners[static_cast<std::size_t>(grid.nearest(mesh.vertices.row(v)).index)];
+          const Eigen::Index under = larger.corners[static_cast<std::size_t>(nearest_larger(mesh.vertices.row(v), std::numeric_limits<float>::infinity()).index)];
           joints.row(v) = joints.row(under);
           weights.row(v) = weights.row(under);
         }
