@@ -20,6 +20,7 @@ skinpose_add_tests(mesh_tests
   mesh/canonical_frame_test.cpp
   mesh/canonical_frame_units_test.cpp
   mesh/geometry_test.cpp
+  mesh/hidden_parts_test.cpp
   mesh/isosurface_test.cpp
   mesh/layer_weights_test.cpp
   mesh/mesh_info_test.cpp

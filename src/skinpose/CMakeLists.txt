@@ -26,6 +26,7 @@ add_library(skinpose_mesh
   mesh/bone_weights.cpp
   mesh/canonical_frame.cpp
   mesh/geometry.cpp
+  mesh/hidden_parts.cpp
   mesh/isosurface.cpp
   mesh/layer_weights.cpp
   mesh/mesh_info.cpp
@@ -36,6 +37,7 @@ add_library(skinpose_mesh
   mesh/simplify.cpp
   mesh/subdivide.cpp
   mesh/subset_interpolation.cpp
+  mesh/surface_samples.cpp
   mesh/tear_repair.cpp
   mesh/topology.cpp
   mesh/triangulate.cpp

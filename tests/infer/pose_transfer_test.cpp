@@ -1,6 +1,8 @@
 #include "skinpose/infer/pose_transfer.h"
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -267,6 +269,36 @@ TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) 
   EXPECT_EQ(result.posed.triangles, figure.triangles);
   EXPECT_TRUE(result.posed.vertices.allFinite());
   expect_valid_rig(result.source_rig, 48);
+}
+
+TEST(PoseTransfer, ALayeredFiguresNetworksSeeItsShellsNotTheBoxesInsideOrItsCards) {
+  ForwardNetworks model = tiny_model(300);
+  // Six boxes (vertices 0-47), a shell over each (48-95), and 40 stacked quads beside them
+  // (96-255, a wielded item as minetest draws one): layered by its area.
+  const Mesh body = boxes(6);
+  Mesh card;
+  card.vertices.resize(4, 3);
+  card.vertices << 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1;
+  card.triangles.resize(2, 3);
+  card.triangles << 0, 1, 2, 0, 2, 3;
+  std::vector<std::tuple<Mesh, float, Eigen::RowVector3f>> parts{{body, 1.0f, {0, 0, 0}}, {body, 1.1f, {-0.015f, -0.02f, -0.01f}}};
+  for (int k = 0; k < 40; ++k) parts.emplace_back(card, 1.0f, Eigen::RowVector3f(0.6f + 0.002f * static_cast<float>(k), 0.5f, 0));
+  Mesh figure = test::joined(parts);
+  // The shells' rows spread a little (1.1x) from their boxes'; keep each over its own box.
+  for (int b = 0; b < 6; ++b) figure.vertices.middleRows(48 + 8 * b, 8).col(1).array() -= 0.035f * static_cast<float>(b);
+  ASSERT_TRUE(is_layered(figure));
+  FrameOptions meters;
+  meters.meters_per_unit = 1.0f;
+  const PreparedMesh prepared = prepare_mesh(figure, meters, model.config(), "figure");
+  ASSERT_TRUE(prepared.welded.mesh.vertices.topRows(256).isApprox(to_canonical(prepared.frame, figure.vertices), 1e-6f));
+  ASSERT_GT(prepared.network.vertex_count(), model.config().knn);
+  for (const std::int32_t v : prepared.network.simplified.kept_vertices) EXPECT_TRUE(v >= 256 || (v >= 48 && v < 96)) << v;
+  PoseTransferOptions options;
+  options.source_frame = options.reference_frame = meters;
+  const PoseTransferResult result = transfer_pose(model, figure, stretched_sphere(3, 1.5f), options);
+  ASSERT_EQ(result.posed.vertex_count(), 256);
+  EXPECT_TRUE(result.posed.vertices.allFinite());
+  expect_valid_rig(result.source_rig, 256);
 }
 
 TEST(PoseTransfer, TheResultKeepsTheSourcesObjects) {

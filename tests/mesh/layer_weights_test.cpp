@@ -13,20 +13,6 @@
 namespace skinpose {
 namespace {
 
-/// `parts` appended into one mesh, each scaled and moved.
-Mesh joined(const std::vector<std::tuple<Mesh, float, Eigen::RowVector3f>>& parts) {
-  Mesh out;
-  for (const auto& [mesh, scale, offset] : parts) {
-    const Eigen::Index first = out.vertices.rows();
-    out.vertices.conservativeResize(first + mesh.vertices.rows(), 3);
-    out.vertices.bottomRows(mesh.vertices.rows()) = (scale * mesh.vertices).rowwise() + offset;
-    const Eigen::Index faces = out.triangles.rows();
-    out.triangles.conservativeResize(faces + mesh.triangles.rows(), 3);
-    out.triangles.bottomRows(mesh.triangles.rows()) = mesh.triangles.array() + static_cast<std::int32_t>(first);
-  }
-  return out;
-}
-
 /// The part of `mesh` above y = 0.2 (a cap), its vertices renumbered.
 Mesh cap(const Mesh& mesh) {
   std::vector<std::int32_t> index(static_cast<std::size_t>(mesh.vertex_count()), -1);
@@ -70,7 +56,7 @@ TEST(PointGrid, FindsTheNearestPointAsBruteForceDoes) {
 TEST(LayerWeights, AShellOnTheBodyTakesItsWeightsAndAPartReachingAwayKeepsItsOwn) {
   const Mesh sphere = test::icosphere(2), hat = cap(test::icosphere(2)), small = test::icosphere(1);
   // A body, a cap just outside it (a hat), and a limb that touches it and reaches away.
-  const Mesh mesh = joined({{sphere, 1.0f, {0, 0, 0}}, {hat, 1.03f, {0, 0, 0}}, {small, 0.3f, {1.28f, 0, 0}}});
+  const Mesh mesh = test::joined({{sphere, 1.0f, {0, 0, 0}}, {hat, 1.03f, {0, 0, 0}}, {small, 0.3f, {1.28f, 0, 0}}});
   const Eigen::Index body = sphere.vertices.rows(), shell = hat.vertices.rows(), limb = small.vertices.rows();
   JointIndices joints(mesh.vertex_count(), 2);
   JointWeights weights(mesh.vertex_count(), 2);
@@ -104,7 +90,7 @@ TEST(LayerWeights, ABoxFiguresArmAgainstItsTrunkIsNoLayerAndAShellOverItIs) {
   const Mesh box = test::cube();
   Mesh shell = box;
   shell.vertices = (shell.vertices.array().rowwise() * Eigen::Array3f(1.02f, 0.5f, 1.02f).transpose()).matrix();
-  const Mesh figure = joined({{box, 1.0f, {0, 0, 0}}, {box, 0.4f, {1.0f, 0.3f, 0.3f}}, {shell, 1.0f, {-0.01f, 0.51f, -0.01f}}});
+  const Mesh figure = test::joined({{box, 1.0f, {0, 0, 0}}, {box, 0.4f, {1.0f, 0.3f, 0.3f}}, {shell, 1.0f, {-0.01f, 0.51f, -0.01f}}});
   JointIndices joints(figure.vertex_count(), 1);
   JointWeights weights = JointWeights::Ones(figure.vertex_count(), 1);
   for (Eigen::Index v = 0; v < figure.vertex_count(); ++v) joints(v, 0) = static_cast<std::int32_t>(v);

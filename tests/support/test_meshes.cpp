@@ -133,6 +133,19 @@ Mesh two_tetrahedra() {
   return mesh;
 }
 
+Mesh joined(const std::vector<std::tuple<Mesh, float, Eigen::RowVector3f>>& parts) {
+  Mesh out;
+  for (const auto& [mesh, scale, offset] : parts) {
+    const Eigen::Index first = out.vertices.rows();
+    out.vertices.conservativeResize(first + mesh.vertices.rows(), 3);
+    out.vertices.bottomRows(mesh.vertices.rows()) = (scale * mesh.vertices).rowwise() + offset;
+    const Eigen::Index faces = out.triangles.rows();
+    out.triangles.conservativeResize(faces + mesh.triangles.rows(), 3);
+    out.triangles.bottomRows(mesh.triangles.rows()) = mesh.triangles.array() + static_cast<std::int32_t>(first);
+  }
+  return out;
+}
+
 Skin chain_skin(int vertex_count, int joint_count) {
   Skin skin;
   for (int j = 0; j < joint_count; ++j) {

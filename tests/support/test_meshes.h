@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,10 @@ Mesh two_tetrahedra();
 /// The meshes one after another as the objects of one mesh (Mesh::objects), each named, as
 /// a scene of several meshes is read; skins are dropped.
 Mesh merged_objects(const std::vector<std::pair<std::string, Mesh>>& objects);
+
+/// `parts` appended into one mesh (one part after another), each scaled about the origin
+/// and then moved.
+Mesh joined(const std::vector<std::tuple<Mesh, float, Eigen::RowVector3f>>& parts);
 
 /// A chain of `joint_count` joints named "joint_0", "joint_1", … (each the parent of the
 /// next), identity inverse bind matrices, every vertex weighted 1 to joint 0.

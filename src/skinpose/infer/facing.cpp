@@ -7,6 +7,7 @@
 
 #include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/user_frame.h"
+#include "skinpose/mesh/hidden_parts.h"
 #include "skinpose/mesh/subdivide.h"
 
 namespace skinpose {
@@ -96,12 +97,31 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned) {
 
 namespace {
 
+long long used_vertex_count(const Triangles& triangles) {
+  std::vector<std::int32_t> used(triangles.data(), triangles.data() + triangles.size());
+  std::sort(used.begin(), used.end());
+  return std::unique(used.begin(), used.end()) - used.begin();
+}
+
+/// What the networks see of a welded mesh: its vertices, and the triangles of the parts
+/// `hidden` does not mark (mesh/hidden_parts.h).
+///
 /// The networks learnt bodies of 700-1500 vertices, and a low-poly figure (minetest's player:
-/// seven boxes, 56 corners) reaches them as a few scattered points. Midpoint subdivision adds
-/// vertices on its edges, the original ones keeping their indices (so the way back to the
-/// file, WeldedMesh::original_to_welded, still holds), until it has `minimum` vertices.
-void densify_low_poly(Mesh& mesh, int minimum) {
-  for (int step = 0; step < 8 && mesh.triangle_count() > 0 && mesh.vertex_count() < minimum; ++step) mesh = subdivide_midpoints(mesh).mesh;
+/// seven boxes, 56 corners) reaches them as a few scattered points. Midpoint subdivision of
+/// what they see adds vertices on its edges, the original ones keeping their indices (so the
+/// way back to the file, WeldedMesh::original_to_welded, still holds), until they see
+/// `minimum` vertices; `mesh` becomes that, with the hidden parts' triangles as they were.
+Mesh seen_densified(Mesh& mesh, const std::vector<std::uint8_t>& hidden, int minimum) {
+  SeenTriangles split = split_seen(mesh, hidden);
+  Mesh seen;
+  seen.vertices = mesh.vertices;
+  seen.triangles = std::move(split.seen);
+  if (seen.triangle_count() == 0 || used_vertex_count(seen.triangles) >= minimum) return seen;
+  for (int step = 0; step < 8 && used_vertex_count(seen.triangles) < minimum; ++step) seen = subdivide_midpoints(seen).mesh;
+  mesh.vertices = seen.vertices;
+  mesh.triangles.resize(seen.triangle_count() + split.hidden.rows(), 3);
+  mesh.triangles << seen.triangles, split.hidden;
+  return seen;
 }
 
 }  // namespace
@@ -112,9 +132,15 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, frame, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
-  // Fewer points than the networks' k neighbours are no body: prepare_network_mesh refuses them.
-  if (prepared.welded.mesh.vertex_count() > config.knn) densify_low_poly(prepared.welded.mesh, config.network_vertices / 2);
-  prepared.network = prepare_network_mesh(prepared.welded.mesh, config, name);
+  // The networks see the body, not the cards beside it or (when layered) the parts inside
+  // its shells; the hidden parts' vertices take the rig of the nearest vertex they see.
+  const Hide hide = is_layered(prepared.welded.mesh) ? Hide::cards_and_enclosed : Hide::cards;
+  const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh, hide);
+  // Fewer points than the networks' k neighbours are no body (prepare_network_mesh refuses
+  // them): no subdivision.
+  const int minimum = prepared.welded.mesh.vertex_count() > config.knn ? config.network_vertices / 2 : 0;
+  const Mesh seen = seen_densified(prepared.welded.mesh, hidden, minimum);
+  prepared.network = prepare_network_mesh(seen, config, name);
   return prepared;
 }
 

@@ -47,9 +47,15 @@ Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
 /// Meters, centimeters, millimeters, decimeters and inches, in the order a file's units are tried.
 constexpr std::array<double, 5> kUnits{1.0, 0.01, 0.001, 0.1, 0.0254};
 
+bool is_layered(double surface_area, double extent) { return extent > 0 && surface_area > kLayeredAreaRatio * extent * extent; }
+
+bool is_layered(const Mesh& mesh) {
+  return mesh.vertex_count() > 0 && mesh.triangle_count() > 0 && is_layered(surface_area(mesh), bounding_box(mesh.vertices).extent().maxCoeff());
+}
+
 float meters_per_unit_from_size(double surface_area, double extent, const BodySizes& sizes) {
   if (!(surface_area > 0) || !std::isfinite(surface_area)) return 1.0f;
-  if (extent > 0 && surface_area > kLayeredAreaRatio * extent * extent) return meters_per_unit_from_extent(extent, sizes);
+  if (is_layered(surface_area, extent)) return meters_per_unit_from_extent(extent, sizes);
   for (const double unit : kUnits) {
     const double square_meters = surface_area * unit * unit;
     if (square_meters >= sizes.low_area && square_meters <= sizes.high_area) return static_cast<float>(unit);
@@ -92,8 +98,7 @@ namespace {
 std::string_view units_evidence(const Mesh& mesh, const FrameOptions& options) {
   if (options.meters_per_unit > 0) return "as given";
   if (mesh.triangle_count() == 0) return "from the extent";
-  const double extent = bounding_box(mesh.vertices).extent().maxCoeff();
-  return surface_area(mesh) > kLayeredAreaRatio * extent * extent ? "from the extent: the area is of layers over the body" : "from the area";
+  return is_layered(mesh) ? "from the extent: the area is of layers over the body" : "from the area";
 }
 
 }  // namespace

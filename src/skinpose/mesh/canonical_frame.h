@@ -53,6 +53,11 @@ inline constexpr BodySizes kQuadrupedSizes{0.3, 12.0, 2.9, 0.3, 5.0, 1.2};
 /// layers and props stacked on it give more (minetest's armoured player, 19).
 inline constexpr double kLayeredAreaRatio = 8.0;
 
+/// Whether a body of this surface area (squared units) and longest bounding-box side is
+/// layered (kLayeredAreaRatio); a mesh without triangles is not.
+bool is_layered(double surface_area, double extent);
+bool is_layered(const Mesh& mesh);
+
 /// Meters per file unit for a body of this surface area (squared file units) and longest
 /// bounding-box side (file units). The area speaks, as it hardly changes with the pose: the
 /// first of meters, centimeters, millimeters, decimeters (MakeHuman's own unit) and inches

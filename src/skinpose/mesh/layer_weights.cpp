@@ -12,6 +12,7 @@
 
 #include "skinpose/mesh/mesh_parts.h"
 #include "skinpose/mesh/point_grid.h"
+#include "skinpose/mesh/surface_samples.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -20,33 +21,6 @@ namespace {
 
 /// At most this many surface samples in all: a finer spacing would only cost time.
 constexpr double kMaxSamples = 2e5;
-
-/// Points spread over triangles, each with its share of their area and the corner of its
-/// triangle it lies nearest (whose weights it stands for).
-struct SurfaceSamples {
-  std::vector<Eigen::RowVector3f> points;
-  std::vector<double> areas;
-  std::vector<Eigen::Index> corners;
-
-  /// Adds a barycentric grid over triangle `t` of `mesh`, no two neighbours further apart
-  /// than `spacing`.
-  void add_triangle(const Mesh& mesh, Eigen::Index t, float spacing) {
-    const Eigen::Index a = mesh.triangles(t, 0), b = mesh.triangles(t, 1), c = mesh.triangles(t, 2);
-    const Eigen::RowVector3f pa = mesh.vertices.row(a), pb = mesh.vertices.row(b), pc = mesh.vertices.row(c);
-    const float longest = std::max({(pb - pa).norm(), (pc - pb).norm(), (pa - pc).norm()});
-    const int n = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
-    const double area = 0.5 * static_cast<double>((pb - pa).cross(pc - pa).norm());
-    const double share = area / (static_cast<double>(n + 1) * (n + 2) / 2);
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; i + j <= n; ++j) {
-        const int k = n - i - j;  // the weights of a, b, c are i, j, k over n
-        points.push_back((static_cast<float>(i) * pa + static_cast<float>(j) * pb + static_cast<float>(k) * pc) / static_cast<float>(n));
-        areas.push_back(share);
-        corners.push_back(i >= j && i >= k ? a : j >= k ? b : c);
-      }
-    }
-  }
-};
 
 }  // namespace
 
@@ -93,8 +67,7 @@ LayeredParts give_layers_the_weights_beneath(const Mesh& mesh, float distance, J
     for (const Eigen::Index t : part_triangles[p]) own.add_triangle(mesh, t, spacing);
     if (rank > 0 && part.size() >= 3 && !larger.points.empty() && !own.points.empty()) {
       if (20 * (larger.points.size() - built) > std::max<std::size_t>(built, 20 * 256)) {
-        beneath.resize(static_cast<Eigen::Index>(larger.points.size()), 3);
-        for (std::size_t k = 0; k < larger.points.size(); ++k) beneath.row(static_cast<Eigen::Index>(k)) = larger.points[k];
+        beneath = larger.matrix();
         grid = std::make_unique<PointGrid>(beneath);
         built = larger.points.size();
       }
@@ -115,9 +88,7 @@ LayeredParts give_layers_the_weights_beneath(const Mesh& mesh, float distance, J
         out.vertices += static_cast<int>(part.size());
       }
     }
-    larger.points.insert(larger.points.end(), own.points.begin(), own.points.end());
-    larger.areas.insert(larger.areas.end(), own.areas.begin(), own.areas.end());
-    larger.corners.insert(larger.corners.end(), own.corners.begin(), own.corners.end());
+    larger.append(own);
   }
   return out;
 }

@@ -1,0 +1,84 @@
+#include "skinpose/mesh/hidden_parts.h"
+
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "skinpose/mesh/subdivide.h"
+#include "support/test_meshes.h"
+
+namespace skinpose {
+namespace {
+
+/// Two quads in the plane x = 0 (a card, 4 vertices and 2 triangles each).
+Mesh stacked_cards() {
+  Mesh card;
+  card.vertices.resize(4, 3);
+  card.vertices << 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1;
+  card.triangles.resize(2, 3);
+  card.triangles << 0, 1, 2, 0, 2, 3;
+  return test::joined({{card, 1.0f, {0, 0, 0}}, {card, 1.0f, {0.001f, 0, 0}}});
+}
+
+/// An armoured box figure: a trunk (vertices 0-7), its shell 2 cm over it (8-15), a leg
+/// box beside it that no shell covers (16-23), and the two cards of stacked_cards (24-31).
+Mesh armoured_figure() {
+  const Mesh box = test::cube();
+  return test::joined({{box, 1.0f, {0, 0, 0}}, {box, 1.04f, {-0.02f, -0.02f, -0.02f}}, {box, 0.4f, {0.3f, -0.6f, 0.3f}},
+                       {stacked_cards(), 1.0f, {1.5f, 0, 0}}});
+}
+
+std::vector<std::uint8_t> marks(std::initializer_list<std::pair<int, int>> hidden_ranges, int count) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(count), 0);
+  for (const auto& [first, end] : hidden_ranges) {
+    for (int v = first; v < end; ++v) out[static_cast<std::size_t>(v)] = 1;
+  }
+  return out;
+}
+
+TEST(HiddenParts, HidesCardsAndThePartsInsideAShellButNotTheShellOrAPartBesideIt) {
+  const Mesh figure = armoured_figure();
+  HiddenParts counts;
+  EXPECT_EQ(hidden_vertices(figure, Hide::cards_and_enclosed, &counts), marks({{0, 8}, {24, 32}}, 32));
+  EXPECT_EQ(counts.cards, 2);
+  EXPECT_EQ(counts.enclosed, 1);
+  // Cards alone: the trunk inside its shell stays seen.
+  EXPECT_EQ(hidden_vertices(figure, Hide::cards, &counts), marks({{24, 32}}, 32));
+  EXPECT_EQ(counts.enclosed, 0);
+}
+
+TEST(HiddenParts, APartReachingOutOfAShellIsNotInsideIt) {
+  const Mesh box = test::cube();
+  // The second box pokes out of the first's top face.
+  const Mesh figure = test::joined({{box, 1.0f, {0, 0, 0}}, {box, 0.5f, {0.25f, 0.75f, 0.25f}}});
+  EXPECT_EQ(hidden_vertices(figure, Hide::cards_and_enclosed), marks({}, 16));
+}
+
+TEST(HiddenParts, AMeshOfCardsAloneShowsThemAll) {
+  HiddenParts counts;
+  EXPECT_EQ(hidden_vertices(stacked_cards(), Hide::cards_and_enclosed, &counts), marks({}, 8));
+  EXPECT_EQ(counts.cards, 0);
+}
+
+TEST(HiddenParts, SplitsTrianglesByPartEvenAfterSubdivisionAddedVertices) {
+  const Mesh figure = armoured_figure();
+  const std::vector<std::uint8_t> hidden = hidden_vertices(figure, Hide::cards_and_enclosed);
+  const SeenTriangles split = split_seen(figure, hidden);
+  EXPECT_EQ(split.seen.rows(), 24);   // the shell and the leg box
+  EXPECT_EQ(split.hidden.rows(), 16);  // the trunk and the cards
+  // The marks cover the first 32 vertices; the midpoints joined the same parts.
+  const Mesh finer = subdivide_midpoints(figure).mesh;
+  const SeenTriangles finer_split = split_seen(finer, hidden);
+  EXPECT_EQ(finer_split.seen.rows(), 4 * 24);
+  EXPECT_EQ(finer_split.hidden.rows(), 4 * 16);
+  for (Eigen::Index f = 0; f < finer_split.seen.rows(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const std::int32_t v = finer_split.seen(f, c);
+      if (v < 32) EXPECT_FALSE(hidden[static_cast<std::size_t>(v)]) << v;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skinpose
