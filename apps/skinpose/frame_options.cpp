@@ -1,5 +1,9 @@
 #include "frame_options.h"
 
+#include <fmt/format.h>
+
+#include "skinpose/mesh/hidden_parts.h"
+
 namespace skinpose::cli {
 
 FrameOptions FrameFlags::options() const {
@@ -36,6 +40,12 @@ void add_facing_option(CLI::App* command, FrameFlags& flags) {
   command->add_flag("--detect-facing", flags.detect_facing,
                     "turn a body round whose rig says it faces away from its front axis (every mesh; misses some, and can turn a "
                     "front-facing body in an unusual pose wrongly: docs/inference.md)");
+}
+
+void print_reading(const Mesh& mesh, const FrameOptions& frame, const std::string& name) {
+  fmt::print("{}\n", describe_frame(mesh, frame, name));
+  const std::string hidden = describe_hidden_parts(mesh, name);
+  if (!hidden.empty()) fmt::print("{}\n", hidden);
 }
 
 }  // namespace skinpose::cli

@@ -26,6 +26,10 @@ struct FrameFlags {
 /// Registers `--{prefix}up`, `--{prefix}front`, `--{prefix}meters-per-unit`.
 void add_frame_options(CLI::App* command, FrameFlags& flags, const std::string& prefix = "", const std::string& whose = "the meshes'");
 
+/// Prints how a user's mesh is read: its frame (describe_frame) and, where the networks are
+/// not shown all of it, what they are not shown (describe_hidden_parts).
+void print_reading(const Mesh& mesh, const FrameOptions& frame, const std::string& name);
+
 /// Registers `--detect-facing` (infer/facing.h), for commands that run the networks.
 void add_facing_option(CLI::App* command, FrameFlags& flags);
 

@@ -37,7 +37,7 @@ void add_rig_command(CLI::App& app) {
     const Mesh mesh = read_mesh(options->mesh);
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
     const FrameOptions frame = with_body_plan(options->frame.options(), model->config());
-    fmt::print("{}\n", describe_frame(mesh, frame, options->mesh));
+    print_reading(mesh, frame, options->mesh);
     const Rig rig = predict_rig(*model, mesh, options->mesh, frame, options->weight_diffusion);
     if (extension == ".json") {
       write_rig(options->out, rig);

@@ -52,7 +52,8 @@ void run_sequence(const Options& options) {
   sequence.source_frame = with_body_plan(options.frame.options(), model->config());
   sequence.reference_frame =
       with_body_plan(options.reference_frame.reference_options(options.frame, resolve_orientation(source, sequence.source_frame)), model->config());
-  fmt::print("{}\n{}\n", describe_frame(source, sequence.source_frame, options.source), describe_frame(references.front(), sequence.reference_frame, names.front()));
+  print_reading(source, sequence.source_frame, options.source);
+  print_reading(references.front(), sequence.reference_frame, names.front());
   sequence.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
@@ -133,8 +134,8 @@ void add_transfer_command(CLI::App& app) {
     transfer.source_frame = with_body_plan(options->frame.options(), model->config());
     transfer.reference_frame =
         with_body_plan(options->reference_frame.reference_options(options->frame, resolve_orientation(source, transfer.source_frame)), model->config());
-    fmt::print("{}\n{}\n", describe_frame(source, transfer.source_frame, options->source),
-               describe_frame(reference, transfer.reference_frame, options->reference));
+    print_reading(source, transfer.source_frame, options->source);
+    print_reading(reference, transfer.reference_frame, options->reference);
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
     transfer.residual_smoothing = options->residual_smoothing;

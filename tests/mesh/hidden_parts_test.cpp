@@ -80,5 +80,15 @@ TEST(HiddenParts, SplitsTrianglesByPartEvenAfterSubdivisionAddedVertices) {
   }
 }
 
+TEST(HiddenParts, OneLineSaysWhatTheNetworksAreNotShown) {
+  EXPECT_EQ(describe_hidden_parts(armoured_figure(), "figure"),
+            "figure: the networks see 3 of its 5 parts; 2 cards follow the nearest part they see");
+  // Layered (three nested shells): the two inner ones are hidden too.
+  const Mesh box = test::cube();
+  const Mesh shells = test::joined({{box, 1.0f, {0, 0, 0}}, {box, 1.04f, {-0.02f, -0.02f, -0.02f}}, {box, 1.08f, {-0.04f, -0.04f, -0.04f}}});
+  EXPECT_EQ(describe_hidden_parts(shells, "shells"), "shells: the networks see 1 of its 3 parts; 2 parts inside others follow the nearest part they see");
+  EXPECT_EQ(describe_hidden_parts(box, "box"), "");
+}
+
 }  // namespace
 }  // namespace skinpose

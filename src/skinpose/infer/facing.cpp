@@ -134,8 +134,7 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
   // The networks see the body, not the cards beside it or (when layered) the parts inside
   // its shells; the hidden parts' vertices take the rig of the nearest vertex they see.
-  const Hide hide = is_layered(prepared.welded.mesh) ? Hide::cards_and_enclosed : Hide::cards;
-  const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh, hide);
+  const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh, hide_for(prepared.welded.mesh));
   // Fewer points than the networks' k neighbours are no body (prepare_network_mesh refuses
   // them): no subdivision.
   const int minimum = prepared.welded.mesh.vertex_count() > config.knn ? config.network_vertices / 2 : 0;

@@ -8,9 +8,13 @@
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
 
+#include <fmt/format.h>
+
+#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/mesh_parts.h"
 #include "skinpose/mesh/topology.h"
+#include "skinpose/mesh/weld.h"
 
 namespace skinpose {
 
@@ -103,6 +107,7 @@ std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenPar
     part.closed = !part.card && edges.boundary_edges == 0 && edges.non_manifold_edges == 0;
   }
   HiddenParts counts;
+  for (const Part& part : parts) counts.parts += part.triangles.rows() > 0 ? 1 : 0;
   std::vector<bool> hide(parts.size(), false);
   for (std::size_t p = 0; p < parts.size(); ++p) {
     if (parts[p].triangles.rows() == 0) continue;
@@ -116,13 +121,30 @@ std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenPar
   }
   bool any_seen = false;
   for (std::size_t p = 0; p < parts.size(); ++p) any_seen = any_seen || (parts[p].triangles.rows() > 0 && !hide[p]);
-  if (!any_seen) return out;
+  if (!any_seen) {
+    if (hidden) hidden->parts = counts.parts;
+    return out;
+  }
   for (std::size_t p = 0; p < parts.size(); ++p) {
     if (!hide[p]) continue;
     for (const Eigen::Index v : parts[p].vertices) out[static_cast<std::size_t>(v)] = 1;
   }
   if (hidden) *hidden = counts;
   return out;
+}
+
+Hide hide_for(const Mesh& mesh) { return is_layered(mesh) ? Hide::cards_and_enclosed : Hide::cards; }
+
+std::string describe_hidden_parts(const Mesh& mesh, const std::string& name) {
+  const Mesh welded = weld_vertices(mesh).mesh;
+  HiddenParts hidden;
+  hidden_vertices(welded, hide_for(welded), &hidden);
+  if (hidden.cards + hidden.enclosed == 0) return {};
+  std::vector<std::string> kinds;
+  if (hidden.cards > 0) kinds.push_back(fmt::format("{} card{}", hidden.cards, hidden.cards == 1 ? "" : "s"));
+  if (hidden.enclosed > 0) kinds.push_back(fmt::format("{} part{} inside others", hidden.enclosed, hidden.enclosed == 1 ? "" : "s"));
+  return fmt::format("{}: the networks see {} of its {} parts; {} follow the nearest part they see", name, hidden.parts - hidden.cards - hidden.enclosed,
+                     hidden.parts, fmt::join(kinds, " and "));
 }
 
 SeenTriangles split_seen(const Mesh& mesh, const std::vector<std::uint8_t>& hidden) {

@@ -11,6 +11,7 @@
 /// their values from the nearest vertex the networks saw (SubsetInterpolator).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "skinpose/mesh/mesh.h"
@@ -22,6 +23,7 @@ namespace skinpose {
 inline constexpr float kCardFlatness = 1e-3f;
 
 struct HiddenParts {
+  int parts = 0;     ///< separate parts with triangles
   int cards = 0;
   int enclosed = 0;
 };
@@ -36,6 +38,15 @@ enum class Hide { cards, cards_and_enclosed };
 /// larger closed part (every vertex of the part with a winding number over ½ about it). All
 /// 0 when that would hide every part: a mesh all of cards is what it is.
 std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide hide, HiddenParts* hidden = nullptr);
+
+/// What the networks are not shown of this mesh: cards, and in a layered mesh
+/// (canonical_frame.h's is_layered) the parts inside others too.
+Hide hide_for(const Mesh& mesh);
+
+/// One line on what the networks are not shown of a user's mesh, welded as a transfer welds
+/// it, or empty when they see all of it: "NAME: the networks see 10 of its 139 parts; 124
+/// cards and 5 parts inside others follow the nearest part they see".
+std::string describe_hidden_parts(const Mesh& mesh, const std::string& name);
 
 /// The mesh's triangles split by whether their part holds a vertex `hidden` marks, each in
 /// the mesh's order. `hidden` may cover only the first vertices: those of the mesh it was
