@@ -97,10 +97,15 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned) {
 
 namespace {
 
-long long used_vertex_count(const Triangles& triangles) {
-  std::vector<std::int32_t> used(triangles.data(), triangles.data() + triangles.size());
-  std::sort(used.begin(), used.end());
-  return std::unique(used.begin(), used.end()) - used.begin();
+long long used_vertex_count(int vertex_count, const Triangles& triangles) {
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(vertex_count), 0);
+  long long count = 0;
+  for (Eigen::Index k = 0; k < triangles.size(); ++k) {
+    std::uint8_t& mark = used[static_cast<std::size_t>(triangles.data()[k])];
+    count += mark == 0 ? 1 : 0;
+    mark = 1;
+  }
+  return count;
 }
 
 /// What the networks see of a welded mesh: its vertices, and the triangles of the parts
@@ -116,8 +121,8 @@ Mesh seen_densified(Mesh& mesh, const std::vector<std::uint8_t>& hidden, int min
   Mesh seen;
   seen.vertices = mesh.vertices;
   seen.triangles = std::move(split.seen);
-  if (seen.triangle_count() == 0 || used_vertex_count(seen.triangles) >= minimum) return seen;
-  for (int step = 0; step < 8 && used_vertex_count(seen.triangles) < minimum; ++step) seen = subdivide_midpoints(seen).mesh;
+  if (seen.triangle_count() == 0 || used_vertex_count(seen.vertex_count(), seen.triangles) >= minimum) return seen;
+  for (int step = 0; step < 8 && used_vertex_count(seen.vertex_count(), seen.triangles) < minimum; ++step) seen = subdivide_midpoints(seen).mesh;
   mesh.vertices = seen.vertices;
   mesh.triangles.resize(seen.triangle_count() + split.hidden.rows(), 3);
   mesh.triangles << seen.triangles, split.hidden;
