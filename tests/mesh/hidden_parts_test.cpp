@@ -1,6 +1,7 @@
 #include "skinpose/mesh/hidden_parts.h"
 
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,19 @@ TEST(HiddenParts, SplitsTrianglesByPartEvenAfterSubdivisionAddedVertices) {
       if (v < 32) EXPECT_FALSE(hidden[static_cast<std::size_t>(v)]) << v;
     }
   }
+}
+
+TEST(HiddenParts, NestedPartsCostABoundedAmountOfWork) {
+  // 60 nested spheres of 5120 triangles: each enclosure test costs 257 probes of 5120
+  // triangles, so testing them all would cost 7.8e7 solid angles; the budget (1e7) stops
+  // the tests after a few, leaving the rest seen, and the call returns.
+  const Mesh sphere = test::icosphere(4);
+  std::vector<std::tuple<Mesh, float, Eigen::RowVector3f>> shells;
+  for (int k = 0; k < 60; ++k) shells.emplace_back(sphere, 1.0f + 0.01f * static_cast<float>(k), Eigen::RowVector3f::Zero());
+  HiddenParts counts;
+  hidden_vertices(test::joined(shells), Hide::cards_and_enclosed, &counts);
+  EXPECT_GE(counts.enclosed, 3);
+  EXPECT_LE(counts.enclosed, 8);
 }
 
 TEST(HiddenParts, OneLineSaysWhatTheNetworksAreNotShown) {

@@ -25,6 +25,11 @@ constexpr double kPi = 3.14159265358979323846;
 /// Vertices of a part tested for lying inside another.
 constexpr std::size_t kEnclosureProbes = 256;
 
+/// Triangle–point solid angles the enclosure tests may cost a mesh in all, about 0.2 s here:
+/// parts nested a thousand deep must not hang a transfer (past it, nothing more is hidden
+/// as enclosed). The armoured player costs a few thousand.
+constexpr long long kEnclosureBudget = 10'000'000;
+
 struct Part {
   std::vector<Eigen::Index> vertices;
   Triangles triangles;
@@ -66,12 +71,16 @@ bool box_within(const BoundingBox& inner, const BoundingBox& outer) {
   return (inner.lower.array() >= outer.lower.array()).all() && (inner.upper.array() <= outer.upper.array()).all();
 }
 
-bool encloses(const Mesh& mesh, const Part& outer, const Part& inner) {
+/// Whether `outer` encloses `inner`, each winding number costing `budget` the outer part's
+/// triangles; once the budget is spent, no part encloses another.
+bool encloses(const Mesh& mesh, const Part& outer, const Part& inner, long long& budget) {
   if (!outer.closed || inner.volume >= outer.volume || !box_within(inner.box, outer.box)) return false;
   // At most kEnclosureProbes of the inner part's vertices, evenly spread: a body inside a
   // suit would otherwise cost its vertices times the suit's triangles.
   const std::size_t count = inner.vertices.size(), step = std::max<std::size_t>(1, count / kEnclosureProbes);
   for (std::size_t k = 0; k < count; k += step) {
+    budget -= outer.triangles.rows();
+    if (budget < 0) return false;
     const Eigen::Vector3d p = mesh.vertices.row(inner.vertices[k]).cast<double>().transpose();
     if (std::abs(winding_number(mesh, outer.triangles, p)) <= 0.5) return false;
   }
@@ -108,6 +117,7 @@ std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenPar
   }
   HiddenParts counts;
   for (const Part& part : parts) counts.parts += part.triangles.rows() > 0 ? 1 : 0;
+  long long budget = kEnclosureBudget;
   std::vector<bool> hide(parts.size(), false);
   for (std::size_t p = 0; p < parts.size(); ++p) {
     if (parts[p].triangles.rows() == 0) continue;
@@ -116,7 +126,7 @@ std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenPar
       continue;
     }
     for (std::size_t q = 0; what == Hide::cards_and_enclosed && q < parts.size() && !hide[p]; ++q) {
-      if (q != p && encloses(mesh, parts[q], parts[p])) hide[p] = true, ++counts.enclosed;
+      if (q != p && encloses(mesh, parts[q], parts[p], budget)) hide[p] = true, ++counts.enclosed;
     }
   }
   bool any_seen = false;
