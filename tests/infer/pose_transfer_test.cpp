@@ -271,10 +271,10 @@ TEST(PoseTransfer, ALowPolyFigureIsSubdividedForTheNetworksAndKeepsItsVertices) 
   expect_valid_rig(result.source_rig, 48);
 }
 
-TEST(PoseTransfer, ALayeredFiguresNetworksSeeItsShellsNotTheBoxesInsideOrItsCards) {
+TEST(PoseTransfer, AnArmouredFiguresNetworksSeeItsShellsNotTheBoxesInsideOrItsCards) {
   ForwardNetworks model = tiny_model(300);
   // Six boxes (vertices 0-47), a shell over each (48-95), and 40 stacked quads beside them
-  // (96-255, a wielded item as minetest draws one): layered by its area.
+  // (96-255, a wielded item as minetest draws one).
   const Mesh body = boxes(6);
   Mesh card;
   card.vertices.resize(4, 3);
@@ -286,7 +286,6 @@ TEST(PoseTransfer, ALayeredFiguresNetworksSeeItsShellsNotTheBoxesInsideOrItsCard
   Mesh figure = test::joined(parts);
   // The shells' rows spread a little (1.1x) from their boxes'; keep each over its own box.
   for (int b = 0; b < 6; ++b) figure.vertices.middleRows(48 + 8 * b, 8).col(1).array() -= 0.035f * static_cast<float>(b);
-  ASSERT_TRUE(is_layered(figure));
   FrameOptions meters;
   meters.meters_per_unit = 1.0f;
   const PreparedMesh prepared = prepare_mesh(figure, meters, model.config(), "figure");

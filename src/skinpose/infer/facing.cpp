@@ -97,16 +97,24 @@ bool faces_away(const FacingCues& as_read, const FacingCues& turned) {
 
 namespace {
 
-long long used_vertex_count(int vertex_count, const Triangles& triangles) {
-  std::vector<std::uint8_t> used(static_cast<std::size_t>(vertex_count), 0);
-  long long count = 0;
-  for (Eigen::Index k = 0; k < triangles.size(); ++k) {
-    std::uint8_t& mark = used[static_cast<std::size_t>(triangles.data()[k])];
-    count += mark == 0 ? 1 : 0;
-    mark = 1;
+/// Vertices the networks see: those of the seen triangles, and those of no triangle at all
+/// (a point cloud's points; a mesh of a few faces among many points is refused later, not
+/// subdivided here).
+long long seen_vertex_count(const Mesh& mesh, const Triangles& seen) {
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(mesh.vertex_count()), 0);
+  for (Eigen::Index k = 0; k < mesh.triangles.size(); ++k) used[static_cast<std::size_t>(mesh.triangles.data()[k])] = 1;
+  long long count = std::count(used.begin(), used.end(), std::uint8_t{0});
+  for (Eigen::Index k = 0; k < seen.size(); ++k) {
+    std::uint8_t& mark = used[static_cast<std::size_t>(seen.data()[k])];
+    count += mark == 1 ? 1 : 0;
+    mark = 2;
   }
   return count;
 }
+
+/// Subdivision stops before it would make more triangles than this (a file of many
+/// degenerate triangles on one vertex never gains vertices).
+constexpr Eigen::Index kMaxDensifiedTriangles = 1'000'000;
 
 /// What the networks see of a welded mesh: its vertices, and the triangles of the parts
 /// `hidden` does not mark (mesh/hidden_parts.h).
@@ -121,11 +129,16 @@ Mesh seen_densified(Mesh& mesh, const std::vector<std::uint8_t>& hidden, int min
   Mesh seen;
   seen.vertices = mesh.vertices;
   seen.triangles = std::move(split.seen);
-  if (seen.triangle_count() == 0 || used_vertex_count(seen.vertex_count(), seen.triangles) >= minimum) return seen;
-  for (int step = 0; step < 8 && used_vertex_count(seen.vertex_count(), seen.triangles) < minimum; ++step) seen = subdivide_midpoints(seen).mesh;
-  mesh.vertices = seen.vertices;
-  mesh.triangles.resize(seen.triangle_count() + split.hidden.rows(), 3);
-  mesh.triangles << seen.triangles, split.hidden;
+  const auto too_few = [&] { return seen.triangle_count() > 0 && seen_vertex_count(mesh, seen.triangles) < minimum; };
+  if (!too_few()) return seen;
+  for (int step = 0; step < 8 && too_few() && 4 * seen.triangle_count() <= kMaxDensifiedTriangles; ++step) {
+    seen = subdivide_midpoints(seen).mesh;
+    Mesh dense;  // as subdivision leaves it: no texture coordinates or objects
+    dense.vertices = seen.vertices;
+    dense.triangles.resize(seen.triangle_count() + split.hidden.rows(), 3);
+    dense.triangles << seen.triangles, split.hidden;
+    mesh = std::move(dense);
+  }
   return seen;
 }
 
@@ -137,9 +150,9 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, frame, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
-  // The networks see the body, not the cards beside it or (when layered) the parts inside
-  // its shells; the hidden parts' vertices take the rig of the nearest vertex they see.
-  const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh, hide_for(prepared.welded.mesh));
+  // The networks see the body, not the cards beside it or the body inside its shells; the
+  // hidden parts' vertices take the rig of the nearest vertex they see.
+  const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh);
   // Fewer points than the networks' k neighbours are no body (prepare_network_mesh refuses
   // them): no subdivision.
   const int minimum = prepared.welded.mesh.vertex_count() > config.knn ? config.network_vertices / 2 : 0;

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <vector>
+#include <limits>
 
-#include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
-
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
-#include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/geometry.h"
 #include "skinpose/mesh/mesh_parts.h"
 #include "skinpose/mesh/topology.h"
@@ -25,28 +22,27 @@ constexpr double kPi = 3.14159265358979323846;
 /// Vertices of a part tested for lying inside another.
 constexpr std::size_t kEnclosureProbes = 256;
 
-/// Triangle–point solid angles the enclosure tests may cost a mesh in all, about 0.2 s here:
-/// parts nested a thousand deep must not hang a transfer (past it, nothing more is hidden
-/// as enclosed). The armoured player costs a few thousand.
+/// What the enclosure tests may cost a mesh in all, about 0.3 s here: a solid angle of a
+/// triangle at a point counts one, and so does each pair of parts looked at. Parts nested a
+/// thousand deep, or 50 000 separate cubes, must not hang a transfer (past it, no more parts
+/// are found inside others). The armoured player costs about 2 × 10⁴.
 constexpr long long kEnclosureBudget = 10'000'000;
 
 struct Part {
   std::vector<Eigen::Index> vertices;
   Triangles triangles;
   BoundingBox box;
-  double volume = 0;  ///< of the bounding box
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< of its vertices
+  double volume = 0;                                   ///< of the bounding box
   bool closed = false;
   bool card = false;
 };
 
-bool is_flat(const Mesh& mesh, const std::vector<Eigen::Index>& vertices) {
-  if (vertices.size() < 3) return true;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Index v : vertices) mean += mesh.vertices.row(v).cast<double>().transpose();
-  mean /= static_cast<double>(vertices.size());
+bool is_flat(const Mesh& mesh, const Part& part) {
+  if (part.vertices.size() < 3) return true;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Index v : vertices) {
-    const Eigen::Vector3d d = mesh.vertices.row(v).cast<double>().transpose() - mean;
+  for (const Eigen::Index v : part.vertices) {
+    const Eigen::Vector3d d = mesh.vertices.row(v).cast<double>().transpose() - part.centroid;
     covariance += d * d.transpose();
   }
   const Eigen::Vector3d variance = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();  // ascending
@@ -71,68 +67,90 @@ bool box_within(const BoundingBox& inner, const BoundingBox& outer) {
   return (inner.lower.array() >= outer.lower.array()).all() && (inner.upper.array() <= outer.upper.array()).all();
 }
 
-/// Whether `outer` encloses `inner`, each winding number costing `budget` the outer part's
-/// triangles; once the budget is spent, no part encloses another.
+/// Whether `outer` encloses `inner`, charged to `budget` (the pair, then each solid angle);
+/// once the budget is spent, no part encloses another.
 bool encloses(const Mesh& mesh, const Part& outer, const Part& inner, long long& budget) {
-  if (!outer.closed || inner.volume >= outer.volume || !box_within(inner.box, outer.box)) return false;
-  // At most kEnclosureProbes of the inner part's vertices, evenly spread: a body inside a
-  // suit would otherwise cost its vertices times the suit's triangles.
-  const std::size_t count = inner.vertices.size(), step = std::max<std::size_t>(1, count / kEnclosureProbes);
+  if (--budget < 0 || !outer.closed || inner.volume >= outer.volume || !box_within(inner.box, outer.box)) return false;
+  const std::size_t count = inner.vertices.size(), step = (count + kEnclosureProbes - 1) / kEnclosureProbes;
   for (std::size_t k = 0; k < count; k += step) {
     budget -= outer.triangles.rows();
     if (budget < 0) return false;
+    // A hundredth of the way in: a corner on its shell's face has a winding number of ½ by
+    // exact arithmetic and either side of it by rounding.
     const Eigen::Vector3d p = mesh.vertices.row(inner.vertices[k]).cast<double>().transpose();
-    if (std::abs(winding_number(mesh, outer.triangles, p)) <= 0.5) return false;
+    if (std::abs(winding_number(mesh, outer.triangles, p + 0.01 * (inner.centroid - p))) <= 0.5) return false;
   }
   return true;
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenParts* hidden) {
-  if (hidden) *hidden = {};
-  const MeshParts mesh_split = mesh_parts(mesh);
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(mesh.vertex_count()), 0);
-  if (mesh_split.vertices.size() < 2) return out;
+std::vector<Part> parts_of(const Mesh& mesh) {
+  const MeshParts split = mesh_parts(mesh);
   std::vector<std::size_t> part_of(static_cast<std::size_t>(mesh.vertex_count()));
-  for (std::size_t p = 0; p < mesh_split.vertices.size(); ++p) {
-    for (const Eigen::Index v : mesh_split.vertices[p]) part_of[static_cast<std::size_t>(v)] = p;
+  for (std::size_t p = 0; p < split.vertices.size(); ++p) {
+    for (const Eigen::Index v : split.vertices[p]) part_of[static_cast<std::size_t>(v)] = p;
   }
-  std::vector<std::vector<Eigen::Index>> faces(mesh_split.vertices.size());
+  std::vector<std::vector<Eigen::Index>> faces(split.vertices.size());
   for (Eigen::Index f = 0; f < mesh.triangle_count(); ++f) faces[part_of[static_cast<std::size_t>(mesh.triangles(f, 0))]].push_back(f);
-  std::vector<Part> parts(mesh_split.vertices.size());
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    Part& part = parts[p];
-    part.vertices = mesh_split.vertices[p];
+  std::vector<Part> parts;
+  for (std::size_t p = 0; p < split.vertices.size(); ++p) {
+    if (faces[p].empty()) continue;  // a lone vertex: nothing to see or hide
+    Part& part = parts.emplace_back();
+    part.vertices = split.vertices[p];
     part.triangles.resize(static_cast<Eigen::Index>(faces[p].size()), 3);
     for (std::size_t k = 0; k < faces[p].size(); ++k) part.triangles.row(static_cast<Eigen::Index>(k)) = mesh.triangles.row(faces[p][k]);
-    if (faces[p].empty()) continue;  // a lone vertex: nothing to see or hide
     Vertices points(static_cast<Eigen::Index>(part.vertices.size()), 3);
     for (std::size_t k = 0; k < part.vertices.size(); ++k) points.row(static_cast<Eigen::Index>(k)) = mesh.vertices.row(part.vertices[k]);
     part.box = bounding_box(points);
     part.volume = part.box.extent().cast<double>().prod();
-    part.card = is_flat(mesh, part.vertices);
+    part.centroid = points.colwise().mean().cast<double>().transpose();
+    part.card = is_flat(mesh, part);
     const EdgeIncidence edges = edge_incidence(part.triangles);
     part.closed = !part.card && edges.boundary_edges == 0 && edges.non_manifold_edges == 0;
   }
-  HiddenParts counts;
-  for (const Part& part : parts) counts.parts += part.triangles.rows() > 0 ? 1 : 0;
-  long long budget = kEnclosureBudget;
-  std::vector<bool> hide(parts.size(), false);
+  return parts;
+}
+
+/// The bounding-box diagonal of the parts not `hide`s.
+float seen_span(const std::vector<Part>& parts, const std::vector<bool>& hide) {
+  Eigen::Vector3f lower = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), upper = -lower;
   for (std::size_t p = 0; p < parts.size(); ++p) {
-    if (parts[p].triangles.rows() == 0) continue;
-    if (parts[p].card) {
-      hide[p] = true, ++counts.cards;
-      continue;
-    }
-    for (std::size_t q = 0; what == Hide::cards_and_enclosed && q < parts.size() && !hide[p]; ++q) {
-      if (q != p && encloses(mesh, parts[q], parts[p], budget)) hide[p] = true, ++counts.enclosed;
+    if (hide[p]) continue;
+    lower = lower.cwiseMin(parts[p].box.lower);
+    upper = upper.cwiseMax(parts[p].box.upper);
+  }
+  return (upper.array() >= lower.array()).all() ? (upper - lower).norm() : 0.0f;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, HiddenParts* hidden) {
+  if (hidden) *hidden = {};
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(mesh.vertex_count()), 0);
+  if (mesh.triangle_count() == 0) return out;
+  const std::vector<Part> parts = parts_of(mesh);
+  HiddenParts counts;
+  counts.parts = static_cast<int>(parts.size());
+  if (parts.size() < 2) {
+    if (hidden) *hidden = counts;
+    return out;
+  }
+  std::vector<bool> card(parts.size()), enclosed(parts.size(), false);
+  for (std::size_t p = 0; p < parts.size(); ++p) card[p] = parts[p].card, counts.cards += card[p] ? 1 : 0;
+  long long budget = kEnclosureBudget;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    for (std::size_t q = 0; !card[p] && !enclosed[p] && q < parts.size() && budget >= 0; ++q) {
+      if (q != p && encloses(mesh, parts[q], parts[p], budget)) enclosed[p] = true, ++counts.enclosed;
     }
   }
-  bool any_seen = false;
-  for (std::size_t p = 0; p < parts.size(); ++p) any_seen = any_seen || (parts[p].triangles.rows() > 0 && !hide[p]);
-  if (!any_seen) {
-    if (hidden) hidden->parts = counts.parts;
+  std::vector<bool> hide = card;
+  if (counts.enclosed >= kMinEnclosedParts) {
+    for (std::size_t p = 0; p < parts.size(); ++p) hide[p] = hide[p] || enclosed[p];
+  } else {
+    counts.enclosed = 0;
+  }
+  const Eigen::Vector3f extent = bounding_box(mesh.vertices).extent();
+  if (seen_span(parts, hide) < kMinSeenSpan * extent.norm()) {
+    if (hidden) *hidden = {counts.parts, 0, 0};
     return out;
   }
   for (std::size_t p = 0; p < parts.size(); ++p) {
@@ -143,18 +161,16 @@ std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide what, HiddenPar
   return out;
 }
 
-Hide hide_for(const Mesh& mesh) { return is_layered(mesh) ? Hide::cards_and_enclosed : Hide::cards; }
-
 std::string describe_hidden_parts(const Mesh& mesh, const std::string& name) {
-  const Mesh welded = weld_vertices(mesh).mesh;
   HiddenParts hidden;
-  hidden_vertices(welded, hide_for(welded), &hidden);
-  if (hidden.cards + hidden.enclosed == 0) return {};
+  hidden_vertices(weld_vertices(mesh).mesh, &hidden);
+  const int count = hidden.cards + hidden.enclosed;
+  if (count == 0) return {};
   std::vector<std::string> kinds;
   if (hidden.cards > 0) kinds.push_back(fmt::format("{} card{}", hidden.cards, hidden.cards == 1 ? "" : "s"));
   if (hidden.enclosed > 0) kinds.push_back(fmt::format("{} part{} inside others", hidden.enclosed, hidden.enclosed == 1 ? "" : "s"));
-  return fmt::format("{}: the networks see {} of its {} parts; {} follow the nearest part they see", name, hidden.parts - hidden.cards - hidden.enclosed,
-                     hidden.parts, fmt::join(kinds, " and "));
+  return fmt::format("{}: the networks see {} of its {} parts; {} follow{} the nearest part they see", name, hidden.parts - count, hidden.parts,
+                     fmt::join(kinds, " and "), count == 1 ? "s" : "");
 }
 
 SeenTriangles split_seen(const Mesh& mesh, const std::vector<std::uint8_t>& hidden) {

@@ -4,11 +4,14 @@
 /// networks see (they have only seen single surfaces; issue 12 §2):
 /// - **cards:** flat parts (sprites, hair cards, minetest's wielded item: a stack of 124
 ///   quads 0.8 m across beside the hand, drawn transparent when nothing is held);
-/// - **enclosed parts:** parts inside another closed part (minetest's armoured player: each
-///   box of its body inside the box of its armour).
-/// Shown both, the networks read minetest's armoured player as boxes scattered about
-/// (docs/real_characters.md). The hidden parts' vertices still get a rig and move: they take
-/// their values from the nearest vertex the networks saw (SubsetInterpolator).
+/// - **a body under shells:** parts inside another closed part, when there are at least
+///   kMinEnclosedParts of them (minetest's armoured player: its head, hat, trunk, arms and
+///   legs inside its armour). One shell over one part (minetest's player's hat over its
+///   head) is a detail, and hiding the head under it was worse (docs/real_characters.md).
+/// Shown all of it, the networks read minetest's armoured player as boxes scattered about.
+/// The hidden parts' vertices still get a rig and move: they take their values from the
+/// nearest vertex the networks saw (SubsetInterpolator). Nothing is hidden when what would
+/// be left spans under half the mesh (a paper doll of cards with 3D eyes stays whole).
 
 #include <cstdint>
 #include <string>
@@ -22,30 +25,26 @@ namespace skinpose {
 /// its vertices across the plane over their spread along it).
 inline constexpr float kCardFlatness = 1e-3f;
 
+/// Parts inside others are hidden when there are at least this many: a body under shells.
+inline constexpr int kMinEnclosedParts = 2;
+
+/// What is left seen must span at least this share of the mesh's bounding-box diagonal.
+inline constexpr float kMinSeenSpan = 0.5f;
+
 struct HiddenParts {
   int parts = 0;     ///< separate parts with triangles
   int cards = 0;
   int enclosed = 0;
 };
 
-/// What to hide: cards alone, or also enclosed parts. A shell over one part of a single body
-/// (minetest's player's hat over its head) is a detail the networks read either way, and
-/// hiding the head under it was worse (docs/real_characters.md); the body inside a layered
-/// mesh's shells (canonical_frame.h's is_layered) must go.
-enum class Hide { cards, cards_and_enclosed };
-
-/// Per vertex, 1 where its part is hidden: a card, or (Hide::cards_and_enclosed) inside a
-/// larger closed part (every vertex of the part with a winding number over ½ about it). All
-/// 0 when that would hide every part: a mesh all of cards is what it is.
-std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, Hide hide, HiddenParts* hidden = nullptr);
-
-/// What the networks are not shown of this mesh: cards, and in a layered mesh
-/// (canonical_frame.h's is_layered) the parts inside others too.
-Hide hide_for(const Mesh& mesh);
+/// Per vertex, 1 where its part is hidden (a card, or inside a larger closed part: the
+/// winding number of that part over ½ at up to 256 of its vertices, each moved a hundredth
+/// of the way to its part's centroid so that a part flush with its shell counts as inside).
+std::vector<std::uint8_t> hidden_vertices(const Mesh& mesh, HiddenParts* hidden = nullptr);
 
 /// One line on what the networks are not shown of a user's mesh, welded as a transfer welds
-/// it, or empty when they see all of it: "NAME: the networks see 10 of its 139 parts; 124
-/// cards and 5 parts inside others follow the nearest part they see".
+/// it, or empty when they see all of it: "NAME: the networks see 9 of its 140 parts; 124
+/// cards and 7 parts inside others follow the nearest part they see".
 std::string describe_hidden_parts(const Mesh& mesh, const std::string& name);
 
 /// The mesh's triangles split by whether their part holds a vertex `hidden` marks, each in

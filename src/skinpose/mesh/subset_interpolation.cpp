@@ -1,11 +1,13 @@
 #include "skinpose/mesh/subset_interpolation.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
 
 #include <fmt/format.h>
 
+#include "skinpose/mesh/point_grid.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -41,13 +43,14 @@ SubsetInterpolator::SubsetInterpolator(const Mesh& mesh, std::vector<std::int32_
       }
     }
   }
+  // Vertices no edge path reaches (other components, hidden parts, a point cloud): their
+  // nearest known vertex in space.
+  if (std::find(nearest_.begin(), nearest_.end(), -1) == nearest_.end()) return;
+  Vertices known_points(static_cast<Eigen::Index>(known_.size()), 3);
+  for (std::size_t row = 0; row < known_.size(); ++row) known_points.row(static_cast<Eigen::Index>(row)) = mesh.vertices.row(known_[row]);
+  const PointGrid grid(known_points);
   for (int v = 0; v < n; ++v) {
-    if (nearest_[static_cast<std::size_t>(v)] >= 0) continue;
-    float best = std::numeric_limits<float>::infinity();
-    for (std::size_t row = 0; row < known_.size(); ++row) {
-      const float d = (mesh.vertices.row(known_[row]) - mesh.vertices.row(v)).squaredNorm();
-      if (d < best) best = d, nearest_[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(row);
-    }
+    if (nearest_[static_cast<std::size_t>(v)] < 0) nearest_[static_cast<std::size_t>(v)] = static_cast<std::int32_t>(grid.nearest(mesh.vertices.row(v)).index);
   }
 }
 
