@@ -3,7 +3,7 @@
 # each corpus into fuzz/corpus/) until each has had its CPU-minutes. Beside other work a run
 # gets less CPU than its wall time, so a target runs in rounds, each asking for what is left,
 # until it is within 30 s of its share. A round that finds something ends the target.
-# Usage: scripts/fuzz_campaign.sh NAME TARGET:MINUTES...
+# Usage: [SKIP_BUILD=1] scripts/fuzz_campaign.sh NAME TARGET:MINUTES...
 # Writes build-fuzz/ledger.NAME, a line a round: target, round, wall seconds asked, CPU
 # seconds got, executions, exit status, clock time; each round's libFuzzer log is kept as
 # build-fuzz/findings/TARGET.roundN.log. Two may run at once on different targets, one a core:
@@ -16,7 +16,7 @@ shift
 mkdir -p build-fuzz
 script=build-fuzz/fuzz.$name.sh
 cp scripts/fuzz.sh "$script"
-built=0
+built=${SKIP_BUILD:-0}  # SKIP_BUILD=1: use what build-fuzz already has (a second lane beside a first)
 for spec in "$@"; do
   target=${spec%%:*}
   owed=$(awk -v m="${spec#*:}" 'BEGIN { printf "%d", m * 60 }')
