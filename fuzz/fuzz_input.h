@@ -9,12 +9,15 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
 
 #include "skinpose/util/error.h"
+#include "skinpose/util/printable_text.h"
 
 namespace skinpose::fuzz {
 
@@ -36,12 +39,18 @@ inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t s
   return path;
 }
 
-/// Writes the input as `name` and runs `read` on it; skinpose's own errors are rejections.
+/// Writes the input as `name` and runs `read` on it; skinpose's own errors are rejections,
+/// and their messages must be one printable line (an error that quotes the file's bytes
+/// escapes them), else it is a finding.
 inline int read_input(const std::uint8_t* data, std::size_t size, const std::string& name, const std::function<void(const std::filesystem::path&)>& read) {
   const std::filesystem::path path = write_input(data, size, name);
   try {
     read(path);
-  } catch (const Error&) {
+  } catch (const Error& error) {
+    if (!is_printable_line(error.what())) {
+      std::fprintf(stderr, "error message is not one printable line: %s\n", printable_line(error.what()).c_str());
+      std::abort();
+    }
   }
   return 0;
 }

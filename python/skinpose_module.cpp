@@ -100,11 +100,22 @@ struct PyRig {
 struct TransferKeywords {
   std::optional<std::string> up, front, reference_up, reference_front;
   std::optional<float> meters_per_unit, reference_meters_per_unit;
-  int fit_iterations = kDefaultFitIterations;
-  float weight_diffusion = kDefaultWeightDiffusion;
-  int residual_smoothing = kDefaultResidualSmoothing;
-  bool repair_tears = true;
+  PoseTransferOptions settings;  ///< less its frames and names (transfer_keyword)
 };
+
+/// A keyword of the transfer settings onto `settings` (the command line's flags, by
+/// their Python names); false for a name that is not one.
+bool transfer_keyword(PoseTransferOptions& settings, const std::string& name, const py::handle& value) {
+  if (name == "fit") settings.fit.iterations = value.cast<bool>() ? kDefaultFitIterations : 0;
+  else if (name == "fit_iterations") settings.fit.iterations = value.cast<int>();
+  else if (name == "weight_diffusion") settings.weight_diffusion = value.cast<float>();
+  else if (name == "residual_smoothing") settings.residual_smoothing = value.cast<int>();
+  else if (name == "repair_tears") settings.repair_tears = value.cast<bool>();
+  else if (name == "fit_turns") settings.fit.also_turned = value.cast<bool>();
+  else if (name == "fit_reading_margin") settings.fit.reading_margin = value.cast<float>();
+  else return false;
+  return true;
+}
 
 class PyModel {
  public:
@@ -124,17 +135,13 @@ class PyModel {
   /// A reference's axes are its own keywords, else the source's, else detected, where a
   /// reference only its shape could orient takes the source's axes (as `skinpose transfer`).
   PoseTransferOptions transfer_options(const TransferKeywords& keywords, const Mesh& source) const {
-    PoseTransferOptions options;
+    PoseTransferOptions options = keywords.settings;
     options.source_frame = with_body_plan(frame_of(keywords.up, keywords.front, keywords.meters_per_unit), networks_->config());
     const bool own_axes = keywords.reference_up || keywords.reference_front;
     options.reference_frame = own_axes ? frame_of(keywords.reference_up, keywords.reference_front, keywords.reference_meters_per_unit)
                                        : frame_of(keywords.up, keywords.front, keywords.reference_meters_per_unit);
     if (options.reference_frame.detect_axes) options.reference_frame.axes_when_shape_only = resolve_orientation(source, options.source_frame);
     if (!keywords.reference_meters_per_unit) options.reference_frame.meters_per_unit = options.source_frame.meters_per_unit;
-    options.fit.iterations = keywords.fit_iterations;
-    options.weight_diffusion = keywords.weight_diffusion;
-    options.residual_smoothing = keywords.residual_smoothing;
-    options.repair_tears = keywords.repair_tears;
     return options;
   }
 
@@ -184,14 +191,9 @@ TransferKeywords keywords_of(const py::kwargs& kwargs) {
     else if (name == "reference_up") keywords.reference_up = value.cast<std::string>();
     else if (name == "reference_front") keywords.reference_front = value.cast<std::string>();
     else if (name == "reference_meters_per_unit") keywords.reference_meters_per_unit = value.cast<float>();
-    else if (name == "fit") keywords.fit_iterations = value.cast<bool>() ? kDefaultFitIterations : 0;
-    else if (name == "fit_iterations") keywords.fit_iterations = value.cast<int>();
-    else if (name == "weight_diffusion") keywords.weight_diffusion = value.cast<float>();
-    else if (name == "residual_smoothing") keywords.residual_smoothing = value.cast<int>();
-    else if (name == "repair_tears") keywords.repair_tears = value.cast<bool>();
-    else throw InvalidInputError(fmt::format("transfer: unknown option '{}'", name));
+    else if (!transfer_keyword(keywords.settings, name, value)) throw InvalidInputError(fmt::format("transfer: unknown option '{}'", name));
   }
-  if (keywords.fit_iterations < 0) throw InvalidInputError("fit_iterations: expected >= 0");
+  if (keywords.settings.fit.iterations < 0) throw InvalidInputError("fit_iterations: expected >= 0");
   return keywords;
 }
 
@@ -218,14 +220,8 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
     }
   }
   if (references.empty()) throw InvalidInputError("transfer_sequence: no frames");
-  const PoseTransferOptions single = model.transfer_options(keywords_of(kwargs), source);
   SequenceOptions options;
-  options.source_frame = single.source_frame;
-  options.reference_frame = single.reference_frame;
-  options.fit = single.fit;
-  options.weight_diffusion = single.weight_diffusion;
-  options.residual_smoothing = single.residual_smoothing;
-  options.repair_tears = single.repair_tears;
+  options.transfer = model.transfer_options(keywords_of(kwargs), source);
   options.smoothing_frames = smoothing;
   options.show_progress = false;
   const std::vector<Mesh> posed = model.transfer_sequence(source, references, options);

@@ -14,6 +14,10 @@
 # [1/√T, T] (default 1: not drawn);
 # BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters);
 # LOW_POLY=F the share of batches of low-poly bodies (default 0; docs/training_data.md).
+# MOCAP=F the share of poses drawn from the motion-capture clips (default 0; --mocap-poses:
+# the data folder's mocap/, its tuning clips held out; body/mocap_poses.h).
+# YAW=D the random turn about the vertical, up to ± D degrees (default 45; with TURN_AROUND,
+# 90 covers every heading).
 # LR_SCALE=F the learning rate of the rig and transfer runs, times the paper's (default 5).
 # JOINT_STEPS=N adds a third run: stage 3, both networks end to end from the transfer run's
 # model, at the gentler JOINT_LR_SCALE (default 1; the others run at 5): the rig then learns
@@ -23,7 +27,7 @@
 # twice the steps per second (docs/distributed_training.md). A run may resume at another N.
 # SKINPOSE=PATH runs another build's binary (a copy, so that rebuilding does not change a run
 # between its stages).
-# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [THICKNESS=T] [BOXES=F] [LOW_POLY=F] [LR_SCALE=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [THICKNESS=T] [BOXES=F] [LOW_POLY=F] [MOCAP=F] [YAW=D] [LR_SCALE=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=${SKINPOSE:-./build/apps/skinpose/skinpose}
@@ -39,6 +43,8 @@ stylised=${STYLISED:-0}
 thickness=${THICKNESS:-1}
 boxes=${BOXES:-0}
 low_poly=${LOW_POLY:-0}
+mocap=${MOCAP:-0}
+yaw=${YAW:-45}
 lr_scale=${LR_SCALE:-5}
 joint_steps=${JOINT_STEPS:-0}
 joint_lr_scale=${JOINT_LR_SCALE:-1}
@@ -46,8 +52,8 @@ batch=4
 (( batch % ranks == 0 )) || { echo "train_wide: RANKS must divide the batch of $batch" >&2; exit 2; }
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
-      --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw 45 --turn-around "$turn_around" --tilt 8 --noise 0.002
-      --stylised "$stylised" --stylised-thickness "$thickness" --box-figures "$boxes" --low-poly "$low_poly")
+      --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw "$yaw" --turn-around "$turn_around" --tilt 8 --noise 0.002
+      --stylised "$stylised" --stylised-thickness "$thickness" --box-figures "$boxes" --low-poly "$low_poly" --mocap-poses "$mocap")
 common=(--batch $(( batch / ranks )) --vertices 1000 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 

@@ -10,7 +10,7 @@ function(skinpose_add_tests name)
   set_property(GLOBAL APPEND PROPERTY skinpose_test_executables ${name})
 endfunction()
 
-skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/json_file_test.cpp util/npz_test.cpp util/random_test.cpp)
+skinpose_add_tests(util_tests util/atomic_file_test.cpp util/isolated_call_test.cpp util/json_file_test.cpp util/npz_test.cpp util/printable_text_test.cpp util/random_test.cpp)
 
 skinpose_add_tests(runtime_tests runtime/threads_test.cpp)
 target_link_libraries(runtime_tests PRIVATE skinpose_runtime)
@@ -65,11 +65,13 @@ skinpose_add_tests(body_tests
   body/quadruped_test.cpp
   body/makehuman_native_skinning_test.cpp
   body/makehuman_shape_test.cpp
+  body/mocap_poses_test.cpp
   body/pose_test.cpp
   body/skeleton_test.cpp
   body/skinning_fit_test.cpp
   body/smpl_body_test.cpp)
-target_compile_definitions(body_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman")
+target_compile_definitions(body_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
+                                              SKINPOSE_DEFAULT_MOCAP="${PROJECT_SOURCE_DIR}/../shared/data/mocap")
 
 skinpose_add_tests(data_tests
   data/native_protocol_test.cpp
@@ -90,7 +92,7 @@ target_link_libraries(forward_tests PRIVATE skinpose_nn skinpose_infer skinpose_
 target_compile_definitions(forward_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                                  SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(infer_tests infer/body_plan_test.cpp infer/facing_test.cpp infer/lying_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/sequence_transfer_test.cpp)
+skinpose_add_tests(infer_tests infer/body_plan_test.cpp infer/facing_test.cpp infer/lying_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/readings_test.cpp infer/sequence_transfer_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer skinpose_nn)  # LibTorch to initialise the tiny networks' weights
 target_compile_definitions(infer_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 

@@ -6,12 +6,12 @@ target_link_libraries(skinpose_cli_common PUBLIC skinpose_util CLI11::CLI11)
 skinpose_enable_warnings(skinpose_cli_common)
 
 add_executable(skinpose_cli main.cpp bench_command.cpp convert_command.cpp forward_command.cpp frame_options.cpp generate_command.cpp info_command.cpp
-                            model_option.cpp plot_command.cpp render_command.cpp rig_command.cpp serve_command.cpp stylised_options.cpp transfer_command.cpp)
+                            model_option.cpp plot_command.cpp render_command.cpp rig_command.cpp serve_command.cpp stylised_options.cpp mocap_options.cpp transfer_command.cpp transfer_settings.cpp)
 set_target_properties(skinpose_cli PROPERTIES OUTPUT_NAME skinpose)
 target_link_libraries(skinpose_cli PRIVATE skinpose_cli_common skinpose_data skinpose_infer skinpose_render skinpose_serve)
 skinpose_enable_warnings(skinpose_cli)
 
-add_executable(skinpose_networks networks_main.cpp eval_command.cpp model_option.cpp stylised_options.cpp train_command.cpp upgrade_model_command.cpp)
+add_executable(skinpose_networks networks_main.cpp eval_command.cpp model_option.cpp stylised_options.cpp mocap_options.cpp train_command.cpp transfer_settings.cpp upgrade_model_command.cpp)
 set_target_properties(skinpose_networks PROPERTIES OUTPUT_NAME skinpose-networks)
 target_link_libraries(skinpose_networks PRIVATE skinpose_cli_common skinpose skinpose_serve)
 skinpose_enable_warnings(skinpose_networks)

@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "libtorch_commands.h"
 #include "model_option.h"
+#include "transfer_settings.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/evaluation.h"
 #include "skinpose/eval/real_characters.h"
@@ -63,6 +64,32 @@ Image noise_picture(const std::string& pairs, const EvaluationReport& report) {
   return render_panels({{&reference, {}}, {&report.first_reference, {}}, {&report.first_result, {}}, {&target, {}}});
 }
 
+/// The first model's worst pairs against identity, a row each: source, reference, result, truth.
+Image worst_pairs_picture(const std::string& pairs, const EvaluationReport& report) {
+  const auto identity = std::find_if(report.rows.begin(), report.rows.end(), [](const MethodScores& row) { return row.method == "identity"; });
+  if (identity == report.rows.end() || report.results.size() != static_cast<std::size_t>(report.pairs)) {
+    throw InvalidInputError("eval: no per-pair results to picture");
+  }
+  const std::vector<PairFiles> files = read_pair_manifest(pairs);
+  std::vector<Mesh> meshes;
+  const std::vector<std::size_t> worst = worst_pairs(report.rows.front().pair_pmd, identity->pair_pmd, kWorstPairs);
+  meshes.reserve(4 * worst.size());
+  for (const std::size_t i : worst) {
+    meshes.push_back(read_mesh(files[i].source));
+    meshes.push_back(read_mesh(files[i].reference));
+    meshes.push_back(meshes[meshes.size() - 2]);
+    meshes.back().vertices = report.results[i];
+    meshes.push_back(read_mesh(files[i].target));
+  }
+  std::vector<RenderPanel> panels;
+  for (const Mesh& mesh : meshes) panels.push_back({&mesh, {}});
+  RenderOptions layout;
+  layout.columns = 4;
+  layout.panel_width = 180;
+  layout.panel_height = 270;
+  return render_panels(panels, layout);
+}
+
 /// The animated files named, a folder standing for its animated files in name order.
 std::vector<std::filesystem::path> animated_files(const std::vector<std::string>& named) {
   std::vector<std::filesystem::path> files;
@@ -87,10 +114,7 @@ void run_real_benchmark(const Options& options) {
   real.characters = animated_files(options.real);
   for (const std::string& model : options.models) real.models.emplace_back(model);
   real.pairs_per_character = options.real_pairs;
-  real.residual_smoothing = options.residual_smoothing;
-  real.weight_diffusion = options.weight_diffusion;
-  real.repair_tears = options.repair_tears;
-  real.fit = options.fit;
+  real.transfer = options.settings;
   const RealCharacterReport report = evaluate_real_characters(real);
   fmt::print("{}", format_real_report(report));
   if (!options.json.empty()) write_json(options.json, real_report_json(report));
@@ -114,15 +138,12 @@ void add_eval_command(CLI::App& app) {
     std::vector<std::string> models, real;
     int real_pairs = 12;
     int max_pairs = -1;
-    int residual_smoothing = kDefaultResidualSmoothing;
-    float weight_diffusion = kDefaultWeightDiffusion;
-    bool repair_tears = true;
+    PoseTransferOptions settings;  ///< less its frames and names, set from the flags
     bool detect_facing = false;
     std::vector<double> noise_percent;
     bool noise_on_source = false;
     bool self_pairs = false;
-    std::string plot, picture;
-    PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
+    std::string plot, picture, worst;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", std::string(libtorch_command_description("eval")));
@@ -134,9 +155,7 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
   command->add_option("--json", options->json, "also write the report as JSON");
-  command->add_option("--residual-smoothing", options->residual_smoothing, "as for transfer")->check(CLI::Range(0, 10000));
-  command->add_option("--weight-diffusion", options->weight_diffusion, "as for transfer")->check(CLI::Range(0.0f, 1e4f));
-  command->add_flag("!--no-tear-repair", options->repair_tears, "as for transfer: leave the result torn where skinning tore it");
+  add_transfer_settings(command, options->settings);
   command->add_flag("--detect-facing", options->detect_facing, "as for transfer: turn round a mesh whose rig faces away");
   command->add_option("--noise", options->noise_percent, "Gaussian noise on the reference, sigma in % of its height; several (0,0.5,1,2) sweep a curve")
       ->delimiter(',')
@@ -147,50 +166,32 @@ void add_eval_command(CLI::App& app) {
   command->add_option("--picture", options->picture,
                       "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth); "
                       "with --real: a folder of one PNG per character, its first four pairs (source, reference, result, truth)");
-  command->add_option("--fit-iterations", options->fit.iterations, "as for transfer")->check(CLI::Range(0, 1000));
-  // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
-  command->add_option("--fit-prior", options->fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));
-  command->add_option("--fit-bones", options->fit.bone_weight, "weight of the fit's bone directions")->check(CLI::Range(0.0f, 1e6f));
-  command->add_option("--fit-robust-scale", options->fit.robust_scale, "Geman-McClure scale of the fit's surface term (meters)")
-      ->check(CLI::Range(1e-4f, 10.0f));
-  command->add_option("--fit-wide-scale", options->fit.wide_scale, "how many times the robust scale is wider for the fit's first half of steps (1: never)")
-      ->check(CLI::Range(1.0f, 100.0f));
-  command->add_flag("!--no-fit-from-rest", options->fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
-  command->add_flag("!--no-fit-rolls", options->fit.also_rolled, "rig the source and the reference only as they lie, not also rolled a quarter turn each way (four-legged models; infer/lying.h)");
-  auto* accept = command->add_option("--fit-accept", options->fit.accept_distance, "mean distance (meters) under which the fit's result is used")
-                     ->check(CLI::Range(0.0f, 10.0f));
-  auto* abandon = command->add_option("--fit-abandon", options->fit.abandon_distance,
-                                      "mean distance (meters) past which a fit stops after two steps (default: --fit-accept's)")
-                      ->check(CLI::Range(0.0f, 10.0f));
-  command->callback([options, accept, abandon] {
-    // A fit stopped early must be one that would not be accepted (pose_fitting.h).
-    if (accept->count() > 0 && abandon->count() == 0) options->fit.abandon_distance = options->fit.accept_distance;
-    if (options->fit.abandon_distance < options->fit.accept_distance) {
-      throw InvalidInputError(fmt::format("eval: --fit-abandon {} is below --fit-accept {}", options->fit.abandon_distance, options->fit.accept_distance));
-    }
+  command->add_option("--worst", options->worst,
+                      "with --pairs: a PNG of the first model's ten worst pairs against identity, a row each (source, reference, result, truth)");
+  command->callback([options] {
     if (options->pairs.empty() == options->real.empty()) throw InvalidInputError("eval: give --pairs DIR or --real FILE...");
     if (options->models.empty()) options->models.push_back(default_model_path());
     if (!options->real.empty()) {
-      if (!options->noise_percent.empty() || !options->plot.empty()) throw InvalidInputError("eval: --noise and --plot go with --pairs");
+      if (!options->noise_percent.empty() || !options->plot.empty() || !options->worst.empty()) throw InvalidInputError("eval: --noise, --plot and --worst go with --pairs");
       run_real_benchmark(*options);
       return;
     }
     EvaluationOptions evaluation;
     evaluation.pairs = options->pairs;
     evaluation.max_pairs = options->max_pairs;
-    evaluation.residual_smoothing = options->residual_smoothing;
-    evaluation.weight_diffusion = options->weight_diffusion;
-    evaluation.repair_tears = options->repair_tears;
-    evaluation.detect_facing = options->detect_facing;
-    evaluation.fit = options->fit;
+    evaluation.transfer = options->settings;
+    evaluation.transfer.source_frame.detect_facing = evaluation.transfer.reference_frame.detect_facing = options->detect_facing;
     for (const std::string& model : options->models) evaluation.models.emplace_back(model);
     evaluation.noise_on_source = options->noise_on_source;
     evaluation.self_pairs = options->self_pairs;
+    evaluation.keep_results = !options->worst.empty();
+    if (!options->worst.empty() && !options->noise_percent.empty()) throw InvalidInputError("eval: --worst goes without --noise");
     if ((!options->plot.empty() || !options->picture.empty()) && options->noise_percent.empty()) throw InvalidInputError("eval: --plot and --picture need --noise");
     if (options->noise_percent.empty()) {
       const EvaluationReport report = evaluate(evaluation);
       fmt::print("{}", format_report(report));
       if (!options->json.empty()) write_json(options->json, report_json(report));
+      if (!options->worst.empty()) write_png(options->worst, worst_pairs_picture(options->pairs, report));
       return;
     }
     std::vector<double> levels;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "mocap_options.h"
 #include "stylised_options.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/data/pair_dataset.h"
@@ -26,6 +27,7 @@ void add_generate_command(CLI::App& app) {
     float yaw = 0.0f;
     double library = 0.15;
     StylisedFlags stylised;
+    MocapFlags mocap;
     int subdivisions = 0;
     int motion_frames = 0;
     std::string protocol = "generated";
@@ -48,6 +50,7 @@ void add_generate_command(CLI::App& app) {
   auto* library = command->add_option("--library-poses", options->library, "probability of a pose from the body's pose library (MakeHuman BVH files)")
                       ->check(CLI::Range(0.0, 1.0));
   add_stylised_options(command, options->stylised);
+  add_mocap_options(command, options->mocap);
   command->add_option("--protocol", options->protocol,
                       "generated (our training distribution) or native (MakeHuman's own 163-bone skinning, held-out BVH and extreme "
                       "poses, per-bone perturbations, another vertex subset; docs/training_data.md)")
@@ -64,6 +67,7 @@ void add_generate_command(CLI::App& app) {
     generator_options.poses.max_yaw_degrees = options->yaw;
     if (!native) generator_options.library_probability = options->library;
     options->stylised.apply(*body, generator_options);
+    options->mocap.apply(*body, generator_options);
     generator_options.midpoint_subdivisions = options->subdivisions;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "model_option.h"
+#include "transfer_settings.h"
 #include "skinpose/serve/pose_server.h"
 
 namespace skinpose::cli {
@@ -39,6 +40,7 @@ void add_serve_command(CLI::App& app) {
     int port = 8080;
     double max_request_mb = 200;
     int timeout = 10;
+    PoseTransferOptions settings;  ///< every request's, less its frames and names
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("serve", "A local HTTP server that keeps the model loaded, with a web page: GET /, GET /health, POST /rig, POST /transfer");
@@ -48,8 +50,10 @@ void add_serve_command(CLI::App& app) {
   command->add_option("--timeout", options->timeout, "read and write timeout of a connection, in seconds")->check(CLI::Range(1, 86400));
   command->add_option("--web", options->web, "folder of the web page served at / (default: web/ beside the binary, made by the build)");
   add_model_option(command, options->model);
+  add_transfer_settings(command, options->settings);
   command->callback([options] {
     ServerOptions server_options;
+    server_options.transfer = options->settings;
     server_options.host = options->host;
     server_options.port = options->port;
     server_options.max_request_bytes = static_cast<std::size_t>(options->max_request_mb * 1024 * 1024);

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "libtorch_commands.h"
+#include "mocap_options.h"
 #include "stylised_options.h"
 #include "skinpose/body/body_model.h"
 #include "skinpose/body/box_figure.h"
@@ -60,6 +61,7 @@ void add_train_command(CLI::App& app) {
     float tilt = 0.0f;
     double turn_around = 0.0;
     StylisedFlags stylised;
+    MocapFlags mocap;
     double box_figures = 0.0;
     double low_poly = 0.0;
     // Data-parallel training (docs/distributed_training.md); unset: from the environment.
@@ -111,6 +113,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--turn-around", options->turn_around, "probability that a body is turned round 180° about the vertical (faces away)")
       ->check(CLI::Range(0.0, 1.0));
   add_stylised_options(command, options->stylised);
+  add_mocap_options(command, options->mocap);
   command->add_option("--box-figures", options->box_figures,
                       "share of the training batches drawn from bodies rebuilt from boxes (game characters), coarse and fine alike, never restyled")
       ->check(CLI::Range(0.0, 0.9));
@@ -153,6 +156,7 @@ void add_train_command(CLI::App& app) {
     if (options->subset_vertices[0] > options->subset_vertices[1]) throw InvalidInputError("--subset-vertices: MIN is above MAX");
     auto body = std::shared_ptr<const BodyModel>(open_body_model(options->body, options->vertices));
     options->stylised.apply(*body, generator_options);
+    options->mocap.apply(*body, generator_options);
     TrainingData data;
     data.validation = std::make_shared<const PairGenerator>(body, generator_options);
     if (options->subsets == 1) data.generators.push_back(data.validation);
@@ -247,7 +251,8 @@ void add_train_command(CLI::App& app) {
                                       {"stylised_scale", options->stylised.max_scale},
                                       {"stylised_thickness", options->stylised.max_thickness},
                                       {"box_figures", options->box_figures},
-                                      {"low_poly", options->low_poly}};
+                                      {"low_poly", options->low_poly},
+                                      {"mocap_poses", options->mocap.probability}};
     train_options.parallel = parallel.get();
     train_options.replica_check_every = options->replica_check_every;
     const Validation result = train(train_options, data);

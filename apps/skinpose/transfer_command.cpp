@@ -9,8 +9,10 @@
 #include "commands.h"
 #include "frame_options.h"
 #include "model_option.h"
+#include "transfer_settings.h"
 #include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/readings.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/io/animation.h"
@@ -49,19 +51,16 @@ void run_sequence(const Options& options) {
   const Mesh source = read_mesh(options.source);
   const std::unique_ptr<PoseNetworks> model = load_inference_model(options.model);
   SequenceOptions sequence;
-  sequence.source_frame = with_body_plan(options.frame.options(), model->config());
-  sequence.reference_frame =
-      with_body_plan(options.reference_frame.reference_options(options.frame, resolve_orientation(source, sequence.source_frame)), model->config());
-  print_reading(source, sequence.source_frame, options.source);
-  print_reading(references.front(), sequence.reference_frame, names.front());
-  sequence.source_name = options.source;
+  sequence.transfer = options.settings;
+  PoseTransferOptions& transfer = sequence.transfer;
+  transfer.source_frame = with_body_plan(options.frame.options(), model->config());
+  transfer.reference_frame =
+      with_body_plan(options.reference_frame.reference_options(options.frame, resolve_orientation(source, transfer.source_frame)), model->config());
+  print_reading(source, transfer.source_frame, options.source);
+  print_reading(references.front(), transfer.reference_frame, names.front());
+  transfer.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
-  sequence.residual_smoothing = options.residual_smoothing;
-  sequence.weight_diffusion = options.weight_diffusion;
-  sequence.repair_tears = options.repair_tears;
-  sequence.fit.iterations = options.fit_iterations;
-  sequence.fit.also_rolled = options.fit_rolls;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   std::filesystem::create_directories(options.out);
   for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
@@ -78,11 +77,7 @@ void add_transfer_command(CLI::App& app) {
     double smoothing = 1.0;
     double fps = 30.0;
     int batch = 8;
-    int residual_smoothing = kDefaultResidualSmoothing;
-    float weight_diffusion = kDefaultWeightDiffusion;
-    int fit_iterations = kDefaultFitIterations;
-    bool fit_rolls = true;
-    bool repair_tears = true;
+    PoseTransferOptions settings;  ///< less its frames and names, set from the flags below
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("transfer", "Pose the source mesh like the reference; the source keeps its vertices, faces and scale");
@@ -93,19 +88,7 @@ void add_transfer_command(CLI::App& app) {
   reference_option->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
-  command->add_option("--residual-smoothing", options->residual_smoothing,
-                      "smoothing sweeps of the network's correction over skeleton LBS (0: the network's output as is)")
-      ->check(CLI::Range(0, 10000));
-  command->add_option("--weight-diffusion", options->weight_diffusion,
-                      "λ of the implicit diffusion of the source's predicted weights before they skin it (0: as predicted)")
-      ->check(CLI::Range(0.0f, 1e4f));
-  command->add_option("--fit-iterations", options->fit_iterations,
-                      "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
-      ->check(CLI::Range(0, 1000));
-  command->add_flag("!--no-tear-repair", options->repair_tears,
-                    "leave the result as skinning posed it where it tore the surface (edges over 2x their rest length), not mended as-rigid-as-possible");
-  command->add_flag("!--no-fit-rolls", options->fit_rolls,
-                    "four-legged models: rig the meshes only as they lie, not also rolled a quarter turn each way to stand (about 3x faster)");
+  add_transfer_settings(command, options->settings);
   command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
@@ -130,7 +113,7 @@ void add_transfer_command(CLI::App& app) {
     const Mesh source = read_mesh(options->source);
     const Mesh reference = read_mesh(options->reference);
     const std::unique_ptr<PoseNetworks> model = load_inference_model(options->model);
-    PoseTransferOptions transfer;
+    PoseTransferOptions transfer = options->settings;
     transfer.source_frame = with_body_plan(options->frame.options(), model->config());
     transfer.reference_frame =
         with_body_plan(options->reference_frame.reference_options(options->frame, resolve_orientation(source, transfer.source_frame)), model->config());
@@ -138,11 +121,6 @@ void add_transfer_command(CLI::App& app) {
     print_reading(reference, transfer.reference_frame, options->reference);
     transfer.source_name = options->source;
     transfer.reference_name = options->reference;
-    transfer.residual_smoothing = options->residual_smoothing;
-    transfer.weight_diffusion = options->weight_diffusion;
-    transfer.repair_tears = options->repair_tears;
-    transfer.fit.iterations = options->fit_iterations;
-    transfer.fit.also_rolled = options->fit_rolls;
     const PoseTransferResult result = transfer_pose(*model, source, reference, transfer);
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
@@ -150,6 +128,9 @@ void add_transfer_command(CLI::App& app) {
     if (transfer.fit.iterations > 0 && !std::isfinite(result.fit_distance)) {
       fmt::print("note: the pose fit came no nearer the reference than {:g} cm, so the result is the networks' alone: look at it before using it\n",
                  100.0 * transfer.fit.accept_distance);
+    } else if (transfer.fit.iterations > 0) {
+      fmt::print("reading: source {}, reference {}; the posed source lies {:.1f} cm from the reference, part by part\n", describe_turn(result.source_reading),
+                 describe_turn(result.reference_reading), 100.0 * result.fit_distance);
     }
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);

@@ -14,6 +14,7 @@ add_library(skinpose_util
   util/npz.cpp
   util/zip_archive.cpp
   util/parallel_for.cpp
+  util/printable_text.cpp
   util/progress_bar.cpp
   util/read_file.cpp
   util/thread_count.cpp)
@@ -82,6 +83,7 @@ add_library(skinpose_body
   body/makehuman_data.cpp
   body/makehuman_native_skinning.cpp
   body/makehuman_poses.cpp
+  body/mocap_poses.cpp
   body/makehuman_rig_files.cpp
   body/makehuman_shape.cpp
   body/makehuman_target.cpp
@@ -182,6 +184,7 @@ add_library(skinpose_infer
   infer/lying.cpp
   infer/pose_fitting.cpp
   infer/pose_transfer.cpp
+  infer/readings.cpp
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp
   infer/user_frame.cpp)

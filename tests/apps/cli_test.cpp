@@ -110,6 +110,20 @@ TEST(Cli, LibTorchCommandsAreHandedOverWithTheirOwnHelp) {
   expect_one_line_error(run_cli(dir, "transfer --source"), "--source");
 }
 
+TEST(Cli, TransferEvalAndServeTakeTheSameTransferSettings) {
+  test::ScratchDir dir;
+  for (const char* command : {"transfer", "eval", "serve"}) {
+    const CliRun help = run_cli(dir, fmt::format("--threads 1 {} --help", command));
+    ASSERT_EQ(help.exit_code, 0) << command << ": " << help.err;
+    for (const char* flag : {"--residual-smoothing", "--weight-diffusion", "--no-tear-repair", "--fit-iterations", "--no-fit-rolls", "--no-fit-turns", "--no-fit-from-rest",
+                             "--fit-prior", "--fit-bones", "--fit-robust-scale", "--fit-wide-scale", "--fit-accept", "--fit-abandon"}) {
+      EXPECT_NE(help.out.find(flag), std::string::npos) << command << " lacks " << flag;
+    }
+  }
+  // Checked together after parsing, the same for each command.
+  expect_one_line_error(run_cli(dir, "--threads 1 serve --port 0 --fit-accept 0.2 --fit-abandon 0.1"), "--fit-abandon 0.1 is below --fit-accept 0.2");
+}
+
 TEST(Cli, ConvertRewritesAMeshInAnotherFormat) {
   test::ScratchDir dir;
   write_mesh(dir.path("in.obj"), test::icosphere(2));

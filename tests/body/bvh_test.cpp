@@ -45,6 +45,23 @@ TEST(Bvh, ReadsHierarchyAndComposesChannelsInOrder) {
   EXPECT_TRUE(second.joints[1].rotation.isApprox(expected, 1e-6f));  // "X Y Z" gives Rx·Ry·Rz
 }
 
+TEST(Bvh, ClipHoldsEveryFrameAndTheOffsets) {
+  const BvhClip clip = parse_bvh_clip(kTwoJoints, "a.bvh");
+  ASSERT_EQ(clip.rotations.size(), 2u);
+  ASSERT_EQ(clip.joints.size(), 2u);
+  EXPECT_TRUE(clip.joints[1].offset.isApprox(Eigen::Vector3f(0, -1, 0)));  // the End Site's offset is not the joint's
+  for (int f = 0; f < 2; ++f) {
+    const BvhFrame frame = parse_bvh(kTwoJoints, "a.bvh", f);
+    for (std::size_t j = 0; j < 2; ++j) EXPECT_TRUE(clip.rotations[static_cast<std::size_t>(f)][j].isApprox(frame.joints[j].rotation));
+  }
+  std::string short_frame = kTwoJoints;
+  short_frame.replace(short_frame.find("0 0 0 0 0 0 30 0 45"), 19, "0 0 0");
+  EXPECT_THROW(parse_bvh_clip(short_frame, "b.bvh"), ParseError);  // the last frame is read too
+  std::string bad_offset = kTwoJoints;
+  bad_offset.replace(bad_offset.find("OFFSET 0 -1 0"), 13, "OFFSET 0 x 0");
+  EXPECT_THROW(parse_bvh_clip(bad_offset, "c.bvh"), ParseError);
+}
+
 TEST(Bvh, MalformedFilesAreParseErrors) {
   EXPECT_THROW(parse_bvh(kTwoJoints, "a.bvh", 2), ParseError);
   std::string short_frame = kTwoJoints;

@@ -76,6 +76,41 @@ TEST(Evaluation, EveryRowIsFiniteAndIdentityIsTheDirectPmd) {
   EXPECT_NE(format_report(report).find("oracle rig + N(D)"), std::string::npos);
 }
 
+TEST(Evaluation, PairOutcomesCountEachPairAgainstIdentity) {
+  const std::vector<double> identity = {10, 10, 10, 10, 3, 0};
+  const std::vector<double> method = {1, 3.4, 3, 11, 0.1, 0};  // ≤/10, neither, ≤/3, worse, ≤/10, a self pair
+  const PairOutcomes outcomes = pair_outcomes(method, identity);
+  EXPECT_EQ(outcomes.pairs, 6);
+  EXPECT_EQ(outcomes.within_tenth, 3);  // 1 ≤ 1, 0.1 ≤ 0.3 and 0 ≤ 0
+  EXPECT_EQ(outcomes.within_third, 4);
+  EXPECT_EQ(outcomes.worse, 1);
+  const std::vector<std::size_t> worst = worst_pairs(method, identity, 3);
+  EXPECT_EQ(worst, (std::vector<std::size_t>{3, 1, 2}));
+  EXPECT_EQ(worst_pairs({0.0, 1.0}, {0.0, 0.0}, 5), (std::vector<std::size_t>{1, 0}));  // a moved self pair is the worst
+  EXPECT_THROW((void)pair_outcomes({1.0}, {1.0, 2.0}), InvalidInputError);
+}
+
+TEST(Evaluation, TheReportNamesItsWorstPairsAndKeepsResultsWhenAsked) {
+  const TinySet set;
+  EvaluationOptions options = set.options();
+  options.keep_results = true;
+  const EvaluationReport report = evaluate(options);
+  ASSERT_EQ(report.pair_names.size(), 3u);
+  ASSERT_EQ(report.results.size(), 3u);
+  EXPECT_EQ(report.results[0].rows(), read_mesh(read_pair_manifest(options.pairs)[0].source).vertex_count());
+  const std::string table = format_report(report);
+  EXPECT_NE(table.find("pairs against identity"), std::string::npos);
+  EXPECT_NE(table.find("worst pairs of tiny.pt"), std::string::npos);
+  const std::size_t worst = worst_pairs(report.rows[0].pair_pmd, report.rows[3].pair_pmd, 1).front();
+  EXPECT_NE(table.find(report.pair_names[worst]), std::string::npos);
+  const nlohmann::json json = report_json(report);
+  EXPECT_EQ(json["worst_pairs"].size(), 3u);
+  EXPECT_EQ(json["worst_pairs"][0]["pair"], report.pair_names[worst]);
+  const PairOutcomes outcomes = pair_outcomes(report.rows[2].pair_pmd, report.rows[3].pair_pmd);
+  EXPECT_DOUBLE_EQ(json["rows"][2]["pairs_worse_than_identity_percent"].get<double>(), 100.0 * outcomes.worse / 3);
+  EXPECT_FALSE(json["rows"][3].contains("pairs_worse_than_identity_percent"));
+}
+
 TEST(Evaluation, SelfPairsSayHowFarASourcePosedLikeItselfMoves) {
   const TinySet set;
   EvaluationOptions options = set.options();

@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include "skinpose/body/skeleton.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/forward/forward_networks.h"
 #include "skinpose/infer/pose_transfer.h"
+#include "skinpose/infer/readings.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/mesh/geometry.h"
 #include "support/makehuman_suite.h"
@@ -97,6 +100,41 @@ TEST_F(TurnedBodies, AReferenceTurnedRoundTurnsTheResult) {
     const double rms = std::sqrt(((away.posed.vertices.rowwise() - offset) - expected).rowwise().squaredNorm().mean()) / height;
     std::printf("pair %d: the result for the turned reference is %.2f mm RMS per metre from the result turned\n", static_cast<int>(index), 1000 * rms);
     EXPECT_LT(rms, 0.005) << "pair " << index;
+  }
+}
+
+/// The mesh turned by `degrees` about +Y, about its bounding box's centre.
+Mesh turned_by(Mesh mesh, float degrees) {
+  const Eigen::RowVector3f centre = bounding_box(mesh.vertices).center().transpose();
+  const Eigen::Matrix3f turn = Eigen::AngleAxisf(degrees * static_cast<float>(EIGEN_PI) / 180.0f, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  mesh.vertices = ((mesh.vertices.rowwise() - centre) * turn.transpose()).rowwise() + centre;
+  return mesh;
+}
+
+TEST_F(TurnedBodies, AReferenceFacingSidewaysIsReadFacingTheFront) {
+  // Shown a person facing sideways, the networks misread it (they learnt ±45°); read turned
+  // to face them, it is posed right (readings.h).
+  PoseTransferOptions options;
+  options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
+  PoseTransferOptions as_read = options;
+  as_read.fit.also_turned = false;
+  for (std::uint64_t index = 0; index < 3; ++index) {
+    const TrainingPair p = pair(index);
+    const Mesh reference = turned_by(p.reference, 90.0f);
+    const Mesh target = turned_by(p.target, 90.0f);
+    const PoseTransferResult read = transfer_pose(*networks_, p.source, reference, options);
+    EXPECT_GT(std::abs(turn_degrees(read.reference_reading)), 45.0) << "pair " << index << ": " << describe_turn(read.reference_reading);
+    // The result is posed as the truth is, up to where the result sits (bounding-box centres).
+    const auto error = [&](const Mesh& posed) {
+      const Eigen::RowVector3f offset = (bounding_box(posed.vertices).center() - bounding_box(target.vertices).center()).transpose();
+      return std::sqrt(((posed.vertices.rowwise() - offset) - target.vertices).rowwise().squaredNorm().mean());
+    };
+    const double with_readings = error(read.posed), without = error(transfer_pose(*networks_, p.source, reference, as_read).posed);
+    std::printf("pair %d: reference %s, %.1f mm RMS from the truth (%.1f mm read as it is)\n", static_cast<int>(index),
+                describe_turn(read.reference_reading).c_str(), 1000 * with_readings, 1000 * without);
+    // A reading the wrong way round is a decimetre off; this one is the truth's pose, within
+    // what the networks reach for a body facing the front (about 3 cm on these pairs).
+    EXPECT_LT(with_readings, 0.05) << "pair " << index;
   }
 }
 

@@ -33,7 +33,7 @@ double pmd_ratio(const test::ScratchDir& dir, const std::string& name, int verti
   EvaluationOptions options;
   options.pairs = dir.path(name);
   options.models = {SKINPOSE_DEFAULT_MODEL};
-  options.residual_smoothing = 0;
+  options.transfer.residual_smoothing = 0;
   options.show_progress = false;
   const EvaluationReport report = evaluate(options);
   return report.rows.front().pmd / report.rows.back().pmd;  // the model over identity

@@ -44,11 +44,14 @@ TEST(SequenceTransfer, WithoutSmoothingEachFrameIsItsOwnTransferWhateverTheBatch
   options.smoothing_frames = 0;
   options.batch = 3;  // batches of 3, 3 and 1
   options.show_progress = false;
+  // A sequence rigs its source once, as read; a single transfer also reads it turned
+  // (readings.h). Without readings the two are the same transfer.
+  options.transfer.fit.also_turned = false;
   const SequenceResult result = transfer_sequence(*s.model, s.source, s.frames, s.names, options);
   ASSERT_EQ(result.frames.size(), 7u);
   EXPECT_EQ(result.raw_jitter_mm, result.jitter_mm);
   for (int t : {0, 4, 6}) {
-    const PoseTransferResult single = transfer_pose(*s.model, s.source, s.frames[static_cast<std::size_t>(t)]);
+    const PoseTransferResult single = transfer_pose(*s.model, s.source, s.frames[static_cast<std::size_t>(t)], options.transfer);
     EXPECT_EQ(result.frames[static_cast<std::size_t>(t)].triangles, s.source.triangles);
     EXPECT_LT((result.frames[static_cast<std::size_t>(t)].vertices - single.posed.vertices).cwiseAbs().maxCoeff(), 1e-4f) << t;
   }

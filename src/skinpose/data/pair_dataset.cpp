@@ -69,7 +69,7 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
   progress.finish();
 
   const PairGeneratorOptions& generator_options = generator.options();
-  const nlohmann::json manifest = {
+  nlohmann::json manifest = {
       {"format", kManifestFormat},
       {"version", kManifestVersion},
       {"protocol", options.protocol},
@@ -97,6 +97,11 @@ void write_pair_dataset(const std::filesystem::path& directory, const PairGenera
         {"same_body_probability", generator_options.same_body_probability}}},
       {"items", items},
   };
+  if (generator_options.mocap_probability > 0.0 && generator_options.mocap_poses) {  // sets without motion capture keep their bytes
+    manifest["generator"]["mocap_probability"] = generator_options.mocap_probability;
+    manifest["generator"]["mocap_poses"] = generator_options.held_out_library ? "tuning clips" : "training clips";
+    manifest["generator"]["mocap_pose_count"] = generator_options.mocap_poses->size();
+  }
   const std::string text = manifest.dump(1);
   write_file_atomically(directory / "manifest.json", [&](std::ostream& stream) { stream << text << '\n'; });
 }

@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include "skinpose/body/anatomical_poses.h"
 #include "skinpose/body/proportions.h"
@@ -97,7 +98,13 @@ PoseSamplerOptions without_yaw(PoseSamplerOptions options) {
 }  // namespace
 
 PairGenerator::PairGenerator(std::shared_ptr<const BodyModel> body, PairGeneratorOptions options)
-    : body_(std::move(body)), options_(options), poses_(without_yaw(options.poses)) {}
+    : body_(std::move(body)), options_(options), poses_(without_yaw(options.poses)) {
+  if (options_.mocap_probability > 0.0 && options_.mocap_poses && !options_.mocap_poses->empty() &&
+      options_.mocap_poses->front().joint_count() != body_->skeleton().joint_count()) {
+    throw InvalidInputError(fmt::format("motion-capture poses are of {} joints, the {} skeleton has {}", options_.mocap_poses->front().joint_count(),
+                                        body_->skeleton().family(), body_->skeleton().joint_count()));
+  }
+}
 
 PosedBody PairGenerator::posed_on_ground(const ShapedBody& body, const Pose& pose, Random* turns) const {
   PosedBody posed = turns != nullptr ? body_->posed_natively(body, pose, options_.bone_perturbation_degrees, *turns) : body_->posed(body, pose);
@@ -134,6 +141,12 @@ Pose PairGenerator::sample_pose(Random& random, std::string* source) const {
   std::string from = "sampler";
   if (std::optional<Pose> own = body_->sample_own_pose(random, options_.held_out_library, &from)) {
     pose = std::move(*own);
+  } else if (options_.mocap_probability > 0.0 && options_.mocap_poses && !options_.mocap_poses->empty() &&
+             random.chance(options_.mocap_probability)) {
+    const std::vector<Pose>& clips = *options_.mocap_poses;
+    pose = clips[random.below(clips.size())];
+    if (random.chance(0.5)) pose = mirrored(pose, body_->skeleton());
+    from = "mocap";
   } else if (!library.empty() && random.chance(options_.library_probability)) {
     pose = library_pose(random);
     from = "library";

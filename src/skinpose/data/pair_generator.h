@@ -41,6 +41,12 @@ struct PairGeneratorOptions {
   /// Draw shapes from the body's held-out part of its shape space (BodyModel::
   /// sample_held_out_shape; the quadruped's held-out species).
   bool held_out_shapes = false;
+  /// Probability that a pose comes from motion capture (body/mocap_poses.h: the training
+  /// clips, or the tuning clips where `held_out_library`), mirrored half of the time; drawn
+  /// before the library. A human body only; 0 or no poses draws nothing, so older sets keep
+  /// their bytes.
+  double mocap_probability = 0.0;
+  std::shared_ptr<const std::vector<Pose>> mocap_poses;
   /// Probability of an extreme anatomical pose (anatomical_poses.h), jittered by ±8°.
   double anatomical_probability = 0.0;
   /// Probability that a pair is posed by the body model's own full rig (MakeHuman's 163

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -89,13 +90,8 @@ std::string method_name(const std::filesystem::path& path, const NetworkConfig& 
 
 /// Generated pairs are in the networks' frame already: meters, +Y up, +Z front.
 PoseTransferOptions transfer_options(const PairFiles& files, const EvaluationOptions& evaluation) {
-  PoseTransferOptions options;
-  options.residual_smoothing = evaluation.residual_smoothing;
-  options.weight_diffusion = evaluation.weight_diffusion;
-  options.repair_tears = evaluation.repair_tears;
-  options.fit = evaluation.fit;
+  PoseTransferOptions options = evaluation.transfer;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
-  options.source_frame.detect_facing = options.reference_frame.detect_facing = evaluation.detect_facing;
   options.source_name = files.source.string();
   options.reference_name = files.reference.string();
   return options;
@@ -155,6 +151,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
         report.first_reference = pair.reference;
         report.first_result = result.posed;
       }
+      if (m == 0 && options.keep_results) report.results.push_back(result.posed.vertices);
       if (m == 0) {
         const auto skeleton_start = Clock::now();
         skeleton.add(skeleton_lbs(pair.source, result.source_rig, result.reference_rig), pair, seconds_since(skeleton_start), &result.source_rig);
@@ -168,6 +165,7 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
     const auto oracle_start = Clock::now();
     oracle.add(skeleton_lbs(pair.source, pair.source_rig, pair.reference_rig), pair, seconds_since(oracle_start), nullptr);
     identity.add(pair.source.vertices, pair, 0.0, nullptr);
+    report.pair_names.push_back(std::filesystem::relative(files[i].source, options.pairs).replace_extension().generic_string());
     progress.update(static_cast<long long>(i + 1),
                     fmt::format("PMD {:.1f}e-4 (identity {:.1f}e-4)", model_rows[0].sum.pmd / static_cast<double>(i + 1) * 1e4,
                                 identity.sum.pmd / static_cast<double>(i + 1) * 1e4));
@@ -190,6 +188,40 @@ EvaluationReport evaluate(const EvaluationOptions& options) {
   add_row(identity, "identity");
   return report;
 }
+
+PairOutcomes pair_outcomes(const std::vector<double>& method, const std::vector<double>& identity) {
+  if (method.size() != identity.size()) throw InvalidInputError(fmt::format("pair outcomes: {} pairs against {} of identity", method.size(), identity.size()));
+  PairOutcomes out;
+  out.pairs = static_cast<int>(method.size());
+  for (std::size_t i = 0; i < method.size(); ++i) {
+    out.within_tenth += method[i] <= identity[i] / 10 ? 1 : 0;
+    out.within_third += method[i] <= identity[i] / 3 ? 1 : 0;
+    out.worse += method[i] > identity[i] ? 1 : 0;
+  }
+  return out;
+}
+
+std::vector<std::size_t> worst_pairs(const std::vector<double>& method, const std::vector<double>& identity, std::size_t count) {
+  if (method.size() != identity.size()) throw InvalidInputError(fmt::format("worst pairs: {} pairs against {} of identity", method.size(), identity.size()));
+  // A pair identity already explains (a self pair) ranks by its PMD alone, past every other.
+  const auto ratio = [&](std::size_t i) { return identity[i] > 0 ? method[i] / identity[i] : (method[i] > 0 ? 1e300 : 0.0); };
+  std::vector<std::size_t> order(method.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ratio(a) > ratio(b); });
+  order.resize(std::min(count, order.size()));
+  return order;
+}
+
+namespace {
+
+const MethodScores* identity_row(const EvaluationReport& report) {
+  const auto found = std::find_if(report.rows.begin(), report.rows.end(), [](const MethodScores& row) { return row.method == "identity"; });
+  return found == report.rows.end() ? nullptr : &*found;
+}
+
+double percent(int count, int of) { return of > 0 ? 100.0 * count / of : 0.0; }
+
+}  // namespace
 
 std::vector<EvaluationReport> evaluate_noise(EvaluationOptions options, const std::vector<double>& levels) {
   std::vector<EvaluationReport> reports;
@@ -229,6 +261,21 @@ std::string format_report(const EvaluationReport& report) {
     if (self_pairs) out += row.self_rms_mm_per_m < 0 ? fmt::format(" {:>9}", "-") : fmt::format(" {:>9.2f}", row.self_rms_mm_per_m);
     out += '\n';
   }
+  const MethodScores* identity = identity_row(report);
+  if (identity == nullptr || report.rows.front().pair_pmd.empty()) return out;
+  out += fmt::format("pairs against identity, % of {}: {:>9} {:>9} {:>9}\n", report.pairs, "<=id/10", "<=id/3", "worse");
+  for (const MethodScores& row : report.rows) {
+    if (&row == identity) continue;
+    const PairOutcomes o = pair_outcomes(row.pair_pmd, identity->pair_pmd);
+    out += fmt::format("{:<28} {:>9.1f} {:>9.1f} {:>9.1f}\n", row.method, percent(o.within_tenth, o.pairs), percent(o.within_third, o.pairs), percent(o.worse, o.pairs));
+  }
+  const MethodScores& first = report.rows.front();
+  out += fmt::format("worst pairs of {} (PMD / identity's):", first.method);
+  for (const std::size_t i : worst_pairs(first.pair_pmd, identity->pair_pmd, kWorstPairs)) {
+    const std::string name = i < report.pair_names.size() ? report.pair_names[i] : fmt::format("#{}", i);
+    out += fmt::format(" {} {:.2f};", name, identity->pair_pmd[i] > 0 ? first.pair_pmd[i] / identity->pair_pmd[i] : 0.0);
+  }
+  out += '\n';
   return out;
 }
 
@@ -247,10 +294,26 @@ nlohmann::json report_json(const EvaluationReport& report) {
     nlohmann::json per_pair_torn = nlohmann::json::array();
     for (const double torn : row.pair_torn) per_pair_torn.push_back(100.0 * torn);
     item["pair_torn_percent"] = per_pair_torn;
+    if (const MethodScores* identity = identity_row(report); identity != nullptr && identity != &row) {
+      const PairOutcomes o = pair_outcomes(row.pair_pmd, identity->pair_pmd);
+      item["pairs_within_tenth_of_identity_percent"] = percent(o.within_tenth, o.pairs);
+      item["pairs_within_third_of_identity_percent"] = percent(o.within_third, o.pairs);
+      item["pairs_worse_than_identity_percent"] = percent(o.worse, o.pairs);
+    }
     rows.push_back(item);
   }
-  return {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs},
-          {"reference_noise", report.reference_noise}, {"rows", rows}};
+  nlohmann::json json = {{"format", "skinpose-eval"}, {"version", 1}, {"protocol", report.protocol}, {"pairs", report.pairs},
+                         {"reference_noise", report.reference_noise}, {"rows", rows}, {"pair_names", report.pair_names}};
+  if (const MethodScores* identity = identity_row(report); identity != nullptr && !report.rows.empty()) {
+    nlohmann::json worst = nlohmann::json::array();
+    for (const std::size_t i : worst_pairs(report.rows.front().pair_pmd, identity->pair_pmd, kWorstPairs)) {
+      worst.push_back({{"pair", i < report.pair_names.size() ? report.pair_names[i] : std::to_string(i)},
+                       {"pmd_1e4", report.rows.front().pair_pmd[i] * 1e4},
+                       {"identity_pmd_1e4", identity->pair_pmd[i] * 1e4}});
+    }
+    json["worst_pairs"] = worst;
+  }
+  return json;
 }
 
 }  // namespace skinpose

@@ -40,25 +40,46 @@ struct EvaluationOptions {
   std::filesystem::path pairs;               ///< a folder written by `skinpose generate`
   std::vector<std::filesystem::path> models; ///< at least one
   int max_pairs = -1;                        ///< -1: all
-  int residual_smoothing = kDefaultResidualSmoothing;  ///< PoseTransferOptions::residual_smoothing
-  float weight_diffusion = kDefaultWeightDiffusion;  ///< PoseTransferOptions::weight_diffusion
-  bool repair_tears = true;                          ///< PoseTransferOptions::repair_tears
-  bool detect_facing = false;  ///< FrameOptions::detect_facing, for both meshes
-  PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< PoseTransferOptions::fit (0: the networks alone)
+  /// How each pair is transferred; generated pairs are read in meters, and its names are
+  /// each pair's files.
+  PoseTransferOptions transfer;
   /// Gaussian noise on the reference, the paper's Fig. 12: σ as a fraction of the reference's
   /// height (its vertical extent), on every coordinate. Each pair draws the same unit noise
   /// at every σ, so a sweep over σ is one smooth curve per pair.
   double reference_noise = 0;
   bool noise_on_source = false;  ///< the same σ on the source too, of its own height
   bool self_pairs = false;       ///< also pose each source like itself (a second transfer per pair and model)
+  bool keep_results = false;     ///< keep the first model's result of every pair (EvaluationReport::results)
   bool show_progress = true;
 };
+
+/// How a method's pairs stand against leaving the source unchanged, pair by pair: a mean
+/// cannot show that one pair in three is wrong.
+struct PairOutcomes {
+  int pairs = 0;
+  int within_tenth = 0;  ///< PMD at or below identity's / 10
+  int within_third = 0;  ///< at or below identity's / 3
+  int worse = 0;         ///< above identity's
+};
+
+/// Counts over pairs of `method` against `identity` (each a pair's PMD, in the same order).
+PairOutcomes pair_outcomes(const std::vector<double>& method, const std::vector<double>& identity);
+
+/// The `count` pairs with the highest PMD / identity, worst first (ties: the earlier pair).
+std::vector<std::size_t> worst_pairs(const std::vector<double>& method, const std::vector<double>& identity, std::size_t count);
+
+/// How many worst pairs the report lists and pictures.
+inline constexpr std::size_t kWorstPairs = 10;
 
 struct EvaluationReport {
   std::string protocol;  ///< the data set's: "generated" or "native" (docs/training_data.md)
   int pairs = 0;
   double reference_noise = 0;  ///< EvaluationOptions::reference_noise
   std::vector<MethodScores> rows;
+  /// Each pair's name (its source file, relative to the set's folder), in the manifest's order.
+  std::vector<std::string> pair_names;
+  /// With EvaluationOptions::keep_results: the first model's posed source of each pair.
+  std::vector<Vertices> results;
   /// The first pair's reference as the methods met it (noise and all), and the first
   /// model's result on it: for pictures.
   Mesh first_reference, first_result;
@@ -72,7 +93,8 @@ std::vector<EvaluationReport> evaluate_noise(EvaluationOptions options, const st
 /// PMD against σ: one row per method, one column per level.
 std::string format_noise_table(const std::vector<EvaluationReport>& reports);
 
-/// A fixed-width table in the seed's units (PMD, EL, CD ×1e-4; MaxDist ×1e-1).
+/// A fixed-width table in the seed's units (PMD, EL, CD ×1e-4; MaxDist ×1e-1), then each
+/// method's pairs against identity and the first model's worst pairs.
 std::string format_report(const EvaluationReport& report);
 nlohmann::json report_json(const EvaluationReport& report);
 

@@ -154,12 +154,8 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
   for (std::size_t c = 0; c < characters.size(); ++c) {
     const Character& character = characters[c];
     const auto& frames = character.animation.frames;
-    PoseTransferOptions transfer;
+    PoseTransferOptions transfer = options.transfer;
     transfer.source_frame = transfer.reference_frame = character.frame;
-    transfer.residual_smoothing = options.residual_smoothing;
-    transfer.weight_diffusion = options.weight_diffusion;
-    transfer.repair_tears = options.repair_tears;
-    transfer.fit = options.fit;
     transfer.source_name = transfer.reference_name = options.characters[c].string();
     for (std::size_t p = 0; p < pairs[c].size(); ++p) {
       const auto [a, b] = pairs[c][p];

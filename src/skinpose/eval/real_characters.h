@@ -29,10 +29,8 @@ struct RealCharacterOptions {
   /// below it identity is near perfect and the ratio measures noise.
   double min_change = 0.03;
   std::uint64_t seed = 12;
-  int residual_smoothing = kDefaultResidualSmoothing;
-  float weight_diffusion = kDefaultWeightDiffusion;
-  bool repair_tears = true;
-  PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
+  /// How each pair is transferred; its frames and names are each character's own.
+  PoseTransferOptions transfer;
   bool show_progress = true;
 };
 

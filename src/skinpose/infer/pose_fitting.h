@@ -51,6 +51,14 @@ struct PoseFitOptions {
   /// way about their length, pose the source like each copy, and keep the copies whose fit
   /// ends clearly nearest (lying.h): a body lying on its side is rigged best shown standing.
   bool also_rolled = true;
+  /// For a person, also rig the source and the reference turned about the vertical until
+  /// their rigs' left–right axes lie along X, facing the front and turned round, and keep the
+  /// readings whose fit ends clearly nearest (readings.h): a body facing sideways or away is
+  /// rigged best shown facing the networks' front.
+  bool also_turned = true;
+  /// Another reading is kept where its fit ends below this share of the kept one's distance
+  /// (accepted or not: a reading whose fit explains nothing still ranks by how near it came).
+  float reading_margin = 0.9f;
 
   PoseFitOptions& with_iterations(int steps) {
     iterations = steps;

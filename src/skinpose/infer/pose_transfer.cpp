@@ -1,14 +1,17 @@
 #include "skinpose/infer/pose_transfer.h"
 
+#include <cmath>
 #include <limits>
 #include <optional>
 
 #include <Eigen/Geometry>
 
+#include "skinpose/body/bone_alignment.h"
 #include "skinpose/body/skinning_fit.h"
 #include "skinpose/infer/facing.h"
 #include "skinpose/infer/lying.h"
 #include "skinpose/infer/network_mesh.h"
+#include "skinpose/infer/readings.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/geometry.h"
@@ -27,10 +30,11 @@ struct PreparedSource::State {
   NetworkMesh network;
   bool turned = false;   ///< turned around to face the networks' front (facing.h)
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  ///< applied for the networks (PreparedMesh::rotation)
+  Eigen::Matrix3f reading = Eigen::Matrix3f::Identity();   ///< the roll or turn it was read in (readings.h)
   NetworkRig network_rig;
   Rig kept_rig;          ///< at the kept vertices
   Rig rig;               ///< at every welded vertex, canonical frame
-  std::unique_ptr<SubsetInterpolator> interpolator;
+  std::shared_ptr<const SubsetInterpolator> interpolator;  ///< shared by the readings: it does not turn
   VertexRings kept_rings;  ///< of the network mesh, for smoothing residuals
   std::vector<std::vector<Eigen::Index>> rigid_parts;  ///< welded vertices of each small separate part
 };
@@ -123,20 +127,59 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.file_mesh.skin.reset();
   PreparedMesh prepared = prepare_mesh(source_file, frame, s.config, name);
   if (!roll.isIdentity()) rotate(prepared, roll);
+  s.reading = roll;
   s.network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame.detect_facing).front());
   s.frame = prepared.frame;
   s.welded = std::move(prepared.welded);
   s.network = std::move(prepared.network);
   s.turned = prepared.turned;
   s.rotation = prepared.rotation;
+  s.interpolator = std::make_shared<const SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
+  s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
+  s.rigid_parts = small_parts(s.welded.mesh);
+  skin_from_network_rig(s, weight_diffusion);
+}
+
+void PreparedSource::skin_from_network_rig(State& s, float weight_diffusion) {
   // The transfer network reads the raw prediction; skinning uses the kept and diffused weights.
   const NetworkRig skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
   s.kept_rig = network_resolution_rig(s.config, s.network, skinning);
-  s.interpolator = std::make_unique<SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
   s.rig = full_resolution_rig(s.config, s.welded.mesh, s.network, skinning, *s.interpolator);
-  s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
-  s.rigid_parts = small_parts(s.welded.mesh);
 }
+
+std::vector<PreparedSource> PreparedSource::readings(PoseNetworks& networks, const std::vector<Eigen::Matrix3f>& turns, float weight_diffusion) const {
+  const State& s = *state_;
+  std::vector<PreparedMesh> meshes;
+  for (const Eigen::Matrix3f& turn : turns) {
+    meshes.push_back({s.frame, s.welded, s.network, s.turned, s.rotation});
+    rotate(meshes.back(), turn);
+  }
+  std::vector<const NetworkInput*> inputs;
+  for (const PreparedMesh& mesh : meshes) inputs.push_back(&mesh.network.input);
+  std::vector<NetworkRig> rigs = networks.rig(inputs);  // one batch
+  std::vector<PreparedSource> out;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    PreparedSource copy;
+    State& c = *copy.state_;
+    c.config = s.config;
+    c.file_mesh = s.file_mesh;
+    c.frame = meshes[i].frame;
+    c.welded = std::move(meshes[i].welded);
+    c.network = std::move(meshes[i].network);
+    c.turned = meshes[i].turned;
+    c.rotation = meshes[i].rotation;
+    c.reading = turns[i] * s.reading;
+    c.network_rig = std::move(rigs[i]);
+    c.interpolator = s.interpolator;
+    c.kept_rings = s.kept_rings;
+    c.rigid_parts = s.rigid_parts;
+    skin_from_network_rig(c, weight_diffusion);
+    out.push_back(std::move(copy));
+  }
+  return out;
+}
+
+PreparedSource::PreparedSource() : state_(std::make_unique<State>()) {}
 
 PreparedSource::~PreparedSource() = default;
 PreparedSource::PreparedSource(PreparedSource&&) noexcept = default;
@@ -167,6 +210,8 @@ namespace {
 /// The source posed like one reference copy (a candidate), in the source's canonical frame,
 /// as the reference's networks frame has it: the network's output, or the fit where it
 /// explains the reference (FramePose::fit_distance).
+FramePose fitted_from(const PreparedSource::State& s, const PreparedMesh& r, const NetworkRig& reference_rig, FramePose frame, const PoseFitOptions& fit);
+
 FramePose posed_like(const PreparedSource::State& s, const PreparedMesh& r, const NetworkRig& reference_rig, const Vertices& predicted,
                      int residual_smoothing, const PoseFitOptions& fit) {
   FramePose frame;
@@ -176,8 +221,27 @@ FramePose posed_like(const PreparedSource::State& s, const PreparedMesh& r, cons
                                           s.config.skeleton.joint_parents());
   const Vertices skinned = skin_vertices(s.network.simplified.mesh.vertices, s.kept_rig.vertex_joints, s.kept_rig.vertex_weights, frame.transforms);
   frame.kept_residual = smoothed(kept_posed - skinned, s.kept_rings, residual_smoothing);
+  return fitted_from(s, r, reference_rig, std::move(frame), fit);
+}
+
+/// The source posed like a reading without the transfer network: its skeleton's bones turned
+/// onto the reference's (bone_alignment.h), its root on the reference's, then fitted. Where
+/// the fit explains nothing, the result waits for the network (needs_network).
+FramePose aligned_like(const PreparedSource::State& s, const PreparedMesh& r, const NetworkRig& reference_rig, const PoseFitOptions& fit) {
+  FramePose frame;
+  const JointPositions target = reference_rig.joints.rowwise() + s.network.centre.transpose();  // the network frame, as predictions are
+  frame.transforms = bone_aligning_transforms(s.kept_rig.joints, target, s.config.skeleton.joint_parents());
+  const Eigen::Vector3f to_root = (target.row(0) - s.kept_rig.joints.row(0)).transpose();
+  for (Eigen::Matrix4f& a : frame.transforms) a.topRightCorner<3, 1>() += to_root;
+  frame.kept_residual = Vertices::Zero(s.network.vertex_count(), 3);
+  return fitted_from(s, r, reference_rig, std::move(frame), fit);
+}
+
+/// `frame` refined by the pose fit where it explains the reference (FramePose::fit_distance).
+FramePose fitted_from(const PreparedSource::State& s, const PreparedMesh& r, const NetworkRig& reference_rig, FramePose frame, const PoseFitOptions& fit) {
   if (fit.iterations == 0) return frame;
   const PoseFit fitted = fit_pose_best_start(fit_problem(s, r.network, reference_rig), frame.transforms, fit);
+  frame.reading_distance = fitted.mean_distance;
   if (fitted.mean_distance > fit.accept_distance) return frame;
   frame.fit_distance = fitted.mean_distance;
   // The network's correction belongs to its own pose, not the fitted one: the result is the
@@ -192,8 +256,13 @@ FramePose posed_like(const PreparedSource::State& s, const PreparedMesh& r, cons
   return frame;
 }
 
-/// Whether a rolled copy's fit is clearly nearer the reference than `kept`'s (kRollMargin).
-bool clearly_nearer(const FramePose& rolled, const FramePose& kept) { return rolled.fit_distance < kRollMargin * kept.fit_distance; }
+/// Whether another copy's fit is clearly nearer the reference than `kept`'s: a rolled
+/// animal's accepted fit by kRollMargin (lying.h), a person's reading by where its fit ended
+/// (PoseFitOptions::reading_margin, readings.h).
+bool clearly_nearer(const FramePose& other, const FramePose& kept, BodyPlan plan, const PoseFitOptions& fit) {
+  if (plan == BodyPlan::biped) return other.reading_distance < fit.reading_margin * kept.reading_distance;
+  return other.fit_distance < kRollMargin * kept.fit_distance;
+}
 
 /// The reference as read and, where the fit may choose (PoseFitOptions::also_rolled), rolled
 /// each way to stand up if it lies (lying.h): the first copy is the reference as read.
@@ -209,51 +278,104 @@ std::vector<PreparedMesh> reference_copies(PreparedMesh reference, const PoseFit
   return copies;
 }
 
-/// A batch of references, each as its copies (reference_copies), and their rigs in the same
-/// order: what posing a source needs of them, made once for every source copy.
+/// Whether a person is also read turned to face the networks (readings.h).
+bool reads_turns(const PoseFitOptions& fit, const NetworkConfig& config) {
+  return fit.iterations > 0 && fit.also_turned && body_plan(config.skeleton) == BodyPlan::biped;
+}
+
+/// One way of reading a reference: the mesh as the networks saw it, and its rig.
+struct ReferenceCopy {
+  PreparedMesh mesh;
+  NetworkRig rig;
+};
+
+/// A batch of references, each as its copies (reference_copies, then its readings): what
+/// posing a source needs of them, made once for every source copy.
 struct RiggedReferences {
-  std::vector<std::vector<PreparedMesh>> copies;
-  std::vector<NetworkRig> rigs;
+  std::vector<std::vector<ReferenceCopy>> copies;
 };
 
 /// references[first…] prepared, copied and rigged in one batch, as many as `batch` of equal
-/// network vertex counts.
+/// network vertex counts; a person then also read turned (readings.h), in a second batch.
 RiggedReferences rig_references(PoseNetworks& networks, const NetworkConfig& config, const std::vector<const Mesh*>& references, std::size_t first,
                                 const FrameOptions& frame, const std::vector<std::string>& names, int batch, const PoseFitOptions& fit) {
-  RiggedReferences out;
-  for (std::size_t i = first; i < references.size() && out.copies.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
+  std::vector<std::vector<PreparedMesh>> meshes;
+  for (std::size_t i = first; i < references.size() && meshes.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
     PreparedMesh r = prepare_mesh(*references[i], frame, config, names[i]);
-    if (!out.copies.empty() && r.network.vertex_count() != out.copies.front().front().network.vertex_count()) break;  // a batch needs one size
-    out.copies.push_back(reference_copies(std::move(r), fit, body_plan(config.skeleton)));
+    if (!meshes.empty() && r.network.vertex_count() != meshes.front().front().network.vertex_count()) break;  // a batch needs one size
+    meshes.push_back(reference_copies(std::move(r), fit, body_plan(config.skeleton)));
   }
-  std::vector<PreparedMesh*> members;
-  for (std::vector<PreparedMesh>& copies : out.copies) {
-    for (PreparedMesh& copy : copies) members.push_back(&copy);
+  const auto rig_all = [&](std::vector<std::vector<PreparedMesh>>& groups, RiggedReferences& into) {
+    std::vector<PreparedMesh*> members;
+    for (std::vector<PreparedMesh>& copies : groups) {
+      for (PreparedMesh& copy : copies) members.push_back(&copy);
+    }
+    std::vector<NetworkRig> rigs = rig_facing_forward(networks, members, frame.detect_facing);
+    std::size_t member = 0;
+    into.copies.resize(groups.size());
+    for (std::size_t r = 0; r < groups.size(); ++r) {
+      for (PreparedMesh& copy : groups[r]) into.copies[r].push_back({std::move(copy), std::move(rigs[member++])});
+    }
+  };
+  RiggedReferences out;
+  rig_all(meshes, out);
+  if (!reads_turns(fit, config)) return out;
+  std::vector<std::vector<PreparedMesh>> turned(out.copies.size());
+  for (std::size_t r = 0; r < out.copies.size(); ++r) {
+    const ReferenceCopy& as_read = out.copies[r].front();
+    for (const Eigen::Matrix3f& turn : reading_turns(as_read.rig, config.skeleton)) {
+      turned[r].push_back(as_read.mesh);
+      rotate(turned[r].back(), turn);
+    }
   }
-  out.rigs = rig_facing_forward(networks, members, frame.detect_facing);
+  RiggedReferences readings;
+  rig_all(turned, readings);
+  for (std::size_t r = 0; r < out.copies.size(); ++r) {
+    for (ReferenceCopy& copy : readings.copies[r]) out.copies[r].push_back(std::move(copy));
+  }
   return out;
 }
 
 /// The source posed like each reference of the batch: of each one's copies, the one whose
-/// fit is nearest, a rolled one only by a clear margin (lying.h).
+/// fit is nearest, another than the first only by a clear margin (lying.h, readings.h).
+/// A person's other readings start from bone alignment rather than the transfer network
+/// (aligned_like): the fit decides between them, and the network runs again only for a
+/// chosen reading whose fit explains nothing. An animal's rolled copies all go through it.
+/// `first_by_network`: whether each reference's first copy goes through it (the source as
+/// read does).
 std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource::State& s, const RiggedReferences& references,
-                                   int residual_smoothing, const PoseFitOptions& fit) {
-  std::vector<const NetworkInput*> inputs;
-  for (const std::vector<PreparedMesh>& copies : references.copies) {
-    for (const PreparedMesh& copy : copies) inputs.push_back(&copy.network.input);
+                                   int residual_smoothing, const PoseFitOptions& fit, bool first_by_network = true) {
+  const BodyPlan plan = body_plan(s.config.skeleton);
+  const auto by_network = [&](std::size_t copy) { return plan != BodyPlan::biped || (first_by_network && copy == 0); };
+  const auto predict = [&](const std::vector<const ReferenceCopy*>& copies) {
+    std::vector<const NetworkInput*> inputs;
+    std::vector<NetworkRig> rigs;
+    for (const ReferenceCopy* copy : copies) inputs.push_back(&copy->mesh.network.input), rigs.push_back(copy->rig);
+    return copies.empty() ? std::vector<Vertices>{} : networks.transfer(s.network.input, s.network_rig, inputs, rigs);  // network frame
+  };
+  std::vector<const ReferenceCopy*> through_network;
+  for (const std::vector<ReferenceCopy>& copies : references.copies) {
+    for (std::size_t c = 0; c < copies.size(); ++c) {
+      if (by_network(c)) through_network.push_back(&copies[c]);
+    }
   }
-  const std::vector<Vertices> predicted = networks.transfer(s.network.input, s.network_rig, inputs, references.rigs);  // network frame
+  const std::vector<Vertices> predicted = predict(through_network);
   std::vector<FramePose> frames;
   std::size_t member = 0;
-  for (const std::vector<PreparedMesh>& copies : references.copies) {
+  for (const std::vector<ReferenceCopy>& copies : references.copies) {
     std::size_t chosen = 0;
     FramePose frame;
-    for (std::size_t c = 0; c < copies.size(); ++c, ++member) {
-      FramePose candidate = posed_like(s, copies[c], references.rigs[member], predicted[member], residual_smoothing, fit);
-      if (c == 0 || clearly_nearer(candidate, frame)) chosen = c, frame = std::move(candidate);
+    for (std::size_t c = 0; c < copies.size(); ++c) {
+      FramePose candidate = by_network(c) ? posed_like(s, copies[c].mesh, copies[c].rig, predicted[member++], residual_smoothing, fit)
+                                          : aligned_like(s, copies[c].mesh, copies[c].rig, fit);
+      if (c == 0 || clearly_nearer(candidate, frame, plan, fit)) chosen = c, frame = std::move(candidate);
     }
-    const PreparedMesh& r = copies[chosen];
-    const NetworkRig& rig = references.rigs[member - copies.size() + chosen];
+    if (!by_network(chosen) && !std::isfinite(frame.fit_distance)) {
+      // A reading chosen whose fit explains nothing: the network's result for it stands.
+      frame = posed_like(s, copies[chosen].mesh, copies[chosen].rig, predict({&copies[chosen]}).front(), residual_smoothing, fit);
+    }
+    const PreparedMesh& r = copies[chosen].mesh;
+    const NetworkRig& rig = copies[chosen].rig;
     // Each was rotated for the networks (turned round, rolled); the result is posed the way
     // the reference is, in the source's frame.
     const Eigen::Matrix3f relative = s.rotation * r.rotation.transpose();
@@ -263,6 +385,7 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
     frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
     frame.reference_frame = r.frame;
     frame.reference_turned = r.turned;
+    frame.reference_reading = copies[chosen].mesh.rotation * copies.front().mesh.rotation.transpose();
     frames.push_back(std::move(frame));
   }
   return frames;
@@ -289,13 +412,19 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   }
   const RiggedReferences rigged =
       rig_references(networks, networks.config(), {&reference}, 0, options.reference_frame, {options.reference_name}, 1, options.fit);
-  // The source as read, then rolled each way (lying.h): the copy whose pose fits clearly best.
+  // The source as read, then rolled each way (lying.h) or, a person, turned to face the
+  // networks (readings.h): the copy whose pose fits clearly best.
   std::optional<PreparedSource> prepared;
   FramePose frame;
-  for (const Eigen::Matrix3f& roll : rolls) {
-    PreparedSource copy(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll);
-    FramePose posed = std::move(pose_rigged(networks, copy.state(), rigged, options.residual_smoothing, options.fit).front());
-    if (!prepared || clearly_nearer(posed, frame)) prepared.emplace(std::move(copy)), frame = std::move(posed);
+  const auto try_copy = [&](PreparedSource copy, bool as_read) {
+    FramePose posed = std::move(pose_rigged(networks, copy.state(), rigged, options.residual_smoothing, options.fit, as_read).front());
+    if (!prepared || clearly_nearer(posed, frame, body_plan(networks.config().skeleton), options.fit)) prepared.emplace(std::move(copy)), frame = std::move(posed);
+  };
+  for (const Eigen::Matrix3f& roll : rolls) try_copy(PreparedSource(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll), true);
+  if (reads_turns(options.fit, networks.config())) {
+    std::vector<PreparedSource> turned =
+        prepared->readings(networks, reading_turns(prepared->state().network_rig, networks.config().skeleton), options.weight_diffusion);
+    for (PreparedSource& copy : turned) try_copy(std::move(copy), false);
   }
   PoseTransferResult result;
   result.posed = prepared->assemble(frame.transforms, frame.kept_residual, options.repair_tears);
@@ -307,6 +436,8 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.source_turned = prepared->turned();
   result.reference_turned = frame.reference_turned;
   result.fit_distance = frame.fit_distance;
+  result.source_reading = prepared->state().reading;
+  result.reference_reading = frame.reference_reading;
   return result;
 }
 

@@ -63,11 +63,15 @@ struct PoseTransferResult {
   /// infinite where the networks' result stands (the fit off, or none explained the
   /// reference within PoseFitOptions::accept_distance: a result to look at before using).
   double fit_distance = std::numeric_limits<double>::infinity();
+  /// The turns each mesh was read in, about the networks' axes (identity: as read; readings.h,
+  /// lying.h): which reading explained the reference best.
+  Eigen::Matrix3f source_reading = Eigen::Matrix3f::Identity(), reference_reading = Eigen::Matrix3f::Identity();
 };
 
 /// With the fit on (and PoseFitOptions::also_rolled), a source that may lie is also rigged
-/// turned to stand each way, and the copy whose fit explains the reference clearly best is
-/// kept (lying.h), as for the reference.
+/// turned to stand each way, and (PoseFitOptions::also_turned) a person turned to face the
+/// networks' front and turned round (readings.h); the copy whose fit explains the reference
+/// clearly best is kept, as for the reference.
 PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, const Mesh& reference, const PoseTransferOptions& options = {});
 
 /// The source's rig as a skin bound in the result's pose (joint frames A_j · translate(s_j)):
@@ -83,6 +87,10 @@ class PreparedSource {
                  const Eigen::Matrix3f& roll = Eigen::Matrix3f::Identity());
   ~PreparedSource();
   PreparedSource(PreparedSource&&) noexcept;
+
+  /// The source also read turned by each of `turns` (readings.h), rigged in one batch: its
+  /// preparation (weld, network mesh, interpolator) is shared, not made again.
+  std::vector<PreparedSource> readings(PoseNetworks& networks, const std::vector<Eigen::Matrix3f>& turns, float weight_diffusion) const;
 
   /// The predicted rig at every vertex of the file, in the file's frame.
   Rig file_rig() const;
@@ -101,6 +109,10 @@ class PreparedSource {
   const State& state() const { return *state_; }
 
  private:
+  PreparedSource();
+  /// Its kept and full-resolution skinning rigs from its network rig.
+  static void skin_from_network_rig(State& state, float weight_diffusion);
+
   std::unique_ptr<State> state_;
 };
 
@@ -115,6 +127,11 @@ struct FramePose {
   /// meters: the mean part-wise distance of the fit that posed it; infinite where the
   /// networks' result stands (no fit, or none explained the reference).
   double fit_distance = std::numeric_limits<double>::infinity();
+  /// meters: where the fit ended, accepted or not (infinite with the fit off): what the
+  /// readings of a person are chosen by (readings.h).
+  double reading_distance = std::numeric_limits<double>::infinity();
+  /// The roll or turn the reference's chosen copy was read in (identity: as read).
+  Eigen::Matrix3f reference_reading = Eigen::Matrix3f::Identity();
 };
 
 /// The references through the networks; those with equal network vertex counts are run

@@ -118,7 +118,8 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   if (references.empty()) throw InvalidInputError("transfer: the reference sequence has no frames");
   if (names.size() != references.size()) throw InvalidInputError("transfer: one name per reference frame");
   const auto start = std::chrono::steady_clock::now();
-  const PreparedSource prepared(networks, source, options.source_frame, options.source_name, options.weight_diffusion);
+  const PoseTransferOptions& transfer = options.transfer;
+  const PreparedSource prepared(networks, source, transfer.source_frame, transfer.source_name, transfer.weight_diffusion);
   const JointPositions rest = prepared.canonical_joints();  // meters
 
   std::vector<FramePose> frames;
@@ -128,7 +129,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
     std::vector<const Mesh*> group;
     std::vector<std::string> group_names;
     for (std::size_t i = first; i < std::min(references.size(), first + chunk); ++i) group.push_back(&references[i]), group_names.push_back(names[i]);
-    for (FramePose& f : pose_frames(networks, prepared, group, options.reference_frame, group_names, options.batch, options.residual_smoothing, options.fit)) {
+    for (FramePose& f : pose_frames(networks, prepared, group, transfer.reference_frame, group_names, options.batch, transfer.residual_smoothing, transfer.fit)) {
       frames.push_back(std::move(f));
     }
     progress.update(static_cast<long long>(frames.size()));
@@ -138,7 +139,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   SequenceResult result;
   result.raw_jitter_mm = joint_jitter_mm(posed_joints_per_frame(frames, rest));
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
-  result.frames = assembled(prepared, smooth, options.repair_tears, options.smoothing_frames);
+  result.frames = assembled(prepared, smooth, transfer.repair_tears, options.smoothing_frames);
   result.source_rig = prepared.file_rig();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));

@@ -1,7 +1,8 @@
 #pragma once
 /// \file sequence_transfer.h
-/// Pose transfer for a whole motion: the source is rigged once, the reference frames go
-/// through the networks in batches, and the per-frame results are smoothed over time before
+/// Pose transfer for a whole motion: the source is rigged once, as read (a single transfer
+/// also reads it turned, readings.h), the reference frames go through the networks in
+/// batches, each frame in its readings where the fit has them, and the per-frame results are smoothed over time before
 /// they are assembled. Smoothing acts on what varies smoothly in a motion: each joint's
 /// rotation (sign-aligned quaternions, weighted mean, renormalised), its posed position (the
 /// translation follows from it), and the residual over LBS — a Gaussian window over frames,
@@ -17,14 +18,10 @@
 namespace skinpose {
 
 struct SequenceOptions {
-  FrameOptions source_frame, reference_frame;
-  std::string source_name = "source";
+  /// How each frame is transferred; its reference name is each frame's own (the names given).
+  PoseTransferOptions transfer;
   int batch = 8;                 ///< reference frames per network pass
   double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
-  int residual_smoothing = kDefaultResidualSmoothing;  ///< as PoseTransferOptions
-  float weight_diffusion = kDefaultWeightDiffusion;    ///< as PoseTransferOptions
-  bool repair_tears = true;                            ///< as PoseTransferOptions
-  PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);  ///< as PoseTransferOptions
   bool show_progress = true;
 };
 

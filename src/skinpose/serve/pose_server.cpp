@@ -138,7 +138,7 @@ struct PoseServer::State {
     if (format != "glb" && format != "obj") throw RequestError(400, fmt::format("format '{}': expected glb or obj", format));
     const Mesh source = read_upload(request, "source", folder);
     const Mesh reference = read_upload(request, "reference", folder);
-    PoseTransferOptions transfer_options;
+    PoseTransferOptions transfer_options = options.transfer;
     transfer_options.source_name = "source";
     transfer_options.reference_name = "reference";
     // Axes as the command line finds them (frame_options.h): a reference only its shape

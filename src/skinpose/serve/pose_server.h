@@ -16,6 +16,7 @@
 #include <string>
 
 #include "skinpose/forward/pose_networks.h"
+#include "skinpose/infer/pose_transfer.h"
 
 namespace skinpose {
 
@@ -28,6 +29,8 @@ struct ServerOptions {
   /// are many more than the 2 requests the networks run at a time (one after the other).
   int connection_threads = 32;
   std::filesystem::path web_root;    ///< the page's folder, served at / (empty: no page)
+  /// How every transfer runs; its frames and names are each request's own.
+  PoseTransferOptions transfer;
 };
 
 class PoseServer {

@@ -2,17 +2,20 @@
 /// \file error.h
 /// The exception hierarchy of skinpose. The library throws these and never prints or
 /// exits; the command line catches them at the top and prints `skinpose: error: <what()>`.
-/// Every message is one line that names the file (or the argument) and the problem.
+/// Every message is one line that names the file (or the argument) and the problem; bytes
+/// a message quotes from a file are escaped so that it prints as one line (printable_text.h).
 
 #include <stdexcept>
 #include <string>
+
+#include "skinpose/util/printable_text.h"
 
 namespace skinpose {
 
 /// Base of every error skinpose raises on purpose.
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& message) : std::runtime_error(message) {}
+  explicit Error(const std::string& message) : std::runtime_error(printable_line(message)) {}
 };
 
 /// A file cannot be opened, read or written, or its extension names no known format.

@@ -1,0 +1,41 @@
+#pragma once
+/// \file readings.h
+/// Which way round the networks read a person. They learnt bodies facing +Z within ±45°
+/// (and turned round at times); shown one that faces sideways or away, they misread it: left
+/// for right, front for back, a leg for the other (docs/inference.md, "Readings"). So a
+/// transfer also rigs each mesh turned about the vertical until its rig's left–right axis
+/// lies along X, once facing +Z and once turned round, poses the source like each reading of
+/// the reference, and keeps the pair whose pose fit explains the reference best
+/// (pose_transfer.h): the data decides between the readings, not anatomical rules.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "skinpose/forward/pose_networks.h"
+
+namespace skinpose {
+
+/// The turn about +Y that brings the rig's left–right axis (its hips' and shoulders' left
+/// minus right, level) onto +X, so that the body it reads faces +Z; nullopt where the
+/// skeleton has no such joints or the axis stands near vertical (a body lying on its side).
+std::optional<Eigen::Matrix3f> facing_turn(const NetworkRig& rig, const Skeleton& skeleton);
+
+/// The turns a mesh is also read in, from its rig as read: the facing turn and the facing
+/// turn half round again, each where it turns more than kReadingMinTurnDegrees (the other
+/// is the mesh as read). None where facing_turn has none.
+std::vector<Eigen::Matrix3f> reading_turns(const NetworkRig& as_read, const Skeleton& skeleton);
+
+/// A facing turn this small reads the mesh as it is read already.
+inline constexpr double kReadingMinTurnDegrees = 20.0;
+
+/// The angle of a turn about +Y, in degrees within (−180, 180]: where +Z goes.
+double turn_degrees(const Eigen::Matrix3f& rotation);
+
+/// "as read", "turned 90°" (about +Y), "rolled 90°" (any other axis): for the line that says
+/// which reading won.
+std::string describe_turn(const Eigen::Matrix3f& rotation);
+
+}  // namespace skinpose
