@@ -189,8 +189,8 @@ async function transfer() {
   updateTransferButton();
 }
 
-// The bundled examples (examples/examples.json, made by scripts/setup.sh when MakeHuman's
-// data is there); without them the pickers are files only.
+// The examples (examples/examples.json, laid by scripts/web_examples.sh: the bundled ones, and
+// generated ones where MakeHuman's data is); without them the pickers are files only.
 async function loadExamples() {
   let examples;
   try {
