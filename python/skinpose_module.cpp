@@ -113,6 +113,7 @@ bool transfer_keyword(PoseTransferOptions& settings, const std::string& name, co
   else if (name == "repair_tears") settings.repair_tears = value.cast<bool>();
   else if (name == "fit_turns") settings.fit.also_turned = value.cast<bool>();
   else if (name == "fit_reading_margin") settings.fit.reading_margin = value.cast<float>();
+  else if (name == "fit_settled") settings.fit.settled_distance = value.cast<float>();
   else return false;
   return true;
 }

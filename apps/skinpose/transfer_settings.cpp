@@ -25,6 +25,9 @@ void add_transfer_settings(CLI::App* command, PoseTransferOptions& settings) {
   command->add_option("--fit-reading-margin", fit.reading_margin,
                       "people: another reading is kept where its fit ends below this share of the kept one's distance")
       ->check(CLI::Range(0.0f, 2.0f));
+  command->add_option("--fit-settled", fit.settled_distance,
+                      "people: meters; a fit of the meshes as read that ends nearer than this tries no other reading")
+      ->check(CLI::Range(0.0f, 10.0f));
   command->add_flag("!--no-fit-from-rest", fit.also_from_rest, "fit from the networks' start only, not also from the unposed source");
   // The fit's weights, for tuning them on tuning pairs (pose_fitting.h has their meaning).
   command->add_option("--fit-prior", fit.prior_weight, "weight of the fit's prior")->check(CLI::Range(0.0f, 1e6f));

@@ -59,6 +59,9 @@ struct PoseFitOptions {
   /// Another reading is kept where its fit ends below this share of the kept one's distance
   /// (accepted or not: a reading whose fit explains nothing still ranks by how near it came).
   float reading_margin = 0.9f;
+  /// meters: a fit of the meshes as read that ends nearer than this explains the reference
+  /// well, and no other reading is tried (they cost a rig and a fit each).
+  float settled_distance = 0.04f;
 
   PoseFitOptions& with_iterations(int steps) {
     iterations = steps;

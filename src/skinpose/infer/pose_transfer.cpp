@@ -32,8 +32,9 @@ struct PreparedSource::State {
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  ///< applied for the networks (PreparedMesh::rotation)
   Eigen::Matrix3f reading = Eigen::Matrix3f::Identity();   ///< the roll or turn it was read in (readings.h)
   NetworkRig network_rig;
+  NetworkRig skinning;   ///< the network rig as it skins (kept and diffused weights)
   Rig kept_rig;          ///< at the kept vertices
-  Rig rig;               ///< at every welded vertex, canonical frame
+  Rig rig;               ///< at every welded vertex, canonical frame (a reading: once it is chosen, complete_rig)
   std::shared_ptr<const SubsetInterpolator> interpolator;  ///< shared by the readings: it does not turn
   VertexRings kept_rings;  ///< of the network mesh, for smoothing residuals
   std::vector<std::vector<Eigen::Index>> rigid_parts;  ///< welded vertices of each small separate part
@@ -138,13 +139,18 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
   s.rigid_parts = small_parts(s.welded.mesh);
   skin_from_network_rig(s, weight_diffusion);
+  complete_rig();
 }
 
 void PreparedSource::skin_from_network_rig(State& s, float weight_diffusion) {
   // The transfer network reads the raw prediction; skinning uses the kept and diffused weights.
-  const NetworkRig skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
-  s.kept_rig = network_resolution_rig(s.config, s.network, skinning);
-  s.rig = full_resolution_rig(s.config, s.welded.mesh, s.network, skinning, *s.interpolator);
+  s.skinning = skinning_rig(s.network_rig, s.network, weight_diffusion);
+  s.kept_rig = network_resolution_rig(s.config, s.network, s.skinning);
+}
+
+void PreparedSource::complete_rig() {
+  State& s = *state_;
+  if (s.rig.joint_count() == 0) s.rig = full_resolution_rig(s.config, s.welded.mesh, s.network, s.skinning, *s.interpolator);
 }
 
 std::vector<PreparedSource> PreparedSource::readings(PoseNetworks& networks, const std::vector<Eigen::Matrix3f>& turns, float weight_diffusion) const {
@@ -283,10 +289,13 @@ bool reads_turns(const PoseFitOptions& fit, const NetworkConfig& config) {
   return fit.iterations > 0 && fit.also_turned && body_plan(config.skeleton) == BodyPlan::biped;
 }
 
-/// One way of reading a reference: the mesh as the networks saw it, and its rig.
+/// One way of reading a reference: the mesh as the networks saw it, its rig, and the turn it
+/// was read in since it was read as it is (readings.h; identity for the copy as read and for
+/// rolled ones, whose rolls `mesh.rotation` holds).
 struct ReferenceCopy {
   PreparedMesh mesh;
   NetworkRig rig;
+  Eigen::Matrix3f reading = Eigen::Matrix3f::Identity();
 };
 
 /// A batch of references, each as its copies (reference_copies, then its readings): what
@@ -295,8 +304,24 @@ struct RiggedReferences {
   std::vector<std::vector<ReferenceCopy>> copies;
 };
 
+/// The copies of each group rigged in one batch (facing detection as `detect_facing`).
+RiggedReferences rigged_copies(PoseNetworks& networks, std::vector<std::vector<PreparedMesh>> groups, bool detect_facing) {
+  std::vector<PreparedMesh*> members;
+  for (std::vector<PreparedMesh>& copies : groups) {
+    for (PreparedMesh& copy : copies) members.push_back(&copy);
+  }
+  std::vector<NetworkRig> rigs = rig_facing_forward(networks, members, detect_facing);
+  RiggedReferences out;
+  out.copies.resize(groups.size());
+  std::size_t member = 0;
+  for (std::size_t r = 0; r < groups.size(); ++r) {
+    for (PreparedMesh& copy : groups[r]) out.copies[r].push_back({std::move(copy), std::move(rigs[member++])});
+  }
+  return out;
+}
+
 /// references[first…] prepared, copied and rigged in one batch, as many as `batch` of equal
-/// network vertex counts; a person then also read turned (readings.h), in a second batch.
+/// network vertex counts.
 RiggedReferences rig_references(PoseNetworks& networks, const NetworkConfig& config, const std::vector<const Mesh*>& references, std::size_t first,
                                 const FrameOptions& frame, const std::vector<std::string>& names, int batch, const PoseFitOptions& fit) {
   std::vector<std::vector<PreparedMesh>> meshes;
@@ -305,39 +330,34 @@ RiggedReferences rig_references(PoseNetworks& networks, const NetworkConfig& con
     if (!meshes.empty() && r.network.vertex_count() != meshes.front().front().network.vertex_count()) break;  // a batch needs one size
     meshes.push_back(reference_copies(std::move(r), fit, body_plan(config.skeleton)));
   }
-  const auto rig_all = [&](std::vector<std::vector<PreparedMesh>>& groups, RiggedReferences& into) {
-    std::vector<PreparedMesh*> members;
-    for (std::vector<PreparedMesh>& copies : groups) {
-      for (PreparedMesh& copy : copies) members.push_back(&copy);
-    }
-    std::vector<NetworkRig> rigs = rig_facing_forward(networks, members, frame.detect_facing);
-    std::size_t member = 0;
-    into.copies.resize(groups.size());
-    for (std::size_t r = 0; r < groups.size(); ++r) {
-      for (PreparedMesh& copy : groups[r]) into.copies[r].push_back({std::move(copy), std::move(rigs[member++])});
-    }
-  };
-  RiggedReferences out;
-  rig_all(meshes, out);
-  if (!reads_turns(fit, config)) return out;
-  std::vector<std::vector<PreparedMesh>> turned(out.copies.size());
-  for (std::size_t r = 0; r < out.copies.size(); ++r) {
-    const ReferenceCopy& as_read = out.copies[r].front();
-    for (const Eigen::Matrix3f& turn : reading_turns(as_read.rig, config.skeleton)) {
-      turned[r].push_back(as_read.mesh);
-      rotate(turned[r].back(), turn);
+  return rigged_copies(networks, std::move(meshes), frame.detect_facing);
+}
+
+/// The readings of references[which…] (readings.h): each one's copy as read, turned to face
+/// the networks and turned round, rigged in one batch.
+RiggedReferences reference_readings(PoseNetworks& networks, const NetworkConfig& config, const RiggedReferences& references,
+                                    const std::vector<std::size_t>& which) {
+  std::vector<std::vector<PreparedMesh>> turned;
+  std::vector<std::vector<Eigen::Matrix3f>> turns;
+  for (const std::size_t r : which) {
+    const ReferenceCopy& as_read = references.copies[r].front();
+    turns.push_back(reading_turns(as_read.rig, config.skeleton));
+    turned.emplace_back();
+    for (const Eigen::Matrix3f& turn : turns.back()) {
+      turned.back().push_back(as_read.mesh);
+      rotate(turned.back().back(), turn);
     }
   }
-  RiggedReferences readings;
-  rig_all(turned, readings);
+  RiggedReferences out = rigged_copies(networks, std::move(turned), /*detect_facing=*/false);
   for (std::size_t r = 0; r < out.copies.size(); ++r) {
-    for (ReferenceCopy& copy : readings.copies[r]) out.copies[r].push_back(std::move(copy));
+    for (std::size_t c = 0; c < out.copies[r].size(); ++c) out.copies[r][c].reading = turns[r][c];
   }
   return out;
 }
 
-/// The source posed like each reference of the batch: of each one's copies, the one whose
-/// fit is nearest, another than the first only by a clear margin (lying.h, readings.h).
+/// Whether a fit explains the reference so well that no other reading is tried.
+bool settled(const FramePose& frame, const PoseFitOptions& fit) { return frame.reading_distance < fit.settled_distance; }
+
 /// A person's other readings start from bone alignment rather than the transfer network
 /// (aligned_like): the fit decides between them, and the network runs again only for a
 /// chosen reading whose fit explains nothing. An animal's rolled copies all go through it.
@@ -363,6 +383,10 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
   std::vector<FramePose> frames;
   std::size_t member = 0;
   for (const std::vector<ReferenceCopy>& copies : references.copies) {
+    if (copies.empty()) {  // no reading to try (readings.h): one no fit prefers
+      frames.emplace_back();
+      continue;
+    }
     std::size_t chosen = 0;
     FramePose frame;
     for (std::size_t c = 0; c < copies.size(); ++c) {
@@ -385,7 +409,7 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
     frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
     frame.reference_frame = r.frame;
     frame.reference_turned = r.turned;
-    frame.reference_reading = copies[chosen].mesh.rotation * copies.front().mesh.rotation.transpose();
+    frame.reference_reading = copies[chosen].reading;
     frames.push_back(std::move(frame));
   }
   return frames;
@@ -400,7 +424,19 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
   std::vector<FramePose> frames;
   while (frames.size() < references.size()) {
     const RiggedReferences rigged = rig_references(networks, s.config, references, frames.size(), reference_frame, names, batch, fit);
-    for (FramePose& frame : pose_rigged(networks, s, rigged, residual_smoothing, fit)) frames.push_back(std::move(frame));
+    std::vector<FramePose> posed = pose_rigged(networks, s, rigged, residual_smoothing, fit);
+    // Frames no fit explains well are read turned too, in one batch (readings.h).
+    std::vector<std::size_t> unsettled;
+    for (std::size_t r = 0; r < posed.size() && reads_turns(fit, s.config); ++r) {
+      if (!settled(posed[r], fit)) unsettled.push_back(r);
+    }
+    if (!unsettled.empty()) {
+      const std::vector<FramePose> turned = pose_rigged(networks, s, reference_readings(networks, s.config, rigged, unsettled), residual_smoothing, fit, false);
+      for (std::size_t u = 0; u < unsettled.size(); ++u) {
+        if (clearly_nearer(turned[u], posed[unsettled[u]], BodyPlan::biped, fit)) posed[unsettled[u]] = turned[u];
+      }
+    }
+    for (FramePose& frame : posed) frames.push_back(std::move(frame));
   }
   return frames;
 }
@@ -410,21 +446,34 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   if (options.fit.iterations > 0 && options.fit.also_rolled) {
     for (const Eigen::Matrix3f& roll : upright_rolls(body_plan(networks.config().skeleton))) rolls.push_back(roll);
   }
-  const RiggedReferences rigged =
+  RiggedReferences rigged =
       rig_references(networks, networks.config(), {&reference}, 0, options.reference_frame, {options.reference_name}, 1, options.fit);
   // The source as read, then rolled each way (lying.h) or, a person, turned to face the
   // networks (readings.h): the copy whose pose fits clearly best.
   std::optional<PreparedSource> prepared;
   FramePose frame;
+  const BodyPlan plan = body_plan(networks.config().skeleton);
+  const auto keep_nearer = [&](FramePose posed) {
+    if (!clearly_nearer(posed, frame, plan, options.fit)) return false;
+    frame = std::move(posed);
+    return true;
+  };
   const auto try_copy = [&](PreparedSource copy, bool as_read) {
     FramePose posed = std::move(pose_rigged(networks, copy.state(), rigged, options.residual_smoothing, options.fit, as_read).front());
-    if (!prepared || clearly_nearer(posed, frame, body_plan(networks.config().skeleton), options.fit)) prepared.emplace(std::move(copy)), frame = std::move(posed);
+    if (!prepared) frame = std::move(posed), prepared.emplace(std::move(copy));
+    else if (keep_nearer(std::move(posed))) prepared.emplace(std::move(copy));
   };
   for (const Eigen::Matrix3f& roll : rolls) try_copy(PreparedSource(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll), true);
-  if (reads_turns(options.fit, networks.config())) {
-    std::vector<PreparedSource> turned =
+  if (reads_turns(options.fit, networks.config()) && !settled(frame, options.fit)) {
+    // No fit explains the reference well: the reference's readings for the source as read,
+    // then the source's readings against every reading of the reference.
+    RiggedReferences turned = reference_readings(networks, networks.config(), rigged, {0});
+    keep_nearer(std::move(pose_rigged(networks, prepared->state(), turned, options.residual_smoothing, options.fit, false).front()));
+    for (ReferenceCopy& copy : turned.copies.front()) rigged.copies.front().push_back(std::move(copy));
+    std::vector<PreparedSource> readings =
         prepared->readings(networks, reading_turns(prepared->state().network_rig, networks.config().skeleton), options.weight_diffusion);
-    for (PreparedSource& copy : turned) try_copy(std::move(copy), false);
+    for (PreparedSource& copy : readings) try_copy(std::move(copy), false);
+    prepared->complete_rig();
   }
   PoseTransferResult result;
   result.posed = prepared->assemble(frame.transforms, frame.kept_residual, options.repair_tears);

@@ -89,8 +89,11 @@ class PreparedSource {
   PreparedSource(PreparedSource&&) noexcept;
 
   /// The source also read turned by each of `turns` (readings.h), rigged in one batch: its
-  /// preparation (weld, network mesh, interpolator) is shared, not made again.
+  /// preparation (weld, network mesh, interpolator) is shared, not made again. They pose at
+  /// the network's resolution; the one kept is completed (complete_rig) before it assembles.
   std::vector<PreparedSource> readings(PoseNetworks& networks, const std::vector<Eigen::Matrix3f>& turns, float weight_diffusion) const;
+  /// Its rig at every vertex, where a reading has none yet (file_rig and assemble need it).
+  void complete_rig();
 
   /// The predicted rig at every vertex of the file, in the file's frame.
   Rig file_rig() const;

@@ -28,7 +28,9 @@ std::optional<Eigen::Matrix3f> facing_turn(const NetworkRig& rig, const Skeleton
 /// is the mesh as read). None where facing_turn has none.
 std::vector<Eigen::Matrix3f> reading_turns(const NetworkRig& as_read, const Skeleton& skeleton);
 
-/// A facing turn this small reads the mesh as it is read already.
+/// A facing turn this small reads the mesh as it is read already. Within the ±45° the
+/// networks learnt a turn still pays: at 45° instead, 60 pairs facing every way gave mean PMD
+/// 59.3 against 45.1, and the old native protocol 39.0 against 35.7.
 inline constexpr double kReadingMinTurnDegrees = 20.0;
 
 /// The angle of a turn about +Y, in degrees within (−180, 180]: where +Z goes.
