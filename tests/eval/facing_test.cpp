@@ -111,30 +111,35 @@ Mesh turned_by(Mesh mesh, float degrees) {
   return mesh;
 }
 
-TEST_F(TurnedBodies, AReferenceFacingSidewaysIsReadFacingTheFront) {
-  // Shown a person facing sideways, the networks misread it (they learnt ±45°); read turned
-  // to face them, it is posed right (readings.h).
+TEST_F(TurnedBodies, AReferenceFacingSidewaysIsReadFacingTheFrontWhereTheFitAsReadIsUnsettled) {
+  // Shown a person facing sideways, the networks may misread it (they learnt ±45°); read
+  // turned to face them, it is posed right (readings.h). These calm bodies the networks read
+  // well enough as they are: the fit as read settles (under 4 cm) and no reading is tried;
+  // asked to try them regardless, the reading that wins faces the networks.
   PoseTransferOptions options;
   options.source_frame.meters_per_unit = options.reference_frame.meters_per_unit = 1.0f;
-  PoseTransferOptions as_read = options;
-  as_read.fit.also_turned = false;
+  PoseTransferOptions always = options;
+  always.fit.settled_distance = 0.0f;
   for (std::uint64_t index = 0; index < 3; ++index) {
     const TrainingPair p = pair(index);
     const Mesh reference = turned_by(p.reference, 90.0f);
     const Mesh target = turned_by(p.target, 90.0f);
-    const PoseTransferResult read = transfer_pose(*networks_, p.source, reference, options);
-    EXPECT_GT(std::abs(turn_degrees(read.reference_reading)), 45.0) << "pair " << index << ": " << describe_turn(read.reference_reading);
     // The result is posed as the truth is, up to where the result sits (bounding-box centres).
     const auto error = [&](const Mesh& posed) {
       const Eigen::RowVector3f offset = (bounding_box(posed.vertices).center() - bounding_box(target.vertices).center()).transpose();
       return std::sqrt(((posed.vertices.rowwise() - offset) - target.vertices).rowwise().squaredNorm().mean());
     };
-    const double with_readings = error(read.posed), without = error(transfer_pose(*networks_, p.source, reference, as_read).posed);
-    std::printf("pair %d: reference %s, %.1f mm RMS from the truth (%.1f mm read as it is)\n", static_cast<int>(index),
-                describe_turn(read.reference_reading).c_str(), 1000 * with_readings, 1000 * without);
-    // A reading the wrong way round is a decimetre off; this one is the truth's pose, within
+    const PoseTransferResult settled = transfer_pose(*networks_, p.source, reference, options);
+    const PoseTransferResult read = transfer_pose(*networks_, p.source, reference, always);
+    std::printf("pair %d: settled as read %.1f cm away, %.1f mm RMS from the truth; every reading tried: reference %s, %.1f mm\n", static_cast<int>(index),
+                100 * settled.fit_distance, 1000 * error(settled.posed), describe_turn(read.reference_reading).c_str(), 1000 * error(read.posed));
+    EXPECT_LT(settled.fit_distance, options.fit.settled_distance) << "pair " << index;
+    EXPECT_TRUE(settled.reference_reading.isIdentity() && settled.source_reading.isIdentity()) << "pair " << index;
+    EXPECT_GT(std::abs(turn_degrees(read.reference_reading)), 45.0) << "pair " << index << ": " << describe_turn(read.reference_reading);
+    // A reading the wrong way round is a decimetre off; these are the truth's pose, within
     // what the networks reach for a body facing the front (about 3 cm on these pairs).
-    EXPECT_LT(with_readings, 0.05) << "pair " << index;
+    EXPECT_LT(error(settled.posed), 0.05) << "pair " << index;
+    EXPECT_LT(error(read.posed), 0.05) << "pair " << index;
   }
 }
 
