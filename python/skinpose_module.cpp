@@ -153,9 +153,11 @@ class PyModel {
     const auto started = std::chrono::steady_clock::now();
     PoseTransferResult result = transfer_pose(*networks_, source, reference, options);
     last_transfer_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    last_reading_ = describe_reading(result, options.fit);
     return std::move(result.posed);
   }
   double last_transfer_seconds() const { return last_transfer_seconds_; }
+  const std::string& last_reading() const { return last_reading_; }
 
   std::vector<Mesh> transfer_sequence(const Mesh& source, const std::vector<Mesh>& frames, const SequenceOptions& options) {
     std::vector<std::string> names;
@@ -172,6 +174,7 @@ class PyModel {
   std::unique_ptr<ForwardNetworks> networks_;
   std::mutex mutex_;
   double last_transfer_seconds_ = 0;
+  std::string last_reading_;
 };
 
 /// The model of the module-level functions, loaded on first use.
@@ -298,6 +301,9 @@ PYBIND11_MODULE(skinpose, m) {
            py::arg("smoothing") = 1.0,
            "The source posed like every frame, [T,V,3]. frames: (vertices, faces) pairs, or vertex arrays sharing the source's faces. "
            "smoothing: σ of the temporal smoothing in frames. Other options as transfer.")
+      .def_property_readonly("last_reading", &PyModel::last_reading,
+                             "How the last transfer() read the meshes: which reading won and how near its fit came, or a note that "
+                             "no fit explained the reference (then look at the result before using it); empty with the fit off.")
       .def_property_readonly("_last_transfer_seconds", &PyModel::last_transfer_seconds,
                              "Seconds the C++ transfer of the last transfer() call took, without the conversions (for the overhead test).");
 

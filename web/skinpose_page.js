@@ -130,6 +130,8 @@ const chosen = { source: null, reference: null };
 const loader = new GLTFLoader();
 
 // POSTs a multipart form; returns the answer's bytes, or throws the server's one-line error.
+// The last answer's X-Skinpose-Reading (how the server read the meshes) goes in lastReading.
+let lastReading = '';
 async function post(endpoint, fields) {
   const form = new FormData();
   for (const [name, value] of Object.entries(fields)) {
@@ -142,6 +144,7 @@ async function post(endpoint, fields) {
     try { message = (await response.json()).error; } catch { /* not JSON: keep the status */ }
     throw new Error(message);
   }
+  lastReading = decodeURIComponent(response.headers.get('X-Skinpose-Reading') || '');
   return response.arrayBuffer();
 }
 
@@ -181,7 +184,8 @@ async function transfer() {
     downloadLink.href = URL.createObjectURL(new Blob([bytes], { type: 'model/gltf-binary' }));
     downloadLink.download = `${chosen.source.name.replace(/\.[^.]*$/, '')}_posed.glb`;
     downloadLink.hidden = false;
-    setState('done', `Result: ${chosen.source.name} in the pose of ${chosen.reference.name}, ${Math.round(performance.now() - started)} ms`);
+    const reading = lastReading ? ` (${lastReading})` : '';
+    setState('done', `Result: ${chosen.source.name} in the pose of ${chosen.reference.name}, ${Math.round(performance.now() - started)} ms${reading}`);
   } catch (error) {
     panels.result.showMessage(error.message);
     setState('error', `Transfer: ${error.message}`);

@@ -12,7 +12,6 @@
 #include "transfer_settings.h"
 #include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
-#include "skinpose/infer/readings.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/io/animation.h"
@@ -125,13 +124,7 @@ void add_transfer_command(CLI::App& app) {
     for (const auto& [turned, name] : {std::pair{result.source_turned, options->source}, std::pair{result.reference_turned, options->reference}}) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
     }
-    if (transfer.fit.iterations > 0 && !std::isfinite(result.fit_distance)) {
-      fmt::print("note: the pose fit came no nearer the reference than {:g} cm, so the result is the networks' alone: look at it before using it\n",
-                 100.0 * transfer.fit.accept_distance);
-    } else if (transfer.fit.iterations > 0) {
-      fmt::print("reading: source {}, reference {}; the posed source lies {:.1f} cm from the reference, part by part\n", describe_turn(result.source_reading),
-                 describe_turn(result.reference_reading), 100.0 * result.fit_distance);
-    }
+    if (const std::string reading = describe_reading(result, transfer.fit); !reading.empty()) fmt::print("{}\n", reading);
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
     if (extension == ".glb" || extension == ".gltf") out.skin = posed_skin(result);

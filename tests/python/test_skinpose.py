@@ -109,6 +109,7 @@ def test_transfer_equals_the_cli(model, pair, tmp_path):
     expected = skinpose.load_mesh(str(out)).vertices
     posed = model.transfer(source.vertices, source.faces, reference.vertices, reference.faces)
     assert posed.shape == source.vertices.shape and posed.dtype == np.float32
+    assert model.last_reading.startswith(("reading: source", "note: no reading"))  # what the CLI prints of how it read them
     np.testing.assert_allclose(posed, expected, atol=1e-5)
     # And it is a transfer: far closer to the truth than the unchanged source.
     error = np.linalg.norm(centred(posed) - centred(target.vertices), axis=1).mean()

@@ -82,6 +82,11 @@ TEST_F(PoseServerTest, TransfersToGlbAndObjInTheSourcesVertexOrder) {
   ASSERT_TRUE(glb);
   ASSERT_EQ(glb->status, 200) << glb->body;
   EXPECT_EQ(glb->body.substr(0, 4), "glTF");
+  // How the meshes were read (percent-encoded on the wire; cpp-httplib's client decodes it,
+  // the page does with decodeURIComponent), and the fit's distance or "none".
+  const std::string reading = glb->get_header_value("X-Skinpose-Reading");
+  EXPECT_TRUE(reading.rfind("reading: ", 0) == 0 || reading.rfind("note: ", 0) == 0) << reading;
+  EXPECT_FALSE(glb->get_header_value("X-Skinpose-Fit-Distance").empty());
   std::ofstream(dir.path("out.glb"), std::ios::binary) << glb->body;
   const Mesh posed = read_mesh(dir.path("out.glb"));
   EXPECT_EQ(posed.vertex_count(), body().vertex_count());

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include "skinpose/body/bone_alignment.h"
 #include "skinpose/body/skinning_fit.h"
@@ -487,7 +488,19 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.fit_distance = frame.fit_distance;
   result.source_reading = prepared->state().reading;
   result.reference_reading = frame.reference_reading;
+  result.reading_distance = frame.reading_distance;
   return result;
+}
+
+std::string describe_reading(const PoseTransferResult& result, const PoseFitOptions& fit) {
+  if (fit.iterations == 0) return {};
+  const std::string readings = fmt::format("source {}, reference {}", describe_turn(result.source_reading), describe_turn(result.reference_reading));
+  if (std::isfinite(result.fit_distance)) {
+    return fmt::format("reading: {}; the posed source lies {:.1f} cm from the reference, part by part", readings, 100.0 * result.fit_distance);
+  }
+  const std::string nearest = std::isfinite(result.reading_distance) ? fmt::format(" (the nearest, {:.1f} cm: {})", 100.0 * result.reading_distance, readings) : "";
+  return fmt::format("note: no reading's pose fit came within {:g} cm of the reference{}, so the result is the networks' alone: look at it before using it",
+                     100.0 * fit.accept_distance, nearest);
 }
 
 Skin posed_skin(const PoseTransferResult& result) {

@@ -66,7 +66,15 @@ struct PoseTransferResult {
   /// The turns each mesh was read in, about the networks' axes (identity: as read; readings.h,
   /// lying.h): which reading explained the reference best.
   Eigen::Matrix3f source_reading = Eigen::Matrix3f::Identity(), reference_reading = Eigen::Matrix3f::Identity();
+  /// meters: where the chosen reading's fit ended, accepted or not (infinite with the fit off).
+  double reading_distance = std::numeric_limits<double>::infinity();
 };
+
+/// The one line a transfer says of how it read the meshes, for the CLI, the server and
+/// Python alike: which reading won and how near its fit came ("reading: source as read,
+/// reference turned -97°; …"), or that no fit explained the reference ("note: …"); empty
+/// with the fit off.
+std::string describe_reading(const PoseTransferResult& result, const PoseFitOptions& fit);
 
 /// With the fit on (and PoseFitOptions::also_rolled), a source that may lie is also rigged
 /// turned to stand each way, and (PoseFitOptions::also_turned) a person turned to face the

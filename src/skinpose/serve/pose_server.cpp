@@ -96,6 +96,18 @@ std::string mesh_bytes(const Mesh& mesh, const std::string& extension, const Req
   return read_file_bytes(path);
 }
 
+/// `text` with '%' and every byte past ASCII as %XX: a header value stays ASCII ("°" is
+/// "%C2%B0"), and the page reads it back with decodeURIComponent.
+std::string percent_encoded(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte >= 0x80 || ch == '%') out += fmt::format("%{:02X}", byte);
+    else out += ch;
+  }
+  return out;
+}
+
 }  // namespace
 
 struct PoseServer::State {
@@ -151,6 +163,9 @@ struct PoseServer::State {
       const std::lock_guard<std::mutex> lock(networks_busy);
       result = transfer_pose(*networks, source, reference, transfer_options);
     }
+    // How the meshes were read, and whether any fit explained the reference (infer/readings.h).
+    response.set_header("X-Skinpose-Reading", percent_encoded(describe_reading(result, transfer_options.fit)));
+    response.set_header("X-Skinpose-Fit-Distance", std::isfinite(result.fit_distance) ? fmt::format("{:.4f}", result.fit_distance) : "none");
     Mesh out = std::move(result.posed);
     if (format == "glb") out.skin = posed_skin(result);
     response.set_content(mesh_bytes(out, "." + format, folder), format == "glb" ? "model/gltf-binary" : "text/plain");
