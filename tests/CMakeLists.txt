@@ -143,6 +143,11 @@ if(SKINPOSE_BUILD_PYTHON)
   set_tests_properties(Blender.addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
+# scripts/get_makehuman.sh on a local copy laid out like MakeHuman's repositories (skips
+# without MakeHuman's data, from which the test makes that copy).
+add_test(NAME Scripts.get_makehuman COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/get_makehuman_test.sh)
+set_tests_properties(Scripts.get_makehuman PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # The page of `skinpose serve` in Debian's headless Chromium (skips where Chromium,
 # playwright-core or MakeHuman's data is absent). Its test data is made by the test.
 find_program(NODE_EXECUTABLE node)
