@@ -1,7 +1,8 @@
 // ctest's entry for the page of `skinpose serve`, in Debian's headless Chromium: the page
 // loads, an uploaded source and an example reference are rigged, a transfer round-trips, the
 // result panel shows it, the GLB downloads, and a bad upload is a one-line error on the page.
-// Skips (exit 77) with a message where Chromium, playwright-core or MakeHuman's data is absent.
+// Skips (exit 77) with a message where Chromium or playwright-core is absent. Without
+// MakeHuman's data the source is a bundled example (examples/bodies/) instead of a fresh body.
 // Usage: node tests/web/browser_test.mjs SKINPOSE_BINARY WORK_DIR [SCREENSHOT.png]
 import { spawn, execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -23,7 +24,7 @@ function check(condition, message) {
 }
 
 if (!existsSync(chromiumPath)) skip(`${chromiumPath} not found (Debian: apt-get install chromium)`);
-if (!existsSync(makehuman)) skip(`MakeHuman data not found at ${makehuman} (set SKINPOSE_MAKEHUMAN)`);
+const haveMakehuman = existsSync(makehuman);
 let chromium;
 try {
   ({ chromium } = await import('playwright-core'));
@@ -66,8 +67,11 @@ async function foregroundShare(page, png) {
 
 rmSync(work, { recursive: true, force: true });
 mkdirSync(work, { recursive: true });
-execFileSync(binary, ['generate', '--out', join(work, 'pair'), '--pairs', '1', '--seed', '5', '--vertices', '3000',
-  '--body', `makehuman:${makehuman}`], { stdio: ['ignore', 'ignore', 'inherit'] });
+if (haveMakehuman) {
+  execFileSync(binary, ['generate', '--out', join(work, 'pair'), '--pairs', '1', '--seed', '5', '--vertices', '3000',
+    '--body', `makehuman:${makehuman}`], { stdio: ['ignore', 'ignore', 'inherit'] });
+}
+const sourceFile = haveMakehuman ? join(work, 'pair/00000_source.obj') : join(repo, 'examples/bodies/body_1.ply');
 const brokenMesh = join(work, 'broken.obj');
 writeFileSync(brokenMesh, 'v 0 0 0\nf 1 2 3\n');
 
@@ -88,14 +92,17 @@ try {
   const examples = await page.locator('#reference-example option').count() - 1;
   const bundled = existsSync(join(dirname(binary), 'web/examples/examples.json'));
   check(!bundled || examples >= 4, `the page lists ${examples} example references; web/examples has more`);
+  if (!bundled && !haveMakehuman) skip(`neither the page's examples (scripts/web_examples.sh) nor MakeHuman's data at ${makehuman}`);
 
-  await page.setInputFiles('#source-file', join(work, 'pair/00000_source.obj'));
+  await page.setInputFiles('#source-file', sourceFile);
   await state('ready');
   if (bundled) await page.selectOption('#reference-example', { index: 2 });
   else await page.setInputFiles('#reference-file', join(work, 'pair/00000_reference.obj'));
   await page.waitForFunction(() => !document.getElementById('transfer').disabled, null, { timeout: Number(process.env.SKINPOSE_PAGE_TIMEOUT_MS || 120000) });
   await page.click('#transfer');
   await state('done');
+  const done = await page.locator('#status').textContent();
+  check(done.includes('(reading: ') || done.includes('(note: '), `the result's status says nothing of how the meshes were read: ${done}`);
 
   const download = await page.evaluate(async () => {
     const link = document.getElementById('download');
