@@ -52,6 +52,19 @@ TEST(Readings, AMeshIsReadFacingTheFrontAndTurnedRoundButNeverTwiceAsRead) {
   EXPECT_NEAR(turn_degrees(turns[1]), -90.0, 1e-3);
 }
 
+TEST(Readings, ARigWithinFortyFiveDegreesOfTheFrontFacesIt) {
+  const auto at = [](float degrees) {
+    const float radians = degrees * static_cast<float>(EIGEN_PI) / 180.0f;
+    return rig_with_left(Eigen::Vector3f(std::cos(radians), 0.0f, std::sin(radians)));
+  };
+  EXPECT_TRUE(faces_the_front(at(0.0f), human_skeleton()));
+  EXPECT_TRUE(faces_the_front(at(40.0f), human_skeleton()));
+  EXPECT_TRUE(faces_the_front(at(-40.0f), human_skeleton()));
+  EXPECT_FALSE(faces_the_front(at(60.0f), human_skeleton()));
+  EXPECT_FALSE(faces_the_front(at(180.0f), human_skeleton()));  // read facing away
+  EXPECT_FALSE(faces_the_front(rig_with_left(Eigen::Vector3f(0.1f, 1.0f, 0.0f)), human_skeleton()));  // no heading to trust
+}
+
 TEST(Readings, TurnsAreDescribedInOneWord) {
   EXPECT_EQ(describe_turn(Eigen::Matrix3f::Identity()), "as read");
   EXPECT_EQ(describe_turn(Eigen::AngleAxisf(0.5f * static_cast<float>(EIGEN_PI), Eigen::Vector3f::UnitY()).toRotationMatrix()), "turned 90°");

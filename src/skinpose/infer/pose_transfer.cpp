@@ -467,13 +467,17 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   for (const Eigen::Matrix3f& roll : rolls) try_copy(PreparedSource(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll), true);
   if (reads_turns(options.fit, networks.config()) && !settled(frame, options.fit)) {
     // No fit explains the reference well: the reference's readings for the source as read,
-    // then the source's readings against every reading of the reference.
+    // then, unless the source faces the front, its readings against every reading of the
+    // reference.
     RiggedReferences turned = reference_readings(networks, networks.config(), rigged, {0});
     keep_nearer(std::move(pose_rigged(networks, prepared->state(), turned, options.residual_smoothing, options.fit, false).front()));
-    for (ReferenceCopy& copy : turned.copies.front()) rigged.copies.front().push_back(std::move(copy));
-    std::vector<PreparedSource> readings =
-        prepared->readings(networks, reading_turns(prepared->state().network_rig, networks.config().skeleton), options.weight_diffusion);
-    for (PreparedSource& copy : readings) try_copy(std::move(copy), false);
+    // A source its rig reads facing the front stays as read (faces_the_front).
+    if (!faces_the_front(prepared->state().network_rig, networks.config().skeleton)) {
+      for (ReferenceCopy& copy : turned.copies.front()) rigged.copies.front().push_back(std::move(copy));
+      std::vector<PreparedSource> readings =
+          prepared->readings(networks, reading_turns(prepared->state().network_rig, networks.config().skeleton), options.weight_diffusion);
+      for (PreparedSource& copy : readings) try_copy(std::move(copy), false);
+    }
     prepared->complete_rig();
   }
   PoseTransferResult result;

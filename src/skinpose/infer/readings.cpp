@@ -37,6 +37,11 @@ std::vector<Eigen::Matrix3f> reading_turns(const NetworkRig& as_read, const Skel
   return turns;
 }
 
+bool faces_the_front(const NetworkRig& rig, const Skeleton& skeleton) {
+  const std::optional<Eigen::Matrix3f> turn = facing_turn(rig, skeleton);
+  return turn && std::abs(turn_degrees(*turn)) <= 45.0;
+}
+
 double turn_degrees(const Eigen::Matrix3f& rotation) {
   const Eigen::Vector3f front = rotation * Eigen::Vector3f::UnitZ();
   return std::atan2(front.x(), front.z()) * 180.0 / EIGEN_PI;

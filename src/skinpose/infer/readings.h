@@ -28,6 +28,14 @@ std::optional<Eigen::Matrix3f> facing_turn(const NetworkRig& rig, const Skeleton
 /// is the mesh as read). None where facing_turn has none.
 std::vector<Eigen::Matrix3f> reading_turns(const NetworkRig& as_read, const Skeleton& skeleton);
 
+/// Whether the rig reads its body facing within ±45° of +Z, the networks' front: a source
+/// that does is only read as it is. Read turned round, such a source can fit the reference a
+/// little nearer and be wrong, its back where its front should be: on 200 generated pairs
+/// facing the front, 4 pairs went that way (PMD 34 → 190 at worst, mean 9.998 → 11.515); with
+/// this rule they stay as read (9.984) and bodies facing every way keep their readings (46.6
+/// against 46.3 on the 60 native pairs of docs/inference.md, "Readings").
+bool faces_the_front(const NetworkRig& rig, const Skeleton& skeleton);
+
 /// A facing turn this small reads the mesh as it is read already. Within the ±45° the
 /// networks learnt a turn still pays: at 45° instead, 60 pairs facing every way gave mean PMD
 /// 59.3 against 45.1, and the old native protocol 39.0 against 35.7.
