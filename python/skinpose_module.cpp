@@ -114,6 +114,7 @@ bool transfer_keyword(PoseTransferOptions& settings, const std::string& name, co
   else if (name == "fit_turns") settings.fit.also_turned = value.cast<bool>();
   else if (name == "fit_reading_margin") settings.fit.reading_margin = value.cast<float>();
   else if (name == "fit_settled") settings.fit.settled_distance = value.cast<float>();
+  else if (name == "fit_reading_accept") settings.fit.reading_accept = value.cast<float>();
   else return false;
   return true;
 }

@@ -25,6 +25,8 @@ void add_transfer_settings(CLI::App* command, PoseTransferOptions& settings) {
   command->add_option("--fit-reading-margin", fit.reading_margin,
                       "people: another reading is kept where its fit ends below this share of the kept one's distance")
       ->check(CLI::Range(0.0f, 2.0f));
+  command->add_option("--fit-reading-accept", fit.reading_accept, "people: meters; another reading is kept only where its fit ends nearer than this")
+      ->check(CLI::Range(0.0f, 10.0f));
   command->add_option("--fit-settled", fit.settled_distance,
                       "people: meters; a fit of the meshes as read that ends nearer than this tries no other reading")
       ->check(CLI::Range(0.0f, 10.0f));

@@ -116,7 +116,7 @@ TEST(Cli, TransferEvalAndServeTakeTheSameTransferSettings) {
     const CliRun help = run_cli(dir, fmt::format("--threads 1 {} --help", command));
     ASSERT_EQ(help.exit_code, 0) << command << ": " << help.err;
     for (const char* flag : {"--residual-smoothing", "--weight-diffusion", "--no-tear-repair", "--fit-iterations", "--no-fit-rolls", "--no-fit-turns", "--no-fit-from-rest",
-                             "--fit-reading-margin", "--fit-settled", "--fit-prior", "--fit-bones", "--fit-robust-scale", "--fit-wide-scale", "--fit-accept", "--fit-abandon"}) {
+                             "--fit-reading-margin", "--fit-reading-accept", "--fit-settled", "--fit-prior", "--fit-bones", "--fit-robust-scale", "--fit-wide-scale", "--fit-accept", "--fit-abandon"}) {
       EXPECT_NE(help.out.find(flag), std::string::npos) << command << " lacks " << flag;
     }
   }

@@ -59,6 +59,11 @@ struct PoseFitOptions {
   /// Another reading is kept where its fit ends below this share of the kept one's distance
   /// (accepted or not: a reading whose fit explains nothing still ranks by how near it came).
   float reading_margin = 0.9f;
+  /// meters: and only where its fit ends nearer than this. Where nothing explains the
+  /// reference, a reading whose fit just passes the gate can be a wrong pose that tears the
+  /// skin, where the networks' result of the mesh as read stood (the resolution sweep's
+  /// 53k-vertex pair 2: PMD 187 → 397); at 8 cm it stays.
+  float reading_accept = 0.08f;
   /// meters: a fit of the meshes as read that ends nearer than this explains the reference
   /// well, and no other reading is tried (they cost a rig and a fit each).
   float settled_distance = 0.04f;

@@ -267,7 +267,7 @@ FramePose fitted_from(const PreparedSource::State& s, const PreparedMesh& r, con
 /// animal's accepted fit by kRollMargin (lying.h), a person's reading by where its fit ended
 /// (PoseFitOptions::reading_margin, readings.h).
 bool clearly_nearer(const FramePose& other, const FramePose& kept, BodyPlan plan, const PoseFitOptions& fit) {
-  if (plan == BodyPlan::biped) return other.reading_distance < fit.reading_margin * kept.reading_distance;
+  if (plan == BodyPlan::biped) return other.reading_distance < fit.reading_margin * kept.reading_distance && other.reading_distance < fit.reading_accept;
   return other.fit_distance < kRollMargin * kept.fit_distance;
 }
 

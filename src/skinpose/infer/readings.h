@@ -33,7 +33,8 @@ std::vector<Eigen::Matrix3f> reading_turns(const NetworkRig& as_read, const Skel
 /// little nearer and be wrong, its back where its front should be: on 200 generated pairs
 /// facing the front, 4 pairs went that way (PMD 34 → 190 at worst, mean 9.998 → 11.515); with
 /// this rule they stay as read (9.984) and bodies facing every way keep their readings (46.6
-/// against 46.3 on the 60 native pairs of docs/inference.md, "Readings").
+/// against 46.3 on the 60 native pairs of docs/inference.md, "Readings", before the 8 cm cap
+/// of PoseFitOptions::reading_accept).
 bool faces_the_front(const NetworkRig& rig, const Skeleton& skeleton);
 
 /// A facing turn this small reads the mesh as it is read already. Within the ±45° the
