@@ -18,6 +18,7 @@ if(SKINPOSE_BUILD_PYTHON)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(SkinposeDependencies)
 include(SkinposeWarnings)
 
@@ -26,6 +27,9 @@ add_subdirectory(apps/skinpose)
 if(SKINPOSE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+add_subdirectory(blender)
+include(SkinposeInstall)
+include(SkinposePackaging)
 
 if(SKINPOSE_BUILD_TESTS OR SKINPOSE_BUILD_BENCHMARKS)
   add_subdirectory(tests/support)

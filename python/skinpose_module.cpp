@@ -1,7 +1,10 @@
 // `import skinpose`: the library for Python (numpy arrays in and out), mirroring the CLI.
 // Errors are the CLI's one-line messages: IoError → OSError, the others → ValueError. The
 // GIL is released while the networks run; one model serves one call at a time.
+#include <dlfcn.h>
+
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <memory>
 #include <mutex>
@@ -24,6 +27,8 @@
 #include "skinpose/forward/forward_networks.h"
 #include "skinpose/util/thread_count.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/install_layout.h"
+#include "skinpose/version.h"
 #include "skinpose/util/file_extension.h"
 
 namespace py = pybind11;
@@ -77,10 +82,16 @@ FrameOptions frame_of(const std::optional<std::string>& up, const std::optional<
   return frame;
 }
 
-std::string default_model_path() {
-  if (const char* path = std::getenv("SKINPOSE_MODEL"); path != nullptr && *path != '\0') return path;
-  return SKINPOSE_DEFAULT_MODEL;
+/// The folder this module's shared object was loaded from (an installed module finds its
+/// prefix's share/skinpose from there).
+std::filesystem::path module_folder() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<const void*>(&module_folder), &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code error;
+  return std::filesystem::canonical(info.dli_fname, error).parent_path();
 }
+
+std::string default_model_path() { return shipped_model_path(module_folder(), SKINPOSE_DEFAULT_MODEL); }
 
 /// A predicted rig as Python sees it: dense weights, rows summing to 1.
 struct PyRig {
@@ -241,6 +252,9 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
 
 PYBIND11_MODULE(skinpose, m) {
   m.doc() = "skinpose: pose transfer between character meshes, and automatic rigging (the model skeleton's joints, sparse skinning weights)";
+  m.attr("__version__") = std::string(kVersion);
+  m.def("shipped_model_path", &default_model_path,
+        "The model file Model() loads when given none: $SKINPOSE_MODEL, else the installed share's, else the source tree's.");
 
   py::register_exception_translator([](std::exception_ptr error) {
     try {

@@ -162,3 +162,14 @@ endif()
 get_property(test_executables GLOBAL PROPERTY skinpose_test_executables)
 add_custom_target(skinpose_tests)
 add_dependencies(skinpose_tests ${test_executables} skinpose_web)
+
+# Issue 42: skinpose installed to a prefix that is then moved, used from there (the CMake
+# package, pkg-config, the binary, the Python module, the add-on's zip in Blender), and the
+# Debian packages unpacked into a temporary root and run.
+if(SKINPOSE_BUILD_PYTHON)
+  add_test(NAME Install.prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                                       ${CMAKE_CURRENT_BINARY_DIR}/install_work ${PROJECT_VERSION} ${Python_EXECUTABLE})
+  set_tests_properties(Install.prefix PROPERTIES TIMEOUT 600)
+endif()
+add_test(NAME Install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb_work ${PROJECT_VERSION})
+set_tests_properties(Install.deb PROPERTIES TIMEOUT 600)

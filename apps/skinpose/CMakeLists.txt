@@ -6,16 +6,17 @@ target_link_libraries(skinpose_cli_common PUBLIC skinpose_util CLI11::CLI11)
 skinpose_enable_warnings(skinpose_cli_common)
 
 add_executable(skinpose_cli main.cpp bench_command.cpp convert_command.cpp forward_command.cpp frame_options.cpp generate_command.cpp info_command.cpp
-                            model_option.cpp plot_command.cpp render_command.cpp rig_command.cpp serve_command.cpp stylised_options.cpp mocap_options.cpp transfer_command.cpp transfer_settings.cpp)
+                            model_option.cpp plot_command.cpp render_command.cpp rig_command.cpp serve_command.cpp stylised_options.cpp mocap_options.cpp transfer_command.cpp transfer_settings.cpp version_flag.cpp)
 set_target_properties(skinpose_cli PROPERTIES OUTPUT_NAME skinpose)
 target_link_libraries(skinpose_cli PRIVATE skinpose_cli_common skinpose_data skinpose_infer skinpose_render skinpose_serve)
 skinpose_enable_warnings(skinpose_cli)
 
-add_executable(skinpose_networks networks_main.cpp eval_command.cpp model_option.cpp stylised_options.cpp mocap_options.cpp train_command.cpp transfer_settings.cpp upgrade_model_command.cpp)
+add_executable(skinpose_networks networks_main.cpp eval_command.cpp model_option.cpp stylised_options.cpp mocap_options.cpp train_command.cpp transfer_settings.cpp upgrade_model_command.cpp version_flag.cpp)
 set_target_properties(skinpose_networks PROPERTIES OUTPUT_NAME skinpose-networks)
-target_link_libraries(skinpose_networks PRIVATE skinpose_cli_common skinpose skinpose_serve)
+target_link_libraries(skinpose_networks PRIVATE skinpose_cli_common skinpose_data skinpose_eval skinpose_infer skinpose_render skinpose_runtime skinpose_serve skinpose_train)
 skinpose_enable_warnings(skinpose_networks)
-# The shipped model, found wherever the binary runs from (SKINPOSE_MODEL overrides it).
+# The shipped model of the build tree: the source tree's. An installed binary finds its own in
+# PREFIX/share/skinpose first, and SKINPOSE_MODEL overrides both (util/install_layout.h).
 target_compile_definitions(skinpose_cli PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 target_compile_definitions(skinpose_networks PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 # Building `skinpose` builds what it hands over to.

@@ -29,6 +29,8 @@ int run_cli(CLI::App& app, int argc, char** argv) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
   } catch (const CLI::ParseError& error) {
     // CLI11 reports an unknown command word as a missing subcommand; name the word instead.
     const std::vector<std::string> leftover = app.remaining();

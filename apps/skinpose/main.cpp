@@ -7,6 +7,7 @@
 
 #include "cli_main.h"
 #include "commands.h"
+#include "version_flag.h"
 #include "forward_command.h"
 #include "skinpose/util/allocator.h"
 #include "skinpose/util/thread_count.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app("skinpose: pose transfer between character meshes, and automatic rigging");
   app.require_subcommand(1);
   skinpose::cli::add_threads_option(app, skinpose::set_requested_thread_count);
+  skinpose::cli::add_version_flag(app);
   skinpose::cli::add_info_command(app);
   skinpose::cli::add_convert_command(app);
   skinpose::cli::add_generate_command(app);

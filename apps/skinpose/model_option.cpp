@@ -1,15 +1,11 @@
 #include "model_option.h"
 
-#include <cstdlib>
-
 #include "skinpose/forward/forward_networks.h"
+#include "skinpose/util/install_layout.h"
 
 namespace skinpose::cli {
 
-std::string default_model_path() {
-  if (const char* path = std::getenv("SKINPOSE_MODEL"); path != nullptr && *path != '\0') return path;
-  return SKINPOSE_DEFAULT_MODEL;
-}
+std::string default_model_path() { return shipped_model_path(executable_folder(), SKINPOSE_DEFAULT_MODEL); }
 
 void add_model_option(CLI::App* command, std::string& path) {
   path = default_model_path();

@@ -12,7 +12,8 @@
 
 namespace skinpose::cli {
 
-/// $SKINPOSE_MODEL if set, else the shipped model in the source tree's models/.
+/// $SKINPOSE_MODEL if set, else the installed share's shipped model, else the source tree's
+/// (util/install_layout.h).
 std::string default_model_path();
 
 /// Registers `--model` on `command`, writing into `path` (preset to the default).

@@ -14,18 +14,15 @@
 #include "model_option.h"
 #include "transfer_settings.h"
 #include "skinpose/serve/pose_server.h"
+#include "skinpose/util/install_layout.h"
 
 namespace skinpose::cli {
 
 namespace {
 std::atomic<bool> stop_requested{false};  // set by SIGINT/SIGTERM (lock-free: signal-safe)
 
-/// The page the build puts beside the binary (apps/skinpose/CMakeLists.txt).
-std::filesystem::path bundled_web_root() {
-  std::error_code error;
-  const std::filesystem::path binary = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::path("web") : binary.parent_path() / "web";
-}
+/// The page the build puts beside the binary, or the installed one (util/install_layout.h).
+std::filesystem::path bundled_web_root() { return shipped_page_folder(executable_folder()); }
 
 /// The bundled page, or none when the build made none (the API still serves).
 std::filesystem::path default_web_root() {

@@ -1,6 +1,9 @@
 """skinpose inside Blender: rig a mesh, pose a mesh like another, or like every frame of an
-animation. Uses the `skinpose` Python module (built into build/python by scripts/setup.sh);
-Debian's Blender 3.4 runs the system Python 3.11 and numpy, so the same module imports here.
+animation. Uses the `skinpose` Python module: an installed one (the skinpose Debian package,
+or `cmake --install`, under /usr or /usr/local), the folder set in the panel, or, run from the
+repository, the one scripts/setup.sh builds into build/python. Debian's Blender 3.4 runs the
+system Python 3.11 and numpy, so the same module imports here. Install the add-on from
+Preferences > Add-ons > Install with share/skinpose/blender/skinpose_addon.zip.
 
 Meshes go to skinpose in world coordinates (Blender's world is Z up, characters face -Y),
 so object rotations and scales of imported files do not matter; results come back in each
@@ -27,17 +30,19 @@ _models = {}  # model path -> skinpose.Model, loaded once per Blender session
 
 
 def _skinpose(settings):
-    """The skinpose module: from the settings' folder, else the repository's build/python."""
+    """The skinpose module: from the settings' folder, else an installed one, else the repository's build/python."""
     folders = [bpy.path.abspath(settings.module_folder)] if settings.module_folder else []
-    folders.append(os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python")))
     for folder in folders:
         if os.path.isdir(folder) and folder not in sys.path:
             sys.path.insert(0, folder)
+    repository_build = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
+    if os.path.isdir(repository_build) and repository_build not in sys.path:
+        sys.path.append(repository_build)  # after the installed module
     try:
         import skinpose
     except ImportError as error:
-        raise RuntimeError(f"cannot import the skinpose module ({error}); build it with scripts/setup.sh "
-                           f"or set its folder in the skinpose panel") from error
+        raise RuntimeError(f"cannot import the skinpose module ({error}); install the skinpose package, build it with "
+                           f"scripts/setup.sh, or set its folder in the skinpose panel") from error
     return skinpose
 
 
@@ -116,7 +121,7 @@ class SkinposeSettings(bpy.types.PropertyGroup):
     model_path: bpy.props.StringProperty(name="Model", subtype="FILE_PATH",
                                          description="skinpose model file (empty: the shipped model)")
     module_folder: bpy.props.StringProperty(name="Module folder", subtype="DIR_PATH",
-                                            description="folder holding the built skinpose module (empty: the repository's build/python)")
+                                            description="folder holding the built skinpose module (empty: an installed module, else the repository's build/python)")
     fit: bpy.props.BoolProperty(name="Pose fitting", default=True,
                                 description="test-time pose fitting after the networks, used where it explains the reference")
     up_axis: bpy.props.EnumProperty(name="Up axis", default="Z",

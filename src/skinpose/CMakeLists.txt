@@ -8,6 +8,7 @@ add_library(skinpose_util
   util/file_extension.cpp
   util/folder_listing.cpp
   util/gzip_file.cpp
+  util/install_layout.cpp
   util/isolated_call.cpp
   util/json_file.cpp
   util/notice.cpp
@@ -18,7 +19,10 @@ add_library(skinpose_util
   util/progress_bar.cpp
   util/read_file.cpp
   util/thread_count.cpp)
-target_include_directories(skinpose_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# version.h is configured from the project's version into the build tree's include/.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/include/skinpose/version.h @ONLY)
+target_include_directories(skinpose_util PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(skinpose_util PUBLIC fmt::fmt Threads::Threads nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB PkgConfig::LIBZIP)
 skinpose_enable_warnings(skinpose_util)
 
@@ -219,6 +223,10 @@ add_library(skinpose_runtime runtime/threads.cpp)
 target_link_libraries(skinpose_runtime PUBLIC skinpose_util torch)
 skinpose_enable_warnings(skinpose_runtime)
 
-# Everything, for the command line and for users of the library.
-add_library(skinpose INTERFACE)
-target_link_libraries(skinpose INTERFACE skinpose_data skinpose_eval skinpose_infer skinpose_nn skinpose_render skinpose_runtime skinpose_train)
+# What users of the installed library link (cmake/SkinposeInstall.cmake exports them):
+# skinpose::skinpose, inference without LibTorch (mesh I/O, rig, transfer, sequences), and
+# skinpose::training, the networks in LibTorch and their training.
+add_library(skinpose_inference INTERFACE)
+target_link_libraries(skinpose_inference INTERFACE skinpose_infer)
+add_library(skinpose_training INTERFACE)
+target_link_libraries(skinpose_training INTERFACE skinpose_train skinpose_runtime)

@@ -9,6 +9,7 @@
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/io/ply_io.h"
 #include "skinpose/util/read_file.h"
+#include "skinpose/version.h"
 #include "support/hand_written_gltf.h"
 #include "support/synthetic_smpl.h"
 #include "support/test_meshes.h"
@@ -108,6 +109,20 @@ TEST(Cli, LibTorchCommandsAreHandedOverWithTheirOwnHelp) {
   EXPECT_EQ(transfer.exit_code, 0) << transfer.err;
   EXPECT_NE(transfer.out.find("--reference"), std::string::npos) << transfer.out;
   expect_one_line_error(run_cli(dir, "transfer --source"), "--source");
+}
+
+TEST(Cli, VersionSaysTheVersionAndWhichModelAndPageItFound) {
+  test::ScratchDir dir;
+  const CliRun run = run_cli(dir, "--version");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  // The build tree has no share/skinpose: the source tree's model, the page beside the binary.
+  EXPECT_EQ(run.out, fmt::format("skinpose {}\nmodel: {}/models/skinpose.pt\npage: {}/web/index.html\n", kVersion, SKINPOSE_SOURCE_DIR,
+                                 std::filesystem::path(SKINPOSE_CLI_PATH).parent_path().string()));
+  // skinpose-networks, beside it, says the same.
+  const std::filesystem::path networks = std::filesystem::path(SKINPOSE_CLI_PATH).parent_path() / "skinpose-networks";
+  const std::string command = fmt::format("'{}' --version > '{}'", networks.string(), dir.path("networks.txt").string());
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(read_file_bytes(dir.path("networks.txt")), run.out);
 }
 
 TEST(Cli, TransferEvalAndServeTakeTheSameTransferSettings) {

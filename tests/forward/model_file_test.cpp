@@ -5,6 +5,7 @@
 #include "skinpose/util/npz.h"
 #include "skinpose/util/read_file.h"
 #include "skinpose/util/zip_archive.h"
+#include "skinpose/version.h"
 #include "support/test_meshes.h"
 #include "support/tiny_network.h"
 
@@ -91,9 +92,28 @@ TEST(ModelFile, AnotherFormatVersionIsAnError) {
   std::map<std::string, std::string> entries = read_zip_entries(dir.path("m.pt"));
   nlohmann::json header = nlohmann::json::parse(entries.at("skinpose_model.json"));
   header["format_version"] = 4;
+  header["skinpose_version"] = "9.0.0";
   entries["skinpose_model.json"] = header.dump();
   write_zip_entries(dir.path("v4.pt"), {entries.begin(), entries.end()});
-  EXPECT_EQ(read_error<InvalidInputError>(dir.path("v4.pt")), dir.path("v4.pt").string() + ": model format version 4, this skinpose reads version 3");
+  EXPECT_EQ(read_error<InvalidInputError>(dir.path("v4.pt")),
+            dir.path("v4.pt").string() + ": model format version 4 (written by skinpose 9.0.0), this skinpose " + std::string(kVersion) +
+                " reads version 3");
+  // A file from before versions were recorded names none.
+  header.erase("skinpose_version");
+  entries["skinpose_model.json"] = header.dump();
+  write_zip_entries(dir.path("old.pt"), {entries.begin(), entries.end()});
+  EXPECT_EQ(read_error<InvalidInputError>(dir.path("old.pt")),
+            dir.path("old.pt").string() + ": model format version 4, this skinpose " + std::string(kVersion) + " reads version 3");
+}
+
+TEST(ModelFile, RecordsTheVersionOfSkinposeThatWroteIt) {
+  test::ScratchDir dir;
+  ModelFile model = small_model();
+  model.written_by = "0.0.1";  // what a file read earlier said; writing records this build
+  write_model_file(dir.path("m.pt"), model);
+  EXPECT_EQ(read_model_file(dir.path("m.pt")).written_by, std::string(kVersion));
+  const nlohmann::json header = nlohmann::json::parse(read_zip_entries(dir.path("m.pt")).at("skinpose_model.json"));
+  EXPECT_EQ(header.at("skinpose_version"), std::string(kVersion));
 }
 
 TEST(ModelFile, ALibTorchArchiveSaysHowToUpgradeIt) {

@@ -74,6 +74,13 @@ def sphere_mesh(rings=10, segments=16):
     return np.array(vertices, dtype=np.float64), np.array(faces, dtype=np.int64)
 
 
+def test_version_is_the_clis_and_the_model_is_the_shipped_one():
+    lines = subprocess.run([CLI, "--version"], check=True, capture_output=True, text=True).stdout.splitlines()
+    assert lines[0] == f"skinpose {skinpose.__version__}"
+    # From the build tree both use the source tree's model (an installed module's: tests/install/).
+    assert lines[1] == f"model: {skinpose.shipped_model_path()}"
+
+
 def test_meshes_save_and_load_with_their_dtypes(tmp_path):
     vertices, faces = box_mesh()
     for name in ("box.obj", "box.ply", "box.glb"):

@@ -18,6 +18,7 @@
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
+#include "skinpose/version.h"
 #include "support/test_meshes.h"
 
 // Last: it brings <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
@@ -72,7 +73,7 @@ TEST_F(PoseServerTest, AnswersHealth) {
   const auto result = client().Get("/health");
   ASSERT_TRUE(result);
   EXPECT_EQ(result->status, 200);
-  EXPECT_EQ(result->body, R"({"status":"ok"})");
+  EXPECT_EQ(result->body, fmt::format(R"({{"status":"ok","version":"{}"}})", kVersion));
 }
 
 TEST_F(PoseServerTest, TransfersToGlbAndObjInTheSourcesVertexOrder) {
@@ -190,7 +191,7 @@ TEST_F(PoseServerTest, ServesTheWebPageAtTheRootBesideTheApi) {
   EXPECT_EQ(page->body, "<!doctype html><title>page</title>");
   EXPECT_EQ(page->get_header_value("Content-Type"), "text/html");
   EXPECT_EQ(client().Get("/examples/body.obj")->get_header_value("Content-Type"), "text/plain");
-  EXPECT_EQ(client().Get("/health")->body, R"({"status":"ok"})");
+  EXPECT_EQ(client().Get("/health")->body, fmt::format(R"({{"status":"ok","version":"{}"}})", kVersion));
   EXPECT_EQ(client().Get("/nothing.js")->status, 404);
   stop();
   start({});

@@ -7,6 +7,7 @@
 #include "skinpose/util/json_file.h"
 #include "skinpose/util/npz.h"
 #include "skinpose/util/zip_archive.h"
+#include "skinpose/version.h"
 
 namespace skinpose {
 
@@ -45,6 +46,7 @@ std::uint64_t parameters_fingerprint(const std::vector<std::pair<std::string, We
 
 void write_model_file(const std::filesystem::path& path, const ModelFile& model) {
   nlohmann::json header = {{"format_version", kModelFormatVersion},
+                           {"skinpose_version", kVersion},
                            {"config", config_to_json(model.config)},
                            {"metadata", model.metadata},
                            {"parameters", nlohmann::json::array()},
@@ -88,8 +90,11 @@ ModelFile read_model_file(const std::filesystem::path& path) {
   try {
     const nlohmann::json header = nlohmann::json::parse(header_entry->second);
     const int format = json_int(header.at("format_version"));
+    model.written_by = header.value("skinpose_version", "");
     if (format != kModelFormatVersion) {
-      throw InvalidInputError(fmt::format("{}: model format version {}, this skinpose reads version {}", source, format, kModelFormatVersion));
+      const std::string writer = model.written_by.empty() ? "" : fmt::format(" (written by skinpose {})", model.written_by);
+      throw InvalidInputError(fmt::format("{}: model format version {}{}, this skinpose {} reads version {}", source, format, writer, kVersion,
+                                          kModelFormatVersion));
     }
     model.config = config_from_json(header.at("config"));
     model.metadata = header.value("metadata", nlohmann::json::object());

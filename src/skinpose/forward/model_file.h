@@ -2,7 +2,8 @@
 /// \file model_file.h
 /// The model file, read and written without LibTorch. Format 3 is an uncompressed zip
 /// (NumPy reads it: `numpy.load(path)`) of
-///   skinpose_model.json   {"format_version": 3, "config": …, "metadata": …,
+///   skinpose_model.json   {"format_version": 3, "skinpose_version": "0.1.0" (the writer's),
+///                          "config": …, "metadata": …,
 ///                          "parameters": [names, in the networks' order],
 ///                          "weights_fingerprint": "16 hex digits"}
 ///   weights/NAME.npy      each parameter, float32, C order
@@ -40,6 +41,9 @@ struct ModelFile {
   NetworkConfig config;
   nlohmann::json metadata = nlohmann::json::object();
   std::vector<std::pair<std::string, WeightArray>> parameters;  ///< in the networks' order
+  /// On reading, the version of skinpose that wrote the file (empty: older than 0.1.0);
+  /// writing always records this build's version.
+  std::string written_by;
 
   /// The parameter called `name`; InvalidInputError naming `file` when it is missing.
   const WeightArray& parameter(const std::string& name, const std::string& file) const;

@@ -20,6 +20,7 @@
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
 #include "skinpose/util/read_file.h"
+#include "skinpose/version.h"
 
 // Last: it brings <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
 #include <httplib.h>
@@ -195,7 +196,7 @@ PoseServer::PoseServer(std::unique_ptr<PoseNetworks> networks, ServerOptions opt
     http.set_file_extension_and_mimetype_mapping("glb", "model/gltf-binary");
   }
   http.Get("/health", [](const httplib::Request&, httplib::Response& response) {
-    response.set_content(R"({"status":"ok"})", "application/json");
+    response.set_content(nlohmann::json{{"status", "ok"}, {"version", kVersion}}.dump(), "application/json");
   });
   http.Post("/rig", [&state](const httplib::Request& request, httplib::Response& response) {
     state.guarded(response, [&] { state.rig(request, response); });
