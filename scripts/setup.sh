@@ -18,6 +18,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # `import skinpose` (build/python) and its tests
   nodejs                                 # the serve page's three.js and its browser test come from the npm registry
   clang libfuzzer-14-dev                 # the fuzz targets (scripts/fuzz.sh; CI runs their smoke)
+  dpkg-dev file                          # cpack -G DEB reads the packages' dependencies with dpkg-shlibdeps
 )
 # Debian's Blender runs the add-on's test (tests/blender/); without its recommends it installs in ~35 s.
 # Debian's Chromium runs the page's browser test (tests/web/).
