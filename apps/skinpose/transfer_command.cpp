@@ -13,6 +13,8 @@
 #include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/infer/skin_animation.h"
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
@@ -33,7 +35,12 @@ void run_sequence(const Options& options) {
   std::vector<Mesh> references;
   std::vector<std::string> names;  // for errors
   std::vector<std::string> stems;  // of the output files
+  std::vector<double> times;       // seconds: the animation's own, or a folder's frames 1/fps apart
+  std::string animation_name = sequence_path.stem().string();
   const std::string extension = lowercase_extension(sequence_path);
+  const std::string out_extension = lowercase_extension(options.out);
+  const bool animated_out = out_extension == ".glb" || out_extension == ".gltf";
+  if (options.exact && !animated_out) throw InvalidInputError("--exact: keys morph targets into an animated -o OUT.glb; a folder of meshes is exact already");
   if (std::filesystem::is_regular_file(sequence_path) && is_animation_extension(extension)) {
     AnimationFrames animation = sample_animation(sequence_path, options.fps);
     for (std::size_t i = 0; i < animation.frames.size(); ++i) {
@@ -41,11 +48,14 @@ void run_sequence(const Options& options) {
       stems.push_back(fmt::format("{:04d}", i));
     }
     references = std::move(animation.frames);
+    times = animation.times;
+    animation_name = animation.name;
   } else {
     if (!std::filesystem::is_directory(sequence_path)) throw IoError(fmt::format("{}: not a folder or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …)", sequence_path.string()));
     const std::vector<std::filesystem::path> paths = files_in_folder(sequence_path, is_readable_mesh_extension);
     if (paths.empty()) throw InvalidInputError(fmt::format("{}: no mesh files in the folder", sequence_path.string()));
     for (const auto& path : paths) references.push_back(read_mesh(path)), names.push_back(path.string()), stems.push_back(path.stem().string());
+    for (std::size_t i = 0; i < paths.size(); ++i) times.push_back(static_cast<double>(i) / options.fps);
   }
   const Mesh source = read_mesh(options.source);
   const std::unique_ptr<PoseNetworks> model = load_inference_model(options.model);
@@ -61,8 +71,17 @@ void run_sequence(const Options& options) {
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
-  std::filesystem::create_directories(options.out);
-  for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
+  if (animated_out) {
+    AnimatedRig animated = animated_rig(source, result.source_rig, result.transforms, result.frames, times, options.exact);
+    animated.animation.name = animation_name;
+    write_animated_gltf(options.out, animated.mesh, animated.animation);
+    fmt::print("{}: {} joints keyed at {} frames ({:.3f} s); plain skinning is {:.2f} mm per metre of height from the per-frame result at most, {:.2f} RMS{}\n",
+               options.out, result.source_rig.joint_count(), times.size(), times.back() - times.front(), animated.max_error_mm_per_m,
+               animated.rms_error_mm_per_m, options.exact ? " (morph targets key the difference: the file plays the per-frame result)" : " (--exact keys the difference)");
+  } else {
+    std::filesystem::create_directories(options.out);
+    for (std::size_t i = 0; i < stems.size(); ++i) write_mesh(std::filesystem::path(options.out) / (stems[i] + options.format), result.frames[i]);
+  }
   fmt::print("{} frames in {:.2f} s ({:.1f} frames/s); joint jitter {:.3f} mm/frame^2 ({:.3f} before smoothing)\n", stems.size(), result.seconds,
              static_cast<double>(stems.size()) / result.seconds, result.jitter_mm, result.raw_jitter_mm);
 }
@@ -76,6 +95,7 @@ void add_transfer_command(CLI::App& app) {
     double smoothing = 1.0;
     double fps = 30.0;
     int batch = 8;
+    bool exact = false;
     PoseTransferOptions settings;  ///< less its frames and names, set from the flags below
   };
   auto options = std::make_shared<Options>();
@@ -83,12 +103,14 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--source", options->source, "the identity: mesh to pose")->required();
   auto* reference_option = command->add_option("--reference", options->reference, "the pose: mesh to copy it from");
   auto* sequence = command->add_option("--reference-sequence", options->reference_sequence,
-                                       "a folder of reference frames (mesh files, in name order) or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …): -o is then a folder");
+                                       "a folder of reference frames (mesh files, in name order) or an animated file (.glb, .gltf, .fbx, .dae, .x, .b3d, …): "
+                                       "-o is then a folder of meshes, or one animated .glb/.gltf (the source's rig keyed per frame)");
   reference_option->excludes(sequence);
   command->add_option("-o,--out", options->out, "posed mesh: .obj, .ply, .off, or .glb/.gltf (with the rig, bound in the new pose)")->required();
   command->add_option("--smoothing", options->smoothing, "sequences: σ of the temporal smoothing, in frames (0: none)")->check(CLI::Range(0.0, 100.0));
   add_transfer_settings(command, options->settings);
-  command->add_option("--fps", options->fps, "animated references: frames sampled per second (default 30)")->check(CLI::Range(0.01, 1000.0));
+  command->add_option("--fps", options->fps, "animated references: frames sampled per second; a folder's frames: their rate in an animated -o (default 30)")->check(CLI::Range(0.01, 1000.0));
+  command->add_flag("--exact", options->exact, "sequences into an animated .glb: also key what plain skinning leaves out, as one morph target per frame");
   command->add_option("--batch", options->batch, "sequences: reference frames per network pass")->check(CLI::Range(1, 1024));
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));

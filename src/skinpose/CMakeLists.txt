@@ -191,6 +191,7 @@ add_library(skinpose_infer
   infer/readings.cpp
   infer/rig_prediction.cpp
   infer/sequence_transfer.cpp
+  infer/skin_animation.cpp
   infer/user_frame.cpp)
 target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
 skinpose_enable_warnings(skinpose_infer)

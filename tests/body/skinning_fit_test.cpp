@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "skinpose/body/lbs.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {
@@ -40,6 +41,28 @@ TEST(SkinningFit, RecoversTheTransformsThatMadeTheDeformation) {
   }
   const Transforms fitted = fit_joint_transforms(rest, moved, j, w, {-1, 0});
   for (int k = 0; k < 2; ++k) EXPECT_TRUE(fitted[k].isApprox(truth[k], 1e-4f)) << k << "\n" << fitted[k];
+}
+
+TEST(SkinningFit, AnArticulatedFitRecoversTheRotationsOfAJointTreeAndKeepsItJoined) {
+  // The ellipsoid body, each ellipsoid bound rigidly to one joint, posed by articulated LBS.
+  const Mesh body = test::skinned_ellipsoid_body();
+  const Skin& skin = *body.skin;
+  const JointPositions joints = test::standing_skeleton();
+  std::vector<Eigen::Matrix3f> local;
+  for (int j = 0; j < skin.joint_count(); ++j) {
+    local.push_back(Eigen::AngleAxisf(0.05f * static_cast<float>(j % 7) - 0.15f, Eigen::Vector3f(1.0f, 0.3f * static_cast<float>(j % 3), 0.5f).normalized())
+                        .toRotationMatrix());
+  }
+  const Eigen::Vector3f translation(0.1f, -0.2f, 0.3f);
+  const Transforms truth = skinning_transforms(joints, skin.joint_parents, local, translation);
+  const Vertices posed = skin_vertices(body.vertices, skin.vertex_joints, skin.vertex_weights, truth);
+  const ArticulatedPose fitted = fit_articulated_pose(body.vertices, posed, skin.vertex_joints, skin.vertex_weights, joints, skin.joint_parents);
+  // Every joint with its own points turns as it did; the head's and the hands' tips carry no
+  // points of their own in this body and follow their parents.
+  const Transforms again = skinning_transforms(joints, skin.joint_parents, fitted.local_rotations, fitted.translation);
+  const Vertices replayed = skin_vertices(body.vertices, skin.vertex_joints, skin.vertex_weights, again);
+  EXPECT_LT((replayed - posed).rowwise().norm().maxCoeff(), 1e-4f);
+  EXPECT_TRUE(fitted.translation.isApprox(translation, 1e-4f)) << fitted.translation.transpose();
 }
 
 TEST(SkinningFit, AJointWithoutPointsFollowsItsParent) {

@@ -20,4 +20,19 @@ namespace skinpose {
 Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints,
                                 const JointWeights& vertex_weights, const std::vector<int>& parents, float min_weight = 0.5f);
 
+/// What articulated LBS needs to reproduce a deformation: world-aligned local rotations [J]
+/// and the root's translation (lbs.h's skinning_transforms), so that joints stay joined.
+struct ArticulatedPose {
+  std::vector<Eigen::Matrix3f> local_rotations;
+  Eigen::Vector3f translation = Eigen::Vector3f::Zero();
+};
+
+/// Fits an articulated pose to deformed skinned points, from the root down: the root's
+/// rotation and translation as fit_joint_transforms does, then each joint's rotation about
+/// where its parent has put it (the weighted Kabsch of its points about that fixed pivot).
+///   rest, deformed [K,3]; vertex_joints / vertex_weights [K,S]; joints [J,3] rest positions;
+///   parents [J] (parents first, one root). Joints under `min_weight` turn with their parent.
+ArticulatedPose fit_articulated_pose(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
+                                     const JointPositions& joints, const std::vector<int>& parents, float min_weight = 0.5f);
+
 }  // namespace skinpose

@@ -141,6 +141,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
   result.frames = assembled(prepared, smooth, transfer.repair_tears, options.smoothing_frames);
   result.source_rig = prepared.file_rig();
+  for (const FramePose& f : smooth) result.transforms.push_back(prepared.file_transforms(f.transforms));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));
   return result;

@@ -28,6 +28,9 @@ struct SequenceOptions {
 struct SequenceResult {
   std::vector<Mesh> frames;  ///< the source in each reference frame's pose
   Rig source_rig;            ///< file frame
+  /// [T] each frame's joint transforms, source → posed, in the source's file frame, after
+  /// smoothing: with source_rig, what an animated rig plays (infer/skin_animation.h).
+  std::vector<Transforms> transforms;
   double seconds = 0;        ///< networks and assembly, not file reading
   double raw_jitter_mm = 0;  ///< before smoothing
   double jitter_mm = 0;      ///< after

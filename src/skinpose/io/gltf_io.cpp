@@ -42,6 +42,21 @@ int add_accessor(tinygltf::Model& model, int view, int component_type, int type,
   return static_cast<int>(model.accessors.size()) - 1;
 }
 
+/// A node's local transform: translation and rotation where it is rigid (an animation may
+/// then key them; glTF forbids animating a matrix), else the matrix.
+void set_local_transform(tinygltf::Node& node, const Eigen::Matrix4d& local) {
+  if (local.isIdentity(1e-12)) return;
+  const Eigen::Matrix3d linear = local.topLeftCorner<3, 3>();
+  if (!(linear.transpose() * linear).isIdentity(1e-6) || linear.determinant() < 0) {
+    node.matrix.assign(local.data(), local.data() + 16);  // column-major
+    return;
+  }
+  const Eigen::Vector3d t = local.topRightCorner<3, 1>();
+  if (!t.isZero(1e-12)) node.translation = {t.x(), t.y(), t.z()};
+  const Eigen::Quaterniond q(linear);
+  if (!linear.isIdentity(1e-12)) node.rotation = {q.x(), q.y(), q.z(), q.w()};
+}
+
 /// The skin's joints as named, parented nodes at their bind pose (scene roots where they
 /// have no parent) and a glTF skin with its inverse bind matrices; returns the skin's index.
 int add_skin(tinygltf::Model& model, const Skin& skin) {
@@ -54,7 +69,7 @@ int add_skin(tinygltf::Model& model, const Skin& skin) {
     node.name = skin.joint_names[j];
     const int parent = skin.joint_parents[j];
     const Eigen::Matrix4d local = parent >= 0 ? Eigen::Matrix4d(bind_world[parent].inverse() * bind_world[j]) : bind_world[j];
-    if (!local.isIdentity(1e-12)) node.matrix.assign(local.data(), local.data() + 16);  // column-major
+    set_local_transform(node, local);
     model.nodes.push_back(node);
   }
   tinygltf::Skin gltf_skin;
@@ -121,9 +136,15 @@ Mesh read_gltf(const std::filesystem::path& path) {
   return mesh;
 }
 
-void write_gltf(const std::filesystem::path& path, const Mesh& mesh) {
-  const bool binary = lowercase_extension(path) == ".glb";
+namespace {
 
+/// Where write_gltf put things, for an animation to add to them.
+struct GltfLayout {
+  std::vector<MeshObject> objects;  ///< node o and mesh o are object o's
+  int first_joint_node = -1;        ///< the skin's joint nodes, in joint order
+};
+
+tinygltf::Model gltf_model(const Mesh& mesh, GltfLayout& layout) {
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "skinpose";
@@ -174,17 +195,147 @@ void write_gltf(const std::filesystem::path& path, const Mesh& mesh) {
     model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
   if (mesh.skin) {
+    layout.first_joint_node = static_cast<int>(model.nodes.size());
     const int skin = add_skin(model, *mesh.skin);
     for (std::size_t o = 0; o < objects.size(); ++o) model.nodes[o].skin = skin;
   }
-  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
+  layout.objects = objects;
+  return model;
+}
 
+void write_gltf_model(const std::filesystem::path& path, tinygltf::Model& model) {
+  const bool binary = lowercase_extension(path) == ".glb";
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
   write_file_atomically(path, [&](std::ostream& stream) {
     tinygltf::TinyGLTF writer;
     if (!writer.WriteGltfSceneToStream(&model, stream, /*prettyPrint=*/!binary, /*writeBinary=*/binary)) {
       throw IoError(fmt::format("{}: glTF serialization failed", path.string()));
     }
   });
+}
+
+/// glTF's tinygltf::Value of a JSON value (for extras).
+tinygltf::Value gltf_value(const nlohmann::json& json) {
+  if (json.is_object()) {
+    tinygltf::Value::Object object;
+    for (const auto& [key, value] : json.items()) object[key] = gltf_value(value);
+    return tinygltf::Value(object);
+  }
+  if (json.is_array()) {
+    tinygltf::Value::Array array;
+    for (const nlohmann::json& value : json) array.push_back(gltf_value(value));
+    return tinygltf::Value(array);
+  }
+  if (json.is_boolean()) return tinygltf::Value(json.get<bool>());
+  if (json.is_number_integer()) return tinygltf::Value(json.get<int>());
+  if (json.is_number()) return tinygltf::Value(json.get<double>());
+  if (json.is_string()) return tinygltf::Value(json.get<std::string>());
+  return {};
+}
+
+/// One sampler keyed at `times` (seconds) with `values` (count per key × width floats).
+int add_sampler(tinygltf::Model& model, tinygltf::Animation& animation, int time_accessor, const std::vector<float>& values, int type,
+                std::size_t keys, const std::string& interpolation) {
+  tinygltf::AnimationSampler sampler;
+  sampler.input = time_accessor;
+  sampler.output = add_accessor(model, add_buffer_view(model, values.data(), values.size() * sizeof(float), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, type,
+                                type == TINYGLTF_TYPE_SCALAR ? values.size() : keys);
+  sampler.interpolation = interpolation;
+  animation.samplers.push_back(sampler);
+  return static_cast<int>(animation.samplers.size()) - 1;
+}
+
+void add_channel(tinygltf::Animation& animation, int sampler, int node, const std::string& path) {
+  tinygltf::AnimationChannel channel;
+  channel.sampler = sampler;
+  channel.target_node = node;
+  channel.target_path = path;
+  animation.channels.push_back(channel);
+}
+
+}  // namespace
+
+void write_gltf(const std::filesystem::path& path, const Mesh& mesh) {
+  GltfLayout layout;
+  tinygltf::Model model = gltf_model(mesh, layout);
+  write_gltf_model(path, model);
+}
+
+void write_animated_gltf(const std::filesystem::path& path, const Mesh& mesh, const SkinAnimation& animation) {
+  const std::string file = path.string();
+  if (!mesh.skin) throw InvalidInputError(fmt::format("{}: an animated glTF needs a skinned mesh", file));
+  const std::size_t frames = animation.times.size();
+  const int joints = mesh.skin->joint_count();
+  std::vector<int> roots;
+  for (int j = 0; j < joints; ++j) {
+    if (mesh.skin->joint_parents[static_cast<std::size_t>(j)] < 0) roots.push_back(j);
+  }
+  if (frames == 0 || animation.rotations.size() != frames || animation.root_translations.size() != frames ||
+      (!animation.morph_offsets.empty() && animation.morph_offsets.size() != frames)) {
+    throw InvalidInputError(fmt::format("{}: an animation needs one time, one set of rotations and root translations (and of morph offsets, if any) per frame", file));
+  }
+  for (std::size_t t = 0; t < frames; ++t) {
+    if (animation.rotations[t].size() != static_cast<std::size_t>(joints) || animation.root_translations[t].size() != roots.size() ||
+        (!animation.morph_offsets.empty() && animation.morph_offsets[t].rows() != mesh.vertex_count()) ||
+        (t > 0 && !(animation.times[t] > animation.times[t - 1]))) {
+      throw InvalidInputError(fmt::format("{}: frame {} of the animation does not fit the mesh's skin, or its time does not increase", file, t));
+    }
+  }
+
+  GltfLayout layout;
+  tinygltf::Model model = gltf_model(mesh, layout);
+  tinygltf::Animation gltf_animation;
+  gltf_animation.name = animation.name;
+  gltf_animation.extras = gltf_value(animation.extras);
+  std::vector<float> times(animation.times.begin(), animation.times.end());
+  const int time_accessor = add_accessor(model, add_buffer_view(model, times.data(), times.size() * sizeof(float), 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                         TINYGLTF_TYPE_SCALAR, frames);
+  model.accessors[static_cast<std::size_t>(time_accessor)].minValues = {times.front()};  // required for a sampler's input
+  model.accessors[static_cast<std::size_t>(time_accessor)].maxValues = {times.back()};
+  for (int j = 0; j < joints; ++j) {
+    std::vector<float> values;
+    for (std::size_t t = 0; t < frames; ++t) {
+      const Eigen::Quaternionf q = animation.rotations[t][static_cast<std::size_t>(j)].normalized();
+      values.insert(values.end(), {q.x(), q.y(), q.z(), q.w()});
+    }
+    add_channel(gltf_animation, add_sampler(model, gltf_animation, time_accessor, values, TINYGLTF_TYPE_VEC4, frames, "LINEAR"),
+                layout.first_joint_node + j, "rotation");
+  }
+  for (std::size_t r = 0; r < roots.size(); ++r) {
+    std::vector<float> values;
+    for (std::size_t t = 0; t < frames; ++t) {
+      const Eigen::Vector3f& v = animation.root_translations[t][r];
+      values.insert(values.end(), {v.x(), v.y(), v.z()});
+    }
+    add_channel(gltf_animation, add_sampler(model, gltf_animation, time_accessor, values, TINYGLTF_TYPE_VEC3, frames, "LINEAR"),
+                layout.first_joint_node + roots[r], "translation");
+  }
+  if (!animation.morph_offsets.empty()) {
+    // One morph target per frame, weighted 1 at its own frame and 0 elsewhere (STEP keys).
+    for (std::size_t t = 0; t < frames; ++t) {
+      const Vertices& offsets = animation.morph_offsets[t];
+      const int view = add_buffer_view(model, offsets.data(), static_cast<std::size_t>(offsets.size()) * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+      for (std::size_t o = 0; o < layout.objects.size(); ++o) {
+        const MeshObject& object = layout.objects[o];
+        const int accessor = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, static_cast<std::size_t>(object.vertex_count),
+                                          static_cast<std::size_t>(object.first_vertex) * 3 * sizeof(float));
+        const auto own = offsets.middleRows(object.first_vertex, object.vertex_count);
+        const Eigen::Vector3f lower = own.colwise().minCoeff(), upper = own.colwise().maxCoeff();
+        model.accessors[static_cast<std::size_t>(accessor)].minValues = {lower.x(), lower.y(), lower.z()};
+        model.accessors[static_cast<std::size_t>(accessor)].maxValues = {upper.x(), upper.y(), upper.z()};
+        model.meshes[o].primitives[0].targets.push_back({{"POSITION", accessor}});
+      }
+    }
+    std::vector<float> weights(frames * frames, 0.0f);
+    for (std::size_t t = 0; t < frames; ++t) weights[t * frames + t] = 1.0f;
+    const int sampler = add_sampler(model, gltf_animation, time_accessor, weights, TINYGLTF_TYPE_SCALAR, frames, "STEP");
+    for (std::size_t o = 0; o < layout.objects.size(); ++o) {
+      model.meshes[o].weights.assign(frames, 0.0);
+      add_channel(gltf_animation, sampler, static_cast<int>(o), "weights");
+    }
+  }
+  model.animations.push_back(gltf_animation);
+  write_gltf_model(path, model);
 }
 
 }  // namespace skinpose
