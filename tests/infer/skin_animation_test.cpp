@@ -59,11 +59,16 @@ Motion motion(const Mesh& body, const Rig& rig, int count) {
 
 float largest_gap(const Vertices& a, const Vertices& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
-TEST(SkinAnimation, AnArticulatedMotionPlaysBackExactlyThroughOurGltfReader) {
+/// The ellipsoid body unskinned, as a transfer's source is, and its rig.
+class SkinAnimation : public ::testing::Test {
+ protected:
+  SkinAnimation() : body(test::skinned_ellipsoid_body()), rig(ellipsoid_rig(body)) { body.skin.reset(); }
+  Mesh body;
+  Rig rig;
+};
+
+TEST_F(SkinAnimation, AnArticulatedMotionPlaysBackExactlyThroughOurGltfReader) {
   test::ScratchDir dir;
-  Mesh body = test::skinned_ellipsoid_body();
-  const Rig rig = ellipsoid_rig(body);
-  body.skin.reset();
   const Motion m = motion(body, rig, 5);
   const AnimatedRig animated = animated_rig(body, rig, m.transforms, m.frames, m.times, /*exact=*/false);
   EXPECT_LT(animated.max_error_mm_per_m, 1e-2);
@@ -84,11 +89,8 @@ TEST(SkinAnimation, AnArticulatedMotionPlaysBackExactlyThroughOurGltfReader) {
   }
 }
 
-TEST(SkinAnimation, JointsPulledApartAreMeasuredAndExactKeysAddThemBackAsMorphTargets) {
+TEST_F(SkinAnimation, JointsPulledApartAreMeasuredAndExactKeysAddThemBackAsMorphTargets) {
   test::ScratchDir dir;
-  Mesh body = test::skinned_ellipsoid_body();
-  const Rig rig = ellipsoid_rig(body);
-  body.skin.reset();
   Motion m = motion(body, rig, 3);
   // The left forearm's transform slides 4 cm off its elbow in the middle frame: no joint tree
   // can play that, so plain skinning misses it by about that much.
@@ -132,11 +134,8 @@ TEST(SkinAnimation, JointsPulledApartAreMeasuredAndExactKeysAddThemBackAsMorphTa
   EXPECT_EQ(translation_channels, 1);  // the root's only: the others keep their bones' lengths
 }
 
-TEST(SkinAnimation, AnAnimationThatDoesNotFitTheSkinIsAnErrorNamingTheFile) {
+TEST_F(SkinAnimation, AnAnimationThatDoesNotFitTheSkinIsAnErrorNamingTheFile) {
   test::ScratchDir dir;
-  Mesh body = test::skinned_ellipsoid_body();
-  const Rig rig = ellipsoid_rig(body);
-  body.skin.reset();
   const Motion m = motion(body, rig, 2);
   AnimatedRig animated = animated_rig(body, rig, m.transforms, m.frames, m.times, false);
   Mesh unskinned = animated.mesh;

@@ -17,18 +17,20 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& covariance) {
   return svd.matrixU() * d * svd.matrixV().transpose();
 }
 
-}  // namespace
+/// Weighted first and second moments of each joint's points, in double: sums over thousands.
+struct JointMoments {
+  std::vector<double> mass;
+  std::vector<Eigen::Vector3d> rest_sum, deformed_sum;
+  std::vector<Eigen::Matrix3d> cross;  ///< Σ w y xᵀ
+};
 
-Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints,
-                                const JointWeights& vertex_weights, const std::vector<int>& parents, float min_weight) {
+JointMoments joint_moments(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints, const JointWeights& vertex_weights,
+                           std::size_t joints) {
   if (rest.rows() != deformed.rows() || rest.rows() != vertex_weights.rows() || vertex_joints.rows() != vertex_weights.rows()) {
     throw InvalidInputError("skinning fit: rest, deformed and weights differ in vertex count");
   }
-  const std::size_t joints = parents.size();
-  // Weighted first and second moments per joint, in double: sums over thousands of points.
-  std::vector<double> mass(joints, 0.0);
-  std::vector<Eigen::Vector3d> rest_sum(joints, Eigen::Vector3d::Zero()), deformed_sum(joints, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Matrix3d> cross(joints, Eigen::Matrix3d::Zero());
+  JointMoments m{std::vector<double>(joints, 0.0), std::vector<Eigen::Vector3d>(joints, Eigen::Vector3d::Zero()),
+                 std::vector<Eigen::Vector3d>(joints, Eigen::Vector3d::Zero()), std::vector<Eigen::Matrix3d>(joints, Eigen::Matrix3d::Zero())};
   for (Eigen::Index k = 0; k < rest.rows(); ++k) {
     const Eigen::Vector3d x = rest.row(k).transpose().cast<double>(), y = deformed.row(k).transpose().cast<double>();
     for (Eigen::Index s = 0; s < vertex_weights.cols(); ++s) {
@@ -36,21 +38,30 @@ Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, 
       if (w <= 0) continue;
       const auto j = static_cast<std::size_t>(vertex_joints(k, s));
       if (j >= joints) throw InvalidInputError("skinning fit: joint index out of range");
-      mass[j] += w;
-      rest_sum[j] += w * x;
-      deformed_sum[j] += w * y;
-      cross[j] += w * y * x.transpose();
+      m.mass[j] += w;
+      m.rest_sum[j] += w * x;
+      m.deformed_sum[j] += w * y;
+      m.cross[j] += w * y * x.transpose();
     }
   }
+  return m;
+}
+
+}  // namespace
+
+Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints,
+                                const JointWeights& vertex_weights, const std::vector<int>& parents, float min_weight) {
+  const std::size_t joints = parents.size();
+  const JointMoments m = joint_moments(rest, deformed, vertex_joints, vertex_weights, joints);
   Transforms transforms(joints, Eigen::Matrix4f::Identity());
   for (std::size_t j = 0; j < joints; ++j) {
     if (parents[j] >= static_cast<int>(j)) throw InvalidInputError("skinning fit: parents must precede children");
-    if (mass[j] < min_weight) {
+    if (m.mass[j] < min_weight) {
       if (parents[j] >= 0) transforms[j] = transforms[static_cast<std::size_t>(parents[j])];
       continue;
     }
-    const Eigen::Vector3d mx = rest_sum[j] / mass[j], my = deformed_sum[j] / mass[j];
-    const Eigen::Matrix3d covariance = cross[j] / mass[j] - my * mx.transpose();
+    const Eigen::Vector3d mx = m.rest_sum[j] / m.mass[j], my = m.deformed_sum[j] / m.mass[j];
+    const Eigen::Matrix3d covariance = m.cross[j] / m.mass[j] - my * mx.transpose();
     const Eigen::Matrix3d r = nearest_rotation(covariance);
     transforms[j].topLeftCorner<3, 3>() = r.cast<float>();
     transforms[j].topRightCorner<3, 1>() = (my - r * mx).cast<float>();
@@ -70,28 +81,18 @@ ArticulatedPose fit_articulated_pose(const Vertices& rest, const Vertices& defor
   posed[0] = (free[0].topLeftCorner<3, 3>() * joints.row(0).transpose() + free[0].topRightCorner<3, 1>()).cast<double>();
   // Each joint's points about its rest position and its posed pivot: Σ w (y − P_j)(x − J_j)ᵀ
   // = Σ w y xᵀ − (Σ w y) J_jᵀ − P_j (Σ w x)ᵀ + m P_j J_jᵀ, from the moments summed once.
-  std::vector<double> mass(count, 0.0);
-  std::vector<Eigen::Vector3d> rest_sum(count, Eigen::Vector3d::Zero()), deformed_sum(count, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Matrix3d> cross(count, Eigen::Matrix3d::Zero());
-  for (Eigen::Index k = 0; k < rest.rows(); ++k) {
-    const Eigen::Vector3d x = rest.row(k).transpose().cast<double>(), y = deformed.row(k).transpose().cast<double>();
-    for (Eigen::Index s = 0; s < vertex_weights.cols(); ++s) {
-      const double w = vertex_weights(k, s);
-      if (w <= 0) continue;
-      const auto j = static_cast<std::size_t>(vertex_joints(k, s));
-      mass[j] += w, rest_sum[j] += w * x, deformed_sum[j] += w * y, cross[j] += w * y * x.transpose();
-    }
-  }
+  const JointMoments m = joint_moments(rest, deformed, vertex_joints, vertex_weights, count);
   for (std::size_t j = 1; j < count; ++j) {
     const auto parent = static_cast<std::size_t>(parents[j]);
     if (parents[j] < 0) throw InvalidInputError("articulated fit: one root only");
     const Eigen::Vector3d joint = joints.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
     posed[j] = posed[parent] + global[parent] * (joint - joints.row(static_cast<Eigen::Index>(parent)).transpose().cast<double>());
-    if (mass[j] < min_weight) {
+    if (m.mass[j] < min_weight) {
       global[j] = global[parent];
       continue;
     }
-    const Eigen::Matrix3d about = cross[j] - deformed_sum[j] * joint.transpose() - posed[j] * rest_sum[j].transpose() + mass[j] * posed[j] * joint.transpose();
+    const Eigen::Matrix3d about =
+        m.cross[j] - m.deformed_sum[j] * joint.transpose() - posed[j] * m.rest_sum[j].transpose() + m.mass[j] * posed[j] * joint.transpose();
     global[j] = nearest_rotation(about);
   }
   ArticulatedPose pose;
