@@ -125,7 +125,7 @@ add_dependencies(cli_tests skinpose_cli)
 
 skinpose_add_tests(cli_model_tests apps/cli_model_test.cpp apps/cli_kill_test.cpp)
 target_link_libraries(cli_model_tests PRIVATE skinpose_nn skinpose_train assimp::assimp nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_model_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>")
+target_compile_definitions(cli_model_tests PRIVATE SKINPOSE_CLI_PATH="$<TARGET_FILE:skinpose_cli>" SKINPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_model_tests skinpose_cli)
 
 # The Python module (pytest, from the repository root so that ../shared is found as the CLI finds it).
@@ -142,6 +142,12 @@ if(SKINPOSE_BUILD_PYTHON)
                                       ${CMAKE_CURRENT_BINARY_DIR}/blender_work)
   set_tests_properties(Blender.addon PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# Issue 41: an animated GLB of a retargeted sequence in Blender's own glTF importer (skips where
+# Blender is absent; needs only the bundled examples).
+add_test(NAME Blender.animated_glb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_animated_glb_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:skinpose_cli>
+                                           ${CMAKE_CURRENT_BINARY_DIR}/animated_glb_work)
+set_tests_properties(Blender.animated_glb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # scripts/get_makehuman.sh on a local copy laid out like MakeHuman's repositories (skips
 # without MakeHuman's data, from which the test makes that copy).

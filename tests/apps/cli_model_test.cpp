@@ -14,6 +14,7 @@
 
 #include "apps/cli_run.h"
 #include "skinpose/body/skeleton.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
@@ -120,6 +121,44 @@ TEST(CliModel, TransferOfASequenceWritesOneFramePerReference) {
                         "nowhere");
   expect_one_line_error(run_cli(f.dir, fmt::format("transfer --source '{}' -o '{}' --model '{}'", source, f.dir.path("o3").string(), f.model)),
                         "--reference");
+}
+
+TEST(CliModel, ASequenceIntoAGlbIsOneAnimatedRigThatPlaysItsFramesWithinTheStatedError) {
+  // The shipped model on the bundled examples: a body posed like three poses.
+  test::ScratchDir dir;
+  const std::filesystem::path examples = std::filesystem::path(SKINPOSE_SOURCE_DIR) / "examples" / "bodies";
+  std::filesystem::create_directories(dir.path("poses"));
+  for (int t = 1; t <= 3; ++t) std::filesystem::copy_file(examples / fmt::format("pose_{}.ply", t), dir.path(fmt::format("poses/pose_{}.ply", t)));
+  const std::string source = (examples / "body_1.ply").string(), poses = dir.path("poses").string();
+  const CliRun animated = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --fps 10", source, poses,
+                                                   dir.path("walk.glb").string()));
+  ASSERT_EQ(animated.exit_code, 0) << animated.err;
+  const std::size_t said = animated.out.find("plain skinning is ");
+  ASSERT_NE(said, std::string::npos) << animated.out;
+  const double stated_max = std::stod(animated.out.substr(said + 18));
+  const CliRun meshes = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --format .ply", source, poses,
+                                                 dir.path("frames").string()));
+  ASSERT_EQ(meshes.exit_code, 0) << meshes.err;
+
+  // Our own glTF reader plays it: the source bound at rest to its 24 joints, one animation of
+  // three keys 0.1 s apart, each frame within the stated error of the per-frame mesh.
+  const Mesh rest = read_mesh(source);
+  const Mesh bound = read_mesh(dir.path("walk.glb"));
+  ASSERT_TRUE(bound.skin);
+  EXPECT_EQ(bound.skin->joint_count(), 24);
+  EXPECT_LT((bound.vertices - rest.vertices).cwiseAbs().maxCoeff(), 1e-6f);
+  const AnimationFrames played = sample_animation(dir.path("walk.glb"), 10.0);
+  EXPECT_EQ(played.name, "poses");
+  ASSERT_EQ(played.frames.size(), 3u);
+  const float height = (rest.vertices.colwise().maxCoeff() - rest.vertices.colwise().minCoeff()).maxCoeff();
+  for (int t = 1; t <= 3; ++t) {
+    const Mesh frame = read_mesh(dir.path(fmt::format("frames/pose_{}.ply", t)));
+    const double gap = 1000.0 * (played.frames[static_cast<std::size_t>(t - 1)].vertices - frame.vertices).rowwise().norm().maxCoeff() / height;
+    EXPECT_LE(gap, stated_max + 0.01) << "frame " << t;
+  }
+  expect_one_line_error(run_cli(dir, fmt::format("transfer --source '{}' --reference-sequence '{}' -o '{}' --exact", source, poses,
+                                                 dir.path("frames2").string())),
+                        "--exact");
 }
 
 // Characters nobody here made, from Debian's assimp-testmodels (scripts/setup.sh installs
