@@ -21,6 +21,8 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
 #include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/infer/skin_animation.h"
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/validate.h"
@@ -171,12 +173,12 @@ class PyModel {
   double last_transfer_seconds() const { return last_transfer_seconds_; }
   const std::string& last_reading() const { return last_reading_; }
 
-  std::vector<Mesh> transfer_sequence(const Mesh& source, const std::vector<Mesh>& frames, const SequenceOptions& options) {
+  SequenceResult transfer_sequence(const Mesh& source, const std::vector<Mesh>& frames, const SequenceOptions& options) {
     std::vector<std::string> names;
     for (std::size_t i = 0; i < frames.size(); ++i) names.push_back(fmt::format("frame {}", i));
     const py::gil_scoped_release unlocked;
     const std::lock_guard<std::mutex> lock(mutex_);
-    return skinpose::transfer_sequence(*networks_, source, frames, names, options).frames;
+    return skinpose::transfer_sequence(*networks_, source, frames, names, options);
   }
 
   const std::string& path() const { return path_; }
@@ -221,9 +223,7 @@ py::array_t<float> transfer_arrays(PyModel& model, const FloatArray& source_vert
 }
 
 /// Frames: a list of (vertices, faces) pairs, or of vertex arrays that share the source's faces.
-py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const py::list& frames,
-                                     double smoothing, const py::kwargs& kwargs) {
-  const Mesh source = mesh_of(source_vertices, source_faces, "source");
+std::vector<Mesh> reference_frames(const py::list& frames, const IndexArray& source_faces) {
   std::vector<Mesh> references;
   for (const py::handle frame : frames) {
     const std::string name = fmt::format("frame {}", references.size());
@@ -236,16 +236,67 @@ py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& so
     }
   }
   if (references.empty()) throw InvalidInputError("transfer_sequence: no frames");
+  return references;
+}
+
+SequenceResult sequence_of(PyModel& model, const Mesh& source, const py::list& frames, const IndexArray& source_faces, double smoothing,
+                           const py::kwargs& kwargs) {
+  const std::vector<Mesh> references = reference_frames(frames, source_faces);
   SequenceOptions options;
   options.transfer = model.transfer_options(keywords_of(kwargs), source);
   options.smoothing_frames = smoothing;
   options.show_progress = false;
-  const std::vector<Mesh> posed = model.transfer_sequence(source, references, options);
-  py::array_t<float> out({static_cast<py::ssize_t>(posed.size()), static_cast<py::ssize_t>(source.vertex_count()), py::ssize_t{3}});
-  for (std::size_t t = 0; t < posed.size(); ++t) {
-    std::copy(posed[t].vertices.data(), posed[t].vertices.data() + posed[t].vertices.size(), out.mutable_data() + t * posed[t].vertices.size());
+  return model.transfer_sequence(source, references, options);
+}
+
+/// [T,V,3] of T meshes of V vertices.
+py::array_t<float> stacked_vertices(const std::vector<Mesh>& meshes, int vertex_count) {
+  py::array_t<float> out({static_cast<py::ssize_t>(meshes.size()), static_cast<py::ssize_t>(vertex_count), py::ssize_t{3}});
+  for (std::size_t t = 0; t < meshes.size(); ++t) {
+    std::copy(meshes[t].vertices.data(), meshes[t].vertices.data() + meshes[t].vertices.size(), out.mutable_data() + t * meshes[t].vertices.size());
   }
   return out;
+}
+
+py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const py::list& frames,
+                                            double smoothing, const py::kwargs& kwargs) {
+  const Mesh source = mesh_of(source_vertices, source_faces, "source");
+  return stacked_vertices(sequence_of(model, source, frames, source_faces, smoothing, kwargs).frames, source.vertex_count());
+}
+
+/// A transferred motion as an animated rig (infer/skin_animation.h), as Python sees it.
+struct PyAnimation {
+  AnimatedRig animated;
+  std::vector<Mesh> frames;
+  PyRig rig;
+
+  py::array_t<float> rotations() const {
+    const SkinAnimation& a = animated.animation;
+    py::array_t<float> out({static_cast<py::ssize_t>(a.rotations.size()), static_cast<py::ssize_t>(rig.rig.joint_count()), py::ssize_t{4}});
+    float* data = out.mutable_data();
+    for (const auto& frame : a.rotations) {
+      for (const Eigen::Quaternionf& q : frame) *data++ = q.x(), *data++ = q.y(), *data++ = q.z(), *data++ = q.w();
+    }
+    return out;
+  }
+  py::array_t<float> root_translations() const {
+    const SkinAnimation& a = animated.animation;
+    py::array_t<float> out({static_cast<py::ssize_t>(a.root_translations.size()), py::ssize_t{3}});
+    float* data = out.mutable_data();
+    for (const auto& frame : a.root_translations) *data++ = frame[0].x(), *data++ = frame[0].y(), *data++ = frame[0].z();
+    return out;
+  }
+};
+
+PyAnimation animate_sequence_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const py::list& frames,
+                                    double smoothing, double fps, bool exact, const py::kwargs& kwargs) {
+  if (!(fps > 0)) throw InvalidInputError(fmt::format("fps: expected > 0, got {}", fps));
+  const Mesh source = mesh_of(source_vertices, source_faces, "source");
+  SequenceResult result = sequence_of(model, source, frames, source_faces, smoothing, kwargs);
+  std::vector<double> times;
+  for (std::size_t t = 0; t < result.frames.size(); ++t) times.push_back(static_cast<double>(t) / fps);
+  AnimatedRig animated = animated_rig(source, result.source_rig, result.transforms, result.frames, times, exact);
+  return PyAnimation{std::move(animated), std::move(result.frames), PyRig{result.source_rig}};
 }
 
 }  // namespace
@@ -302,6 +353,19 @@ PYBIND11_MODULE(skinpose, m) {
       py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("rig") = nullptr,
       "Writes .obj .ply .off .gltf .glb (atomically); with a rig, .glb/.gltf carry it as a skin.");
 
+  py::class_<PyAnimation>(m, "Animation", "A transferred motion as an animated rig (Model.animate_sequence).")
+      .def_property_readonly("rig", [](const PyAnimation& a) { return a.rig; }, "the source's rig, bound at rest")
+      .def_property_readonly("rotations", &PyAnimation::rotations, "[T,J,4] float32 quaternions (x, y, z, w): each joint's rotation relative to its parent's, world-aligned")
+      .def_property_readonly("root_translations", &PyAnimation::root_translations, "[T,3] float32 the root joint's position at each frame")
+      .def_property_readonly("times", [](const PyAnimation& a) { return a.animated.animation.times; }, "[T] seconds")
+      .def_property_readonly("frames", [](const PyAnimation& a) { return stacked_vertices(a.frames, a.animated.mesh.vertex_count()); },
+                             "[T,V,3] float32 the per-frame results (what transfer_sequence returns)")
+      .def_property_readonly("max_error_mm_per_m", [](const PyAnimation& a) { return a.animated.max_error_mm_per_m; },
+                             "plain skinning of the keys against the per-frame results, the largest distance in mm per metre of height")
+      .def_property_readonly("rms_error_mm_per_m", [](const PyAnimation& a) { return a.animated.rms_error_mm_per_m; }, "the same, root mean square")
+      .def("save", [](const PyAnimation& a, const std::string& path) { write_animated_gltf(path, a.animated.mesh, a.animated.animation); }, py::arg("path"),
+           "Writes the animated .glb/.gltf (atomically).");
+
   py::class_<PyModel>(m, "Model", "The networks, loaded once: the shipped model by default (or $SKINPOSE_MODEL).")
       .def(py::init<const std::optional<std::string>&>(), py::arg("path") = py::none())
       .def_property_readonly("path", &PyModel::path)
@@ -316,6 +380,10 @@ PYBIND11_MODULE(skinpose, m) {
            py::arg("smoothing") = 1.0,
            "The source posed like every frame, [T,V,3]. frames: (vertices, faces) pairs, or vertex arrays sharing the source's faces. "
            "smoothing: σ of the temporal smoothing in frames. Other options as transfer.")
+      .def("animate_sequence", &animate_sequence_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("frames"),
+           py::arg("smoothing") = 1.0, py::arg("fps") = 30.0, py::arg("exact") = false,
+           "transfer_sequence as an animated rig: the source's rig with, per frame, each joint's rotation relative to its parent's "
+           "and the root's position (what an armature action keys; Animation.save writes the animated .glb). Other options as transfer.")
       .def_property_readonly("last_reading", &PyModel::last_reading,
                              "How the last transfer() read the meshes: which reading won and how near its fit came, or a note that "
                              "no fit explained the reference (then look at the result before using it); empty with the fit off.")

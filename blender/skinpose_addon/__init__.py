@@ -15,6 +15,7 @@ import sys
 
 import bpy
 import numpy as np
+from mathutils import Matrix, Quaternion
 
 bl_info = {
     "name": "skinpose",
@@ -128,8 +129,10 @@ class SkinposeSettings(bpy.types.PropertyGroup):
                                     items=[("Z", "Z (Blender)", "characters stand along +Z and face -Y"),
                                            ("Y", "Y", "characters stand along +Y and face +Z")])
     output: bpy.props.EnumProperty(name="Result", default="SHAPE_KEY",
-                                   items=[("SHAPE_KEY", "Shape key", "add the pose as a shape key of the mesh"),
-                                          ("NEW_OBJECT", "New object", "add a posed copy; the original stays as it is")])
+                                   items=[("SHAPE_KEY", "Shape key", "add the pose as a shape key of the mesh (an animation: one per frame)"),
+                                          ("NEW_OBJECT", "New object", "add a posed copy; the original stays as it is"),
+                                          ("ARMATURE_ACTION", "Armature action",
+                                           "an animation: rig the mesh and key its armature's bones at every frame (a pose: as a shape key)")])
 
 
 class SKINPOSE_OT_rig_selected(_SkinposeOperator):
@@ -184,6 +187,7 @@ class SKINPOSE_OT_rig_selected(_SkinposeOperator):
         modifier = obj.modifiers.new("skinpose", "ARMATURE")
         modifier.object = rig_object
         # Vertices were given in world space; the modifier maps the mesh into the armature's.
+        return rig_object
 
 
 class SKINPOSE_OT_pose_like_active(_SkinposeOperator):
@@ -211,7 +215,7 @@ class SKINPOSE_OT_pose_like_active(_SkinposeOperator):
 
 
 class SKINPOSE_OT_pose_like_animation(_SkinposeOperator):
-    """For every frame of the scene, the selected meshes take the active mesh's pose: a shape-key animation"""
+    """For every frame of the scene, the selected meshes take the active mesh's pose: a shape-key animation, or an armature action"""
     bl_idname = "skinpose.pose_like_animation"
     bl_label = "Pose like animation"
 
@@ -230,6 +234,13 @@ class SKINPOSE_OT_pose_like_animation(_SkinposeOperator):
             scene.frame_set(current)
         for source in sources:
             vertices, triangles = _world_arrays(source)
+            if settings.output == "ARMATURE_ACTION":
+                animation = model.animate_sequence(vertices, triangles, references, fps=scene.render.fps / scene.render.fps_base,
+                                                   fit=settings.fit, **_frame(settings))
+                self._key_armature(context, source, animation, frames)
+                self.report({"INFO"}, f"skinpose: {source.name} keyed at {len(frames)} frames; plain skinning is "
+                                      f"{animation.max_error_mm_per_m:.1f} mm per metre of height from the per-frame result at most")
+                continue
             posed = model.transfer_sequence(vertices, triangles, references, fit=settings.fit, **_frame(settings))
             for frame, world in zip(frames, posed):
                 key = _write_shape_key(source, f"skinpose frame {frame}", _to_local(source, world))
@@ -237,6 +248,31 @@ class SKINPOSE_OT_pose_like_animation(_SkinposeOperator):
                 for at, value in ((frame - 1, 0.0), (frame, 1.0), (frame + 1, 0.0)):
                     key.value = value
                     key.keyframe_insert("value", frame=at)
+
+
+    @staticmethod
+    def _key_armature(context, source, animation, frames):
+        """Rigs `source` with the animation's rig and keys each pose bone at every frame.
+        The keys are world-aligned local rotations R (the rig's joint frames are the world's
+        axes at rest); a bone whose rest orientation is B turns by Bᵀ R B in its own frame."""
+        rig_object = SKINPOSE_OT_rig_selected._build(context, source, animation.rig)
+        rig_object.animation_data_create().action = bpy.data.actions.new(f"{source.name} skinpose")
+        bones = rig_object.pose.bones
+        rest = [np.array(bone.bone.matrix_local.to_3x3()) for bone in bones]
+        names = animation.rig.joint_names
+        root_rest = animation.rig.joints[0]
+        for t, frame in enumerate(frames):
+            for j, name in enumerate(names):
+                bone = bones[name]
+                bone.rotation_mode = "QUATERNION"
+                x, y, z, w = animation.rotations[t, j]
+                world_local = Quaternion((w, x, y, z)).to_matrix()
+                b = rest[bones.find(name)]
+                bone.rotation_quaternion = Matrix((b.T @ np.array(world_local) @ b).tolist()).to_quaternion()
+                bone.keyframe_insert("rotation_quaternion", frame=frame)
+            root = bones[names[0]]
+            root.location = (rest[bones.find(names[0])].T @ (animation.root_translations[t] - root_rest)).tolist()
+            root.keyframe_insert("location", frame=frame)
 
 
 class SKINPOSE_PT_panel(bpy.types.Panel):

@@ -144,6 +144,29 @@ def main():
     check(np.percentile(change, 95) > 0.1 and np.median(change) < 0.05, f"frame 1 -> 3 change: median {np.median(change):.3f}, p95 {np.percentile(change, 95):.3f}")
     print(f"pose like animation: 3 keyed shapes; frame 1 -> 3 moves the leg (p95 {np.percentile(change, 95) * 100:.1f} cm), median {np.median(change) * 100:.2f} cm")
 
+    # The same as an armature action: the reference rigged, its 24 bones keyed at every frame,
+    # playing what the shape keys show within plain skinning's error.
+    reference.shape_key_clear()
+    scene.skinpose.output = "ARMATURE_ACTION"
+    select(source, reference)
+    check(bpy.ops.skinpose.pose_like_animation() == {"FINISHED"}, "pose_like_animation (armature action) failed")
+    animated = next(o for o in bpy.data.objects if o.type == "ARMATURE" and o.name.startswith("reference rig"))
+    action = animated.animation_data.action
+    check(action is not None, "the reference's armature has no action")
+    keyed_bones = {curve.data_path.split('"')[1] for curve in action.fcurves if curve.data_path.endswith("rotation_quaternion")}
+    check(len(keyed_bones) == 24, f"{len(keyed_bones)} bones keyed")
+    keyed_frames = sorted({round(point.co[0]) for curve in action.fcurves for point in curve.keyframe_points})
+    check(keyed_frames == [1, 2, 3], f"keys at frames {keyed_frames}")
+    gaps = []
+    for frame, shape in zip((1, 3), shapes):
+        scene.frame_set(frame)
+        gaps.append(np.linalg.norm(evaluated_local(reference) - shape, axis=1))
+    gap = np.concatenate(gaps)
+    check(np.median(gap) < 0.005 and np.percentile(gap, 95) < 0.03, f"armature action vs shape keys: median {np.median(gap):.4f} m, p95 {np.percentile(gap, 95):.4f} m")
+    print(f"pose like animation, armature action: 24 bones keyed at frames 1-3; against the shape keys median {np.median(gap) * 1000:.1f} mm, "
+          f"p95 {np.percentile(gap, 95) * 1000:.1f} mm")
+    scene.skinpose.output = "SHAPE_KEY"
+
     # Errors are reports, not crashes.
     select(source)
     check(bpy.ops.skinpose.pose_like_active.poll(), "poll")

@@ -140,6 +140,23 @@ def test_sequence_gives_one_posed_source_per_frame(model, pair):
     assert np.abs(frames[1] - source.vertices).mean() < np.abs(frames[0] - source.vertices).mean()
 
 
+def test_animate_sequence_keys_the_rig_and_saves_an_animated_glb(model, pair, tmp_path):
+    _, (source, reference, target) = pair
+    frames = [(reference.vertices, reference.faces), source.vertices]
+    animation = model.animate_sequence(source.vertices, source.faces, frames, smoothing=0, fps=24)
+    assert animation.rotations.shape == (2, 24, 4) and animation.root_translations.shape == (2, 3)
+    assert np.allclose(np.linalg.norm(animation.rotations, axis=2), 1, atol=1e-5)
+    assert animation.times == [0, 1 / 24]
+    assert np.array_equal(animation.frames, model.transfer_sequence(source.vertices, source.faces, frames, smoothing=0))
+    assert 0 <= animation.rms_error_mm_per_m <= animation.max_error_mm_per_m
+    assert animation.rig.joints.shape == (24, 3)
+    animation.save(str(tmp_path / "motion.glb"))
+    bound = skinpose.load_mesh(str(tmp_path / "motion.glb"))
+    assert np.allclose(bound.vertices, source.vertices, atol=1e-6)  # bound at rest
+    with pytest.raises(OSError, match="motion.obj: an animation is written as .glb or .gltf"):
+        animation.save(str(tmp_path / "motion.obj"))
+
+
 def test_bad_input_raises_the_cli_message(model, tmp_path):
     with pytest.raises(OSError, match="missing.obj: no such file"):
         skinpose.load_mesh(str(tmp_path / "missing.obj"))

@@ -263,6 +263,9 @@ void write_gltf(const std::filesystem::path& path, const Mesh& mesh) {
 
 void write_animated_gltf(const std::filesystem::path& path, const Mesh& mesh, const SkinAnimation& animation) {
   const std::string file = path.string();
+  if (const std::string extension = lowercase_extension(path); extension != ".glb" && extension != ".gltf") {
+    throw IoError(fmt::format("{}: an animation is written as .glb or .gltf", file));
+  }
   if (!mesh.skin) throw InvalidInputError(fmt::format("{}: an animated glTF needs a skinned mesh", file));
   const std::size_t frames = animation.times.size();
   const int joints = mesh.skin->joint_count();
