@@ -8,6 +8,9 @@
 #   body_1..3.ply     bodies at 4000 vertices in library poses (standing, fighting; seed 31)
 #   pose_1..4.ply     posed bodies at 4000 vertices, the native protocol (seed 31): MakeHuman's
 #                     own skinning, held-out and extreme poses
+#   motion_1.glb      body_3 animated by the shipped model like BCN_Epileptic.X's animation
+#                     (Debian's assimp-testmodels, BSD), 10 frames a second: an animated
+#                     reference for the page, and what `transfer -o OUT.glb` writes
 #   examples.json     the page's menus
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,14 +27,17 @@ mkdir -p "$work/bodies"
 "$skinpose" convert "$work/full/00000_source.obj" "$work/bodies/body_full.ply" > /dev/null
 for i in 1 2 3; do "$skinpose" convert "$work/generated/0000$((i - 1))_source.obj" "$work/bodies/body_$i.ply" > /dev/null; done
 for i in 1 2 3 4; do "$skinpose" convert "$work/native/0000$((i - 1))_reference.obj" "$work/bodies/pose_$i.ply" > /dev/null; done
+bcn=/usr/share/assimp/models/X/BCN_Epileptic.X
+[[ -f $bcn ]] || { echo "make_examples: $bcn not found (Debian: apt-get install assimp-testmodels)" >&2; exit 1; }
+"$skinpose" transfer --source "$work/bodies/body_3.ply" --reference-sequence "$bcn" --fps 10 -o "$work/bodies/motion_1.glb" > /dev/null 2>&1
 cat > "$work/bodies/examples.json" <<'JSON'
 {"sources": [{"name": "body 1", "file": "body_1.ply"}, {"name": "body 2", "file": "body_2.ply"}, {"name": "body 3", "file": "body_3.ply"},
              {"name": "body (13380 vertices)", "file": "body_full.ply"}],
  "references": [{"name": "pose 1", "file": "pose_1.ply"}, {"name": "pose 2", "file": "pose_2.ply"}, {"name": "pose 3", "file": "pose_3.ply"},
-                {"name": "pose 4", "file": "pose_4.ply"}]}
+                {"name": "pose 4", "file": "pose_4.ply"}, {"name": "animation: BCN's dance (34 frames)", "file": "motion_1.glb", "animated": true}]}
 JSON
 rm -rf "$out"
 mkdir -p "$(dirname "$out")"
 mv "$work/bodies" "$out"
-du -ch "$out"/*.ply | tail -1
+du -ch "$out"/* | tail -1
 echo "make_examples: wrote $out"

@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 # The bundled examples always (examples/bodies/, our generator's), generated ones beside them
 # where MakeHuman's data is.
 mkdir -p "$work/examples"
-cp examples/bodies/*.ply "$work/examples/"
+cp examples/bodies/*.ply examples/bodies/*.glb "$work/examples/"
 sources=$(python3 -c 'import json; print(json.dumps(json.load(open("examples/bodies/examples.json"))["sources"])[1:-1])')
 references=$(python3 -c 'import json; print(json.dumps(json.load(open("examples/bodies/examples.json"))["references"])[1:-1])')
 made="bundled"

@@ -113,7 +113,7 @@ add_dependencies(train_tests distributed_training_worker)
 
 skinpose_add_tests(serve_tests serve/pose_server_test.cpp)
 target_link_libraries(serve_tests PRIVATE skinpose_serve PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-target_compile_definitions(serve_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
+target_compile_definitions(serve_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt" SKINPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 skinpose_add_tests(render_tests render/line_plot_test.cpp render/mesh_renderer_test.cpp)
 target_link_libraries(render_tests PRIVATE skinpose_render)

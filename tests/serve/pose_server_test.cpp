@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinpose/forward/forward_networks.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
@@ -74,6 +75,38 @@ TEST_F(PoseServerTest, AnswersHealth) {
   ASSERT_TRUE(result);
   EXPECT_EQ(result->status, 200);
   EXPECT_EQ(result->body, fmt::format(R"({{"status":"ok","version":"{}"}})", kVersion));
+}
+
+TEST_F(PoseServerTest, TransfersAnAnimationIntoOneAnimatedGlb) {
+  // The bundled animated example (34 keys, 10 a second) as the reference.
+  const std::string animation = read_file_bytes(std::filesystem::path(SKINPOSE_SOURCE_DIR) / "examples/bodies/motion_1.glb");
+  const httplib::MultipartFormDataItems items = {{"source", file_bytes(body(), "s.obj"), "s.obj", "text/plain"},
+                                                 {"reference", animation, "dance.glb", "model/gltf-binary"},
+                                                 {"fps", "5", "", ""}};
+  const auto answer = client().Post("/transfer-animation", items);
+  ASSERT_TRUE(answer);
+  ASSERT_EQ(answer->status, 200) << answer->body;
+  EXPECT_EQ(answer->get_header_value("X-Skinpose-Frames"), "17");  // 0 to 3.3 s at 5 a second
+  EXPECT_NE(answer->get_header_value("X-Skinpose-Plain-Skinning").find("mm per metre of height"), std::string::npos);
+  std::ofstream(dir.path("animated.glb"), std::ios::binary) << answer->body;
+  const AnimationFrames played = sample_animation(dir.path("animated.glb"), 5.0);
+  EXPECT_EQ(played.name, "Epileptisch");  // the reference's own animation's name, as BCN_Epileptic.X named it
+  ASSERT_EQ(played.frames.size(), 17u);
+  EXPECT_EQ(played.frames.back().vertex_count(), body().vertex_count());
+
+  // Bad requests are one-line errors: a still mesh as the animation, an fps out of range.
+  httplib::MultipartFormDataItems still = items;
+  still[1] = {"reference", file_bytes(other_body(), "r.ply"), "r.ply", "application/octet-stream"};
+  const auto unanimated = client().Post("/transfer-animation", still);
+  ASSERT_TRUE(unanimated);
+  EXPECT_EQ(unanimated->status, 415);
+  EXPECT_EQ(nlohmann::json::parse(unanimated->body)["error"], "reference 'r.ply': unknown animation format '.ply'");
+  httplib::MultipartFormDataItems fast = items;
+  fast[2] = {"fps", "1000", "", ""};
+  const auto too_fast = client().Post("/transfer-animation", fast);
+  ASSERT_TRUE(too_fast);
+  EXPECT_EQ(too_fast->status, 400);
+  EXPECT_EQ(nlohmann::json::parse(too_fast->body)["error"], "fps '1000': expected 1 to 120");
 }
 
 TEST_F(PoseServerTest, TransfersToGlbAndObjInTheSourcesVertexOrder) {

@@ -15,6 +15,10 @@
 #include "skinpose/infer/body_plan.h"
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/rig_prediction.h"
+#include "skinpose/infer/sequence_transfer.h"
+#include "skinpose/infer/skin_animation.h"
+#include "skinpose/io/animation.h"
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"
 #include "skinpose/util/error.h"
@@ -62,32 +66,54 @@ void send_error(httplib::Response& response, int status, const std::string& mess
   response.set_content(nlohmann::json{{"error", message}}.dump() + "\n", "application/json");
 }
 
-/// The upload of multipart field `field` read as a mesh; errors name the upload, not the temp file.
-Mesh read_upload(const httplib::Request& request, const std::string& field, const RequestFolder& folder) {
+/// An upload saved in the request's folder under its own extension, and how errors name it.
+struct Upload {
+  std::filesystem::path path;
+  std::string named;  ///< "field 'user's file name'"
+};
+
+/// Saves multipart field `field`; `accepts` checks its extension (`kind`: "mesh", "animation").
+Upload save_upload(const httplib::Request& request, const std::string& field, const RequestFolder& folder, bool (*accepts)(const std::string&),
+                   const std::string& kind) {
   if (!request.is_multipart_form_data() || !request.has_file(field)) {
-    throw RequestError(400, fmt::format("missing multipart field '{}' (a mesh file)", field));
+    throw RequestError(400, fmt::format("missing multipart field '{}' (a {} file)", field, kind));
   }
   const httplib::MultipartFormData upload = request.get_file_value(field);
   const std::string extension = lowercase_extension(upload.filename);
-  if (!is_readable_mesh_extension(extension)) {
-    throw RequestError(415, fmt::format("{} '{}': unknown mesh format '{}'", field, upload.filename, extension));
-  }
+  if (!accepts(extension)) throw RequestError(415, fmt::format("{} '{}': unknown {} format '{}'", field, upload.filename, kind, extension));
   const std::filesystem::path path = folder.file(field + extension);
   {
     std::ofstream stream(path, std::ios::binary);
     stream.write(upload.content.data(), static_cast<std::streamsize>(upload.content.size()));
     if (!stream) throw IoError(fmt::format("{}: cannot write the upload", path.string()));
   }
+  return {path, fmt::format("{} '{}'", field, upload.filename)};
+}
+
+/// `read(upload.path)`, its errors naming the upload, not the temp file.
+template <typename Read>
+auto read_named(const Upload& upload, Read read) {
   try {
-    return read_mesh(path);
+    return read(upload.path);
   } catch (const Error& error) {
     std::string message = error.what();
-    const std::string temporary = path.string(), named = fmt::format("{} '{}'", field, upload.filename);
-    for (std::size_t at = message.find(temporary); at != std::string::npos; at = message.find(temporary, at + named.size())) {
-      message.replace(at, temporary.size(), named);
+    const std::string temporary = upload.path.string();
+    for (std::size_t at = message.find(temporary); at != std::string::npos; at = message.find(temporary, at + upload.named.size())) {
+      message.replace(at, temporary.size(), upload.named);
     }
     throw RequestError(400, message);
   }
+}
+
+/// The upload of multipart field `field` read as a mesh.
+Mesh read_upload(const httplib::Request& request, const std::string& field, const RequestFolder& folder) {
+  return read_named(save_upload(request, field, folder, is_readable_mesh_extension, "mesh"),
+                    [](const std::filesystem::path& path) { return read_mesh(path); });
+}
+
+/// A text field, or `fallback` where the request has none.
+std::string text_field(const httplib::Request& request, const std::string& field, const std::string& fallback) {
+  return request.has_file(field) ? request.get_file_value(field).content : fallback;
 }
 
 /// `mesh` in `extension`'s format, as bytes.
@@ -144,21 +170,25 @@ struct PoseServer::State {
     response.set_content(mesh_bytes(mesh, ".glb", folder), "model/gltf-binary");
   }
 
-  void transfer(const httplib::Request& request, httplib::Response& response) {
-    const RequestFolder folder;
-    std::string format = "glb";
-    if (request.has_file("format")) format = request.get_file_value("format").content;
-    if (format != "glb" && format != "obj") throw RequestError(400, fmt::format("format '{}': expected glb or obj", format));
-    const Mesh source = read_upload(request, "source", folder);
-    const Mesh reference = read_upload(request, "reference", folder);
+  /// The server's transfer settings for this source, axes found as the command line finds
+  /// them (frame_options.h): a reference only its shape could orient takes the source's.
+  PoseTransferOptions transfer_options_for(const Mesh& source) const {
     PoseTransferOptions transfer_options = options.transfer;
     transfer_options.source_name = "source";
     transfer_options.reference_name = "reference";
-    // Axes as the command line finds them (frame_options.h): a reference only its shape
-    // could orient takes the source's.
     transfer_options.source_frame = with_body_plan({.detect_axes = true}, networks->config());
     transfer_options.reference_frame = with_body_plan({.detect_axes = true}, networks->config());
     transfer_options.reference_frame.axes_when_shape_only = resolve_orientation(source, transfer_options.source_frame);
+    return transfer_options;
+  }
+
+  void transfer(const httplib::Request& request, httplib::Response& response) {
+    const RequestFolder folder;
+    const std::string format = text_field(request, "format", "glb");
+    if (format != "glb" && format != "obj") throw RequestError(400, fmt::format("format '{}': expected glb or obj", format));
+    const Mesh source = read_upload(request, "source", folder);
+    const Mesh reference = read_upload(request, "reference", folder);
+    const PoseTransferOptions transfer_options = transfer_options_for(source);
     PoseTransferResult result;
     {
       const std::lock_guard<std::mutex> lock(networks_busy);
@@ -170,6 +200,38 @@ struct PoseServer::State {
     Mesh out = std::move(result.posed);
     if (format == "glb") out.skin = posed_skin(result);
     response.set_content(mesh_bytes(out, "." + format, folder), format == "glb" ? "model/gltf-binary" : "text/plain");
+  }
+
+  /// The source posed like every frame of an animated reference, as one animated GLB
+  /// (infer/skin_animation.h): what the page plays.
+  void transfer_animation(const httplib::Request& request, httplib::Response& response) {
+    const RequestFolder folder;
+    const std::string fps_text = text_field(request, "fps", "30"), exact_text = text_field(request, "exact", "0");
+    char* end = nullptr;
+    const double fps = std::strtod(fps_text.c_str(), &end);
+    if (end == fps_text.c_str() || *end != '\0' || !(fps >= 1 && fps <= 120)) throw RequestError(400, fmt::format("fps '{}': expected 1 to 120", fps_text));
+    if (exact_text != "0" && exact_text != "1") throw RequestError(400, fmt::format("exact '{}': expected 0 or 1", exact_text));
+    const Mesh source = read_upload(request, "source", folder);
+    const Upload upload = save_upload(request, "reference", folder, is_animation_extension, "animation");
+    AnimationFrames animation = read_named(upload, [&](const std::filesystem::path& path) { return sample_animation(path, fps, 0, options.max_animation_frames); });
+    std::vector<std::string> names;
+    for (const double time : animation.times) names.push_back(fmt::format("{} at {:.3f} s", upload.named, time));
+    SequenceOptions sequence;
+    sequence.transfer = transfer_options_for(source);
+    sequence.show_progress = false;
+    SequenceResult result;
+    {
+      const std::lock_guard<std::mutex> lock(networks_busy);
+      result = transfer_sequence(*networks, source, animation.frames, names, sequence);
+    }
+    AnimatedRig animated = animated_rig(source, result.source_rig, result.transforms, result.frames, animation.times, exact_text == "1");
+    animated.animation.name = animation.name;
+    const std::filesystem::path out = folder.file("out.glb");
+    write_animated_gltf(out, animated.mesh, animated.animation);
+    response.set_header("X-Skinpose-Frames", std::to_string(animation.times.size()));
+    response.set_header("X-Skinpose-Plain-Skinning",
+                        fmt::format("{:.2f} mm per metre of height at most, {:.2f} RMS", animated.max_error_mm_per_m, animated.rms_error_mm_per_m));
+    response.set_content(read_file_bytes(out), "model/gltf-binary");
   }
 };
 
@@ -203,6 +265,9 @@ PoseServer::PoseServer(std::unique_ptr<PoseNetworks> networks, ServerOptions opt
   });
   http.Post("/transfer", [&state](const httplib::Request& request, httplib::Response& response) {
     state.guarded(response, [&] { state.transfer(request, response); });
+  });
+  http.Post("/transfer-animation", [&state](const httplib::Request& request, httplib::Response& response) {
+    state.guarded(response, [&] { state.transfer_animation(request, response); });
   });
   // Statuses cpp-httplib sets itself (404, 413 for a request over the limit, ...) get a JSON body too.
   http.set_error_handler([&state](const httplib::Request& request, httplib::Response& response) {

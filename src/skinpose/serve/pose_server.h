@@ -1,9 +1,12 @@
 #pragma once
 /// \file pose_server.h
 /// `skinpose serve`: a local HTTP server that keeps the model loaded (cpp-httplib).
-///   GET  /health     → {"status":"ok"}
+///   GET  /health     → {"status":"ok","version":"0.1.0"}
 ///   POST /rig        multipart `mesh` → the mesh with its predicted rig, GLB
 ///   POST /transfer   multipart `source`, `reference` [, `format` = glb|obj] → the posed source
+///   POST /transfer-animation  multipart `source`, `reference` (an animated file) [, `fps` = 30,
+///                    `exact` = 0|1] → the source's rig keyed per frame, one animated GLB
+///                    (docs/animation.md); X-Skinpose-Frames, X-Skinpose-Plain-Skinning
 ///   GET  /           the web page (web/, with three.js), when ServerOptions::web_root is set
 /// Each upload's file name gives its format. Bad input is a 4xx with a one-line JSON error
 /// ({"error": "..."}) and the server keeps serving. Requests are read and written on a
@@ -29,6 +32,8 @@ struct ServerOptions {
   /// are many more than the 2 requests the networks run at a time (one after the other).
   int connection_threads = 32;
   std::filesystem::path web_root;    ///< the page's folder, served at / (empty: no page)
+  /// The most frames /transfer-animation samples from one animation (a request's cost).
+  int max_animation_frames = 600;
   /// How every transfer runs; its frames and names are each request's own.
   PoseTransferOptions transfer;
 };
