@@ -1,6 +1,9 @@
 // The page `skinpose serve` shows at /: pick a source and a reference, see source | reference |
 // result in 3D. Every mesh goes through the server: /rig for the two inputs (so they show their
-// predicted rig), /transfer for the result. document.body.dataset.state tells a test where it is.
+// predicted rig), /transfer for the result, or /transfer-animation for an animated reference,
+// whose result plays here (play, pause, scrub) and downloads as one animated GLB.
+// document.body.dataset.state tells a test where it is; dataset.animationKeys and
+// dataset.animationSeconds what the result's animation holds.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -10,6 +13,11 @@ const transferButton = document.getElementById('transfer');
 const downloadLink = document.getElementById('download');
 const showJoints = document.getElementById('show-joints');
 const showSkeleton = document.getElementById('show-skeleton');
+const referenceAnimated = document.getElementById('reference-animated');
+const playback = document.getElementById('playback');
+const playButton = document.getElementById('play');
+const scrub = document.getElementById('scrub');
+const clock = document.getElementById('clock');
 
 function setState(state, message) {
   document.body.dataset.state = state;
@@ -67,6 +75,7 @@ class Panel {
   // Shows a loaded glTF scene, framed from the front (glTF: +Y up, the body faces +Z).
   show(gltf) {
     if (this.content) this.scene.remove(this.content.root, this.content.skeleton);
+    this.mixer = null;
     const meshes = [];
     gltf.scene.traverse((node) => { if (node.isMesh) meshes.push(node); });
     for (const mesh of meshes) {
@@ -91,6 +100,25 @@ class Panel {
     this.controls.target.copy(centre);
     this.controls.update();
     this.hint.hidden = true;
+    this.render();
+  }
+
+  // Plays the scene's first animation from its start; returns the clip.
+  animate(gltf) {
+    const clip = gltf.animations[0];
+    this.mixer = new THREE.AnimationMixer(gltf.scene);
+    this.action = this.mixer.clipAction(clip);
+    this.action.play();
+    this.clip = clip;
+    this.mixer.setTime(0);
+    this.render();
+    return clip;
+  }
+
+  // Moves the animation to `seconds` and draws it.
+  seek(seconds) {
+    if (!this.mixer) return;
+    this.mixer.setTime(seconds);
     this.render();
   }
 
@@ -131,7 +159,7 @@ const loader = new GLTFLoader();
 
 // POSTs a multipart form; returns the answer's bytes, or throws the server's one-line error.
 // The last answer's X-Skinpose-Reading (how the server read the meshes) goes in lastReading.
-let lastReading = '';
+let lastReading = '', lastFrames = '', lastPlainSkinning = '';
 async function post(endpoint, fields) {
   const form = new FormData();
   for (const [name, value] of Object.entries(fields)) {
@@ -145,18 +173,71 @@ async function post(endpoint, fields) {
     throw new Error(message);
   }
   lastReading = decodeURIComponent(response.headers.get('X-Skinpose-Reading') || '');
+  lastFrames = response.headers.get('X-Skinpose-Frames') || '';
+  lastPlainSkinning = response.headers.get('X-Skinpose-Plain-Skinning') || '';
   return response.arrayBuffer();
 }
 
 const parseGlb = (bytes) => loader.parseAsync(bytes, '');
+
+// The result's animation: plays in real time until paused; the slider scrubs it.
+const animationState = { playing: false, seconds: 0, last: 0 };
+function showTime() {
+  const clip = panels.result.clip;
+  if (!clip) return;
+  clock.textContent = `${animationState.seconds.toFixed(2)} s of ${clip.duration.toFixed(2)} s`;
+  scrub.value = String(Math.round((1000 * animationState.seconds) / Math.max(clip.duration, 1e-6)));
+}
+function tick(now) {
+  if (!animationState.playing || !panels.result.clip) return;
+  const clip = panels.result.clip;
+  animationState.seconds = (animationState.seconds + (now - animationState.last) / 1000) % Math.max(clip.duration, 1e-6);
+  animationState.last = now;
+  panels.result.seek(animationState.seconds);
+  showTime();
+  requestAnimationFrame(tick);
+}
+function setPlaying(playing) {
+  animationState.playing = playing;
+  playButton.textContent = playing ? 'Pause' : 'Play';
+  if (playing) {
+    animationState.last = performance.now();
+    requestAnimationFrame(tick);
+  }
+}
+playButton.addEventListener('click', () => setPlaying(!animationState.playing));
+scrub.addEventListener('input', () => {
+  setPlaying(false);
+  animationState.seconds = (Number(scrub.value) / 1000) * (panels.result.clip ? panels.result.clip.duration : 0);
+  panels.result.seek(animationState.seconds);
+  showTime();
+});
+function stopAnimation() {
+  setPlaying(false);
+  playback.hidden = true;
+  panels.result.clip = null;
+  delete document.body.dataset.animationKeys;
+  delete document.body.dataset.animationSeconds;
+}
+
+// A glTF reference with an animation is posed frame by frame unless the user says otherwise.
+async function hasAnimation(file) {
+  if (!/\.(glb|gltf)$/i.test(file.name)) return false;
+  try {
+    return (await loader.parseAsync(await file.arrayBuffer(), '')).animations.length > 0;
+  } catch {
+    return false;  // the server will say what is wrong with it
+  }
+}
 
 function updateTransferButton() {
   transferButton.disabled = !(chosen.source && chosen.reference) || document.body.dataset.state === 'busy';
 }
 
 // A new source or reference: show it with its predicted rig.
-async function choose(side, file) {
+async function choose(side, file, animated) {
   chosen[side] = file;
+  if (side === 'reference') referenceAnimated.checked = animated ?? (await hasAnimation(file));
   updateTransferButton();
   setState('busy', `Rigging ${file.name}…`);
   panels[side].showMessage(`Rigging ${file.name}…`);
@@ -173,19 +254,37 @@ async function choose(side, file) {
 }
 
 async function transfer() {
-  setState('busy', 'Posing the source like the reference…');
+  const animated = referenceAnimated.checked;
+  setState('busy', animated ? 'Posing the source like every frame of the reference…' : 'Posing the source like the reference…');
   updateTransferButton();
+  stopAnimation();
   panels.result.showMessage('Transferring…');
   const started = performance.now();
   try {
-    const bytes = await post('transfer', { source: chosen.source, reference: chosen.reference, format: 'glb' });
-    panels.result.show(await parseGlb(bytes.slice(0)));
+    const bytes = animated ? await post('transfer-animation', { source: chosen.source, reference: chosen.reference, fps: '30' })
+                           : await post('transfer', { source: chosen.source, reference: chosen.reference, format: 'glb' });
+    const gltf = await parseGlb(bytes.slice(0));
+    panels.result.show(gltf);
     if (downloadLink.href) URL.revokeObjectURL(downloadLink.href);
     downloadLink.href = URL.createObjectURL(new Blob([bytes], { type: 'model/gltf-binary' }));
-    downloadLink.download = `${chosen.source.name.replace(/\.[^.]*$/, '')}_posed.glb`;
+    downloadLink.download = `${chosen.source.name.replace(/\.[^.]*$/, '')}_${animated ? 'animated' : 'posed'}.glb`;
+    downloadLink.textContent = animated ? 'Download animation (GLB)' : 'Download result (GLB)';
     downloadLink.hidden = false;
-    const reading = lastReading ? ` (${lastReading})` : '';
-    setState('done', `Result: ${chosen.source.name} in the pose of ${chosen.reference.name}, ${Math.round(performance.now() - started)} ms${reading}`);
+    const took = Math.round(performance.now() - started);
+    if (animated) {
+      if (!gltf.animations.length) throw new Error('the server answered without an animation');
+      const clip = panels.result.animate(gltf);
+      document.body.dataset.animationKeys = String(Math.max(...clip.tracks.map((track) => track.times.length)));
+      document.body.dataset.animationSeconds = clip.duration.toFixed(3);
+      playback.hidden = false;
+      animationState.seconds = 0;
+      showTime();
+      setPlaying(true);
+      setState('done', `Result: ${chosen.source.name} animated like ${chosen.reference.name}, ${lastFrames} frames in ${took} ms; plain skinning ${lastPlainSkinning}`);
+    } else {
+      const reading = lastReading ? ` (${lastReading})` : '';
+      setState('done', `Result: ${chosen.source.name} in the pose of ${chosen.reference.name}, ${took} ms${reading}`);
+    }
   } catch (error) {
     panels.result.showMessage(error.message);
     setState('error', `Transfer: ${error.message}`);
@@ -207,11 +306,15 @@ async function loadExamples() {
   }
   for (const side of ['source', 'reference']) {
     const select = document.getElementById(`${side}-example`);
-    for (const example of examples[`${side}s`] || []) select.add(new Option(example.name, example.file));
+    const animated = new Set();
+    for (const example of examples[`${side}s`] || []) {
+      select.add(new Option(example.name, example.file));
+      if (example.animated) animated.add(example.file);
+    }
     select.addEventListener('change', async () => {
       if (!select.value) return;
       const response = await fetch(`examples/${select.value}`);
-      choose(side, new File([await response.blob()], select.value.split('/').pop()));
+      choose(side, new File([await response.blob()], select.value.split('/').pop()), animated.has(select.value));
     });
   }
 }

@@ -1,6 +1,8 @@
 // ctest's entry for the page of `skinpose serve`, in Debian's headless Chromium: the page
 // loads, an uploaded source and an example reference are rigged, a transfer round-trips, the
-// result panel shows it, the GLB downloads, and a bad upload is a one-line error on the page.
+// result panel shows it, the GLB downloads; the bundled animated example as the reference
+// gives an animated result that plays, pauses, scrubs and downloads as an animated GLB; and a
+// bad upload is a one-line error on the page.
 // Skips (exit 77) with a message where Chromium or playwright-core is absent. Without
 // MakeHuman's data the source is a bundled example (examples/bodies/) instead of a fresh body.
 // Usage: node tests/web/browser_test.mjs SKINPOSE_BINARY WORK_DIR [SCREENSHOT.png]
@@ -116,6 +118,52 @@ try {
     check(share > 0.03, `the ${panel} panel shows nothing (${(100 * share).toFixed(2)} % foreground)`);
   }
   if (screenshotPath) await page.screenshot({ path: screenshotPath });
+
+  if (bundled) {
+    // The bundled animated example: 3.3 s of BCN's dance, sampled at the page's 30 a second.
+    await page.selectOption('#reference-example', 'motion_1.glb');
+    await state('ready');
+    check(await page.isChecked('#reference-animated'), 'an animated example did not tick "animation"');
+    await page.click('#transfer');
+    await state('done');
+    const keys = Number(await page.evaluate(() => document.body.dataset.animationKeys));
+    const seconds = Number(await page.evaluate(() => document.body.dataset.animationSeconds));
+    check(keys >= 99 && keys <= 100 && Math.abs(seconds - 3.3) < 0.05, `the result's animation: ${keys} keys over ${seconds} s (expected 3.3 s at 30 a second)`);
+    check(await page.isVisible('#playback'), 'no playback controls for an animated result');
+    await page.click('#play');  // pause
+    check((await page.locator('#play').textContent()) === 'Play', 'pausing did not');
+    const frameAt = async (value) => {
+      await page.locator('#scrub').fill(String(value));
+      return page.locator('#result-panel').screenshot();
+    };
+    const start = await frameAt(0), middle = await frameAt(500);
+    const moved = await page.evaluate(async ([a, b]) => {
+      const decode = async (base64) => {
+        const image = new Image();
+        image.src = `data:image/png;base64,${base64}`;
+        await image.decode();
+        const canvas = Object.assign(document.createElement('canvas'), { width: image.width, height: image.height });
+        canvas.getContext('2d').drawImage(image, 0, 0);
+        return canvas.getContext('2d').getImageData(0, 0, image.width, image.height).data;
+      };
+      const [first, second] = [await decode(a), await decode(b)];
+      let changed = 0;
+      for (let at = 0; at < first.length; at += 4) if (Math.abs(first[at] - second[at]) + Math.abs(first[at + 1] - second[at + 1]) > 60) ++changed;
+      return changed / (first.length / 4);
+    }, [start.toString('base64'), middle.toString('base64')]);
+    console.log(`animation: ${keys} keys over ${seconds} s; scrubbing to the middle changes ${(100 * moved).toFixed(1)} % of the result panel`);
+    check(moved > 0.005, `scrubbing to the middle of the animation changed ${(100 * moved).toFixed(2)} % of the result panel`);
+    check((await page.locator('#clock').textContent()).startsWith(`${(seconds / 2).toFixed(2)} s`), `the clock at the middle: ${await page.locator('#clock').textContent()}`);
+    const animatedDownload = await page.evaluate(async () => {
+      const link = document.getElementById('download');
+      const bytes = new Uint8Array(await (await fetch(link.href)).arrayBuffer());
+      const jsonLength = new DataView(bytes.buffer).getUint32(12, true);
+      const json = JSON.parse(new TextDecoder().decode(bytes.slice(20, 20 + jsonLength)));
+      return { name: link.download, animations: (json.animations || []).length, skins: (json.skins || []).length };
+    });
+    check(animatedDownload.animations === 1 && animatedDownload.skins === 1 && animatedDownload.name.endsWith('_animated.glb'),
+      `the animated download: ${JSON.stringify(animatedDownload)}`);
+  }
 
   await page.setInputFiles('#reference-file', brokenMesh);
   await state('error');
