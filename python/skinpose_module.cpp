@@ -240,11 +240,12 @@ std::vector<Mesh> reference_frames(const py::list& frames, const IndexArray& sou
 }
 
 SequenceResult sequence_of(PyModel& model, const Mesh& source, const py::list& frames, const IndexArray& source_faces, double smoothing,
-                           const py::kwargs& kwargs) {
+                           bool keep_joints_joined, const py::kwargs& kwargs) {
   const std::vector<Mesh> references = reference_frames(frames, source_faces);
   SequenceOptions options;
   options.transfer = model.transfer_options(keywords_of(kwargs), source);
   options.smoothing_frames = smoothing;
+  options.keep_joints_joined = keep_joints_joined;
   options.show_progress = false;
   return model.transfer_sequence(source, references, options);
 }
@@ -261,7 +262,7 @@ py::array_t<float> stacked_vertices(const std::vector<Mesh>& meshes, int vertex_
 py::array_t<float> transfer_sequence_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const py::list& frames,
                                             double smoothing, const py::kwargs& kwargs) {
   const Mesh source = mesh_of(source_vertices, source_faces, "source");
-  return stacked_vertices(sequence_of(model, source, frames, source_faces, smoothing, kwargs).frames, source.vertex_count());
+  return stacked_vertices(sequence_of(model, source, frames, source_faces, smoothing, false, kwargs).frames, source.vertex_count());
 }
 
 /// A transferred motion as an animated rig (infer/skin_animation.h), as Python sees it.
@@ -292,7 +293,7 @@ PyAnimation animate_sequence_arrays(PyModel& model, const FloatArray& source_ver
                                     double smoothing, double fps, bool exact, const py::kwargs& kwargs) {
   if (!(fps > 0)) throw InvalidInputError(fmt::format("fps: expected > 0, got {}", fps));
   const Mesh source = mesh_of(source_vertices, source_faces, "source");
-  SequenceResult result = sequence_of(model, source, frames, source_faces, smoothing, kwargs);
+  SequenceResult result = sequence_of(model, source, frames, source_faces, smoothing, /*keep_joints_joined=*/true, kwargs);
   std::vector<double> times;
   for (std::size_t t = 0; t < result.frames.size(); ++t) times.push_back(static_cast<double>(t) / fps);
   AnimatedRig animated = animated_rig(source, result.source_rig, result.transforms, result.frames, times, exact);

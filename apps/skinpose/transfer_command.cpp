@@ -70,6 +70,7 @@ void run_sequence(const Options& options) {
   transfer.source_name = options.source;
   sequence.batch = options.batch;
   sequence.smoothing_frames = options.smoothing;
+  sequence.keep_joints_joined = animated_out;  // what the animated rig plays
   const SequenceResult result = transfer_sequence(*model, source, references, names, sequence);
   if (animated_out) {
     AnimatedRig animated = animated_rig(source, result.source_rig, result.transforms, result.frames, times, options.exact);

@@ -130,14 +130,16 @@ TEST(CliModel, ASequenceIntoAGlbIsOneAnimatedRigThatPlaysItsFramesWithinTheState
   std::filesystem::create_directories(dir.path("poses"));
   for (int t = 1; t <= 3; ++t) std::filesystem::copy_file(examples / fmt::format("pose_{}.ply", t), dir.path(fmt::format("poses/pose_{}.ply", t)));
   const std::string source = (examples / "body_1.ply").string(), poses = dir.path("poses").string();
-  const CliRun animated = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --fps 10", source, poses,
-                                                   dir.path("walk.glb").string()));
+  // Unsmoothed, so that -o DIR's meshes are the animated run's frames (smoothing keeps an
+  // animated rig's joints joined, infer/sequence_transfer.h).
+  const CliRun animated = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --fps 10 --smoothing 0", source,
+                                                   poses, dir.path("walk.glb").string()));
   ASSERT_EQ(animated.exit_code, 0) << animated.err;
   const std::size_t said = animated.out.find("plain skinning is ");
   ASSERT_NE(said, std::string::npos) << animated.out;
   const double stated_max = std::stod(animated.out.substr(said + 18));
-  const CliRun meshes = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --format .ply", source, poses,
-                                                 dir.path("frames").string()));
+  const CliRun meshes = run_cli(dir, fmt::format("--threads 2 transfer --source '{}' --reference-sequence '{}' -o '{}' --format .ply --smoothing 0",
+                                                 source, poses, dir.path("frames").string()));
   ASSERT_EQ(meshes.exit_code, 0) << meshes.err;
 
   // Our own glTF reader plays it: the source bound at rest to its 24 joints, one animation of

@@ -90,6 +90,46 @@ TEST(SequenceTransfer, TornSkinIsMendedUnderSmoothingAsInASingleTransfer) {
   for (const Mesh& frame : result.frames) EXPECT_LT((frame.vertices - mended.posed.vertices).cwiseAbs().maxCoeff(), 1e-4f);
 }
 
+TEST(SequenceTransfer, SmoothingCanKeepAFittedFramesJointsJoined) {
+  // BCN's own dance onto BCN at rest: the fit explains most frames, whose joints are joined.
+  const std::filesystem::path bcn = "/usr/share/assimp/models/X/BCN_Epileptic.X";
+  if (!std::filesystem::exists(bcn)) GTEST_SKIP() << "assimp-testmodels not installed (apt-get install assimp-testmodels)";
+  const AnimationFrames animation = sample_animation(bcn, 10, 0, 8);
+  const std::vector<std::string> names(animation.frames.size(), "frame");
+  const std::unique_ptr<PoseNetworks> model = open_networks(SKINPOSE_DEFAULT_MODEL);
+  SequenceOptions options;
+  options.show_progress = false;
+  // The largest joint gap of each frame, in meters of the file (BCN is in meters).
+  const auto gaps = [&](const SequenceResult& result) {
+    std::vector<float> out;
+    for (const Transforms& frame : result.transforms) {
+      float gap = 0;
+      for (int j = 1; j < result.source_rig.joint_count(); ++j) {
+        const Eigen::Vector4f joint = result.source_rig.joints.row(j).transpose().homogeneous();
+        gap = std::max(gap, (frame[static_cast<std::size_t>(j)] * joint -
+                             frame[static_cast<std::size_t>(result.source_rig.joint_parents[static_cast<std::size_t>(j)])] * joint).norm());
+      }
+      out.push_back(gap);
+    }
+    return out;
+  };
+  options.smoothing_frames = 0;
+  const std::vector<float> raw = gaps(transfer_sequence(*model, animation.frames.front(), animation.frames, names, options));
+  options.smoothing_frames = 1.0;
+  const std::vector<float> loose = gaps(transfer_sequence(*model, animation.frames.front(), animation.frames, names, options));
+  options.keep_joints_joined = true;
+  const std::vector<float> joined = gaps(transfer_sequence(*model, animation.frames.front(), animation.frames, names, options));
+  int fitted = 0, pulled_apart = 0;
+  for (std::size_t t = 0; t < raw.size(); ++t) {
+    if (raw[t] >= 1e-4f) continue;
+    ++fitted;
+    pulled_apart += loose[t] > 1e-3f;
+    EXPECT_LT(joined[t], 1e-4f) << "frame " << t;
+  }
+  EXPECT_GE(fitted, 4);
+  EXPECT_GE(pulled_apart, 1);  // smoothing joints where they are pulls some apart
+}
+
 TEST(SequenceTransfer, JitterOfAConstantVelocityIsZero) {
   std::vector<JointPositions> joints;
   for (int t = 0; t < 5; ++t) joints.push_back(JointPositions::Constant(3, 3, 0.01f * static_cast<float>(t)));

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "skinpose/infer/pose_fitting.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
 
@@ -28,8 +29,24 @@ std::vector<double> gaussian_window(double sigma) {
   return w;
 }
 
-/// Smooths transforms (rotations and posed joint positions) and residuals over frames.
-std::vector<FramePose> smoothed(const std::vector<FramePose>& frames, const JointPositions& rest, double sigma) {
+/// meters: the farthest any joint sits from where its parent's transform carries it.
+float joint_gap(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents) {
+  float gap = 0;
+  for (std::size_t j = 0; j < transforms.size(); ++j) {
+    if (parents[j] < 0) continue;
+    const Eigen::Vector3f joint = rest.row(static_cast<Eigen::Index>(j)).transpose();
+    const Eigen::Matrix4f& own = transforms[j];
+    const Eigen::Matrix4f& parent = transforms[static_cast<std::size_t>(parents[j])];
+    gap = std::max(gap, (own.topLeftCorner<3, 3>() * joint + own.topRightCorner<3, 1>() - parent.topLeftCorner<3, 3>() * joint -
+                         parent.topRightCorner<3, 1>()).norm());
+  }
+  return gap;
+}
+
+/// Smooths transforms (rotations and posed joint positions) and residuals over frames. With
+/// `parents`, a frame whose joints were joined (a fitted pose: bones keep their lengths) stays
+/// joined: its joints then sit where their smoothed parents carry them, as a rig plays it.
+std::vector<FramePose> smoothed(const std::vector<FramePose>& frames, const JointPositions& rest, const std::vector<int>* parents, double sigma) {
   if (sigma <= 0 || frames.size() < 2) return frames;
   const std::vector<double> window = gaussian_window(sigma);
   const int radius = static_cast<int>(window.size() / 2);
@@ -66,6 +83,10 @@ std::vector<FramePose> smoothed(const std::vector<FramePose>& frames, const Join
       Eigen::Matrix4f& a = f.transforms[static_cast<std::size_t>(j)];
       a.topLeftCorner<3, 3>() = r;
       a.topRightCorner<3, 1>() = p - r * rest.row(j).transpose();
+    }
+    constexpr float kJoined = 1e-4f;  // meters: float error of an articulated pose
+    if (parents != nullptr && joint_gap(frames[static_cast<std::size_t>(t)].transforms, rest, *parents) < kJoined) {
+      f.transforms = articulated(f.transforms, rest, *parents);
     }
   }
   return out;
@@ -134,13 +155,14 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
     }
     progress.update(static_cast<long long>(frames.size()));
   }
-  const std::vector<FramePose> smooth = smoothed(frames, rest, options.smoothing_frames);
-
   SequenceResult result;
+  result.source_rig = prepared.file_rig();
+  const std::vector<FramePose> smooth =
+      smoothed(frames, rest, options.keep_joints_joined ? &result.source_rig.joint_parents : nullptr, options.smoothing_frames);
+
   result.raw_jitter_mm = joint_jitter_mm(posed_joints_per_frame(frames, rest));
   result.jitter_mm = joint_jitter_mm(posed_joints_per_frame(smooth, rest));
   result.frames = assembled(prepared, smooth, transfer.repair_tears, options.smoothing_frames);
-  result.source_rig = prepared.file_rig();
   for (const FramePose& f : smooth) result.transforms.push_back(prepared.file_transforms(f.transforms));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish(fmt::format("jitter {:.2f} mm/frame² ({:.2f} before smoothing)", result.jitter_mm, result.raw_jitter_mm));

@@ -22,6 +22,12 @@ struct SequenceOptions {
   PoseTransferOptions transfer;
   int batch = 8;                 ///< reference frames per network pass
   double smoothing_frames = 1.0; ///< σ of the temporal Gaussian, in frames; 0: none
+  /// Smoothing keeps a fitted frame's joints joined (bones at their lengths): the frame's
+  /// joints sit where their smoothed parents carry them, as a rig plays it. For an animated
+  /// rig (skin_animation.h): BCN_Epileptic.X onto the bundled 13380-vertex body, plain
+  /// skinning's RMS error 6.2 → 1.9 mm per metre of height, joint jitter 3 % higher
+  /// (docs/animation.md). Off, joints are smoothed where they are, and jitter is the lowest.
+  bool keep_joints_joined = false;
   bool show_progress = true;
 };
 

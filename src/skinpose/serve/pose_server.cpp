@@ -219,6 +219,7 @@ struct PoseServer::State {
     SequenceOptions sequence;
     sequence.transfer = transfer_options_for(source);
     sequence.show_progress = false;
+    sequence.keep_joints_joined = true;  // what the animated rig plays
     SequenceResult result;
     {
       const std::lock_guard<std::mutex> lock(networks_busy);
