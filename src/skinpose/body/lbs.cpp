@@ -1,5 +1,7 @@
 #include "skinpose/body/lbs.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "skinpose/util/error.h"
@@ -59,6 +61,19 @@ Vertices skin_vertices(const Vertices& vertices, const JointIndices& vertex_join
     posed.row(v) = vertices.row(v) + (blended.leftCols<3>() * vertices.row(v).transpose() + blended.col(3)).transpose();
   }
   return posed;
+}
+
+float joint_gap(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents) {
+  float gap = 0;
+  for (std::size_t j = 0; j < transforms.size(); ++j) {
+    if (parents[j] < 0) continue;
+    const Eigen::Vector3f joint = rest.row(static_cast<Eigen::Index>(j)).transpose();
+    const Eigen::Matrix4f& own = transforms[j];
+    const Eigen::Matrix4f& parent = transforms[static_cast<std::size_t>(parents[j])];
+    gap = std::max(gap, (own.topLeftCorner<3, 3>() * joint + own.topRightCorner<3, 1>() - parent.topLeftCorner<3, 3>() * joint -
+                         parent.topRightCorner<3, 1>()).norm());
+  }
+  return gap;
 }
 
 }  // namespace skinpose

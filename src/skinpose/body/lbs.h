@@ -24,6 +24,11 @@ Transforms skinning_transforms(const JointPositions& joints, const std::vector<i
 /// Posed joint positions [J,3]: A_j applied to the rest joint J_j.
 JointPositions posed_joints(const JointPositions& joints, const Transforms& transforms);
 
+/// The farthest any joint of `rest` [J,3] sits from where its parent's transform carries it,
+/// in the joints' units: 0 for an articulated pose (skinning_transforms'), whose bones keep
+/// their lengths.
+float joint_gap(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents);
+
 /// Blends the transforms per vertex.
 ///   vertices [V,3]; vertex_joints / vertex_weights [V,K] (rows summing to 1) → posed [V,3]
 /// Computed as v + Σ w_k (A_k v − v), which equals Σ w_k A_k v for normalised weights and

@@ -47,6 +47,16 @@ JointMoments joint_moments(const Vertices& rest, const Vertices& deformed, const
   return m;
 }
 
+/// The rigid transform best mapping joint j's rest points onto its deformed ones (mass > 0).
+Eigen::Matrix4f rigid_fit(const JointMoments& m, std::size_t j) {
+  const Eigen::Vector3d mx = m.rest_sum[j] / m.mass[j], my = m.deformed_sum[j] / m.mass[j];
+  const Eigen::Matrix3d r = nearest_rotation(m.cross[j] / m.mass[j] - my * mx.transpose());
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Identity();
+  transform.topLeftCorner<3, 3>() = r.cast<float>();
+  transform.topRightCorner<3, 1>() = (my - r * mx).cast<float>();
+  return transform;
+}
+
 }  // namespace
 
 Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, const JointIndices& vertex_joints,
@@ -60,11 +70,7 @@ Transforms fit_joint_transforms(const Vertices& rest, const Vertices& deformed, 
       if (parents[j] >= 0) transforms[j] = transforms[static_cast<std::size_t>(parents[j])];
       continue;
     }
-    const Eigen::Vector3d mx = m.rest_sum[j] / m.mass[j], my = m.deformed_sum[j] / m.mass[j];
-    const Eigen::Matrix3d covariance = m.cross[j] / m.mass[j] - my * mx.transpose();
-    const Eigen::Matrix3d r = nearest_rotation(covariance);
-    transforms[j].topLeftCorner<3, 3>() = r.cast<float>();
-    transforms[j].topRightCorner<3, 1>() = (my - r * mx).cast<float>();
+    transforms[j] = rigid_fit(m, j);
   }
   return transforms;
 }
@@ -74,17 +80,17 @@ ArticulatedPose fit_articulated_pose(const Vertices& rest, const Vertices& defor
   const std::size_t count = parents.size();
   if (static_cast<std::size_t>(joints.rows()) != count) throw InvalidInputError("articulated fit: joints and parents differ in count");
   if (count == 0 || parents[0] >= 0) throw InvalidInputError("articulated fit: the first joint must be the root");
-  const Transforms free = fit_joint_transforms(rest, deformed, vertex_joints, vertex_weights, parents, min_weight);
+  const JointMoments m = joint_moments(rest, deformed, vertex_joints, vertex_weights, count);
+  const Eigen::Matrix4f root = m.mass[0] < min_weight ? Eigen::Matrix4f::Identity() : rigid_fit(m, 0);
   std::vector<Eigen::Matrix3d> global(count, Eigen::Matrix3d::Identity());
   std::vector<Eigen::Vector3d> posed(count);  // joint positions
-  global[0] = free[0].topLeftCorner<3, 3>().cast<double>();
-  posed[0] = (free[0].topLeftCorner<3, 3>() * joints.row(0).transpose() + free[0].topRightCorner<3, 1>()).cast<double>();
+  global[0] = root.topLeftCorner<3, 3>().cast<double>();
+  posed[0] = (root.topLeftCorner<3, 3>() * joints.row(0).transpose() + root.topRightCorner<3, 1>()).cast<double>();
   // Each joint's points about its rest position and its posed pivot: Σ w (y − P_j)(x − J_j)ᵀ
   // = Σ w y xᵀ − (Σ w y) J_jᵀ − P_j (Σ w x)ᵀ + m P_j J_jᵀ, from the moments summed once.
-  const JointMoments m = joint_moments(rest, deformed, vertex_joints, vertex_weights, count);
   for (std::size_t j = 1; j < count; ++j) {
     const auto parent = static_cast<std::size_t>(parents[j]);
-    if (parents[j] < 0) throw InvalidInputError("articulated fit: one root only");
+    if (parents[j] < 0 || parents[j] >= static_cast<int>(j)) throw InvalidInputError("articulated fit: one root, and parents before their children");
     const Eigen::Vector3d joint = joints.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
     posed[j] = posed[parent] + global[parent] * (joint - joints.row(static_cast<Eigen::Index>(parent)).transpose().cast<double>());
     if (m.mass[j] < min_weight) {

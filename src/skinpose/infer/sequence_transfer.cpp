@@ -29,20 +29,6 @@ std::vector<double> gaussian_window(double sigma) {
   return w;
 }
 
-/// meters: the farthest any joint sits from where its parent's transform carries it.
-float joint_gap(const Transforms& transforms, const JointPositions& rest, const std::vector<int>& parents) {
-  float gap = 0;
-  for (std::size_t j = 0; j < transforms.size(); ++j) {
-    if (parents[j] < 0) continue;
-    const Eigen::Vector3f joint = rest.row(static_cast<Eigen::Index>(j)).transpose();
-    const Eigen::Matrix4f& own = transforms[j];
-    const Eigen::Matrix4f& parent = transforms[static_cast<std::size_t>(parents[j])];
-    gap = std::max(gap, (own.topLeftCorner<3, 3>() * joint + own.topRightCorner<3, 1>() - parent.topLeftCorner<3, 3>() * joint -
-                         parent.topRightCorner<3, 1>()).norm());
-  }
-  return gap;
-}
-
 /// Smooths transforms (rotations and posed joint positions) and residuals over frames. With
 /// `parents`, a frame whose joints were joined (a fitted pose: bones keep their lengths) stays
 /// joined: its joints then sit where their smoothed parents carry them, as a rig plays it.

@@ -14,6 +14,10 @@ namespace skinpose {
 
 namespace {
 
+/// A frame whose joints sit within this share of the source's height of where their parents
+/// carry them is already articulated (float error): its own rotations play it.
+constexpr float kJoined = 1e-4f;
+
 std::vector<int> root_joints(const Rig& rig) {
   std::vector<int> roots;
   for (int j = 0; j < rig.joint_count(); ++j) {
@@ -91,17 +95,19 @@ AnimatedRig animated_rig(const Mesh& source, const Rig& rig, const std::vector<T
     if (transforms[t].size() != static_cast<std::size_t>(rig.joint_count()) || frames[t].vertex_count() != source.vertex_count()) {
       throw InvalidInputError(fmt::format("animated rig: frame {} does not have the rig's joints or the source's vertices", t));
     }
-    // The frame's own rotations, joined up the hierarchy, where they keep the joints together
-    // (a fitted pose); else those fitted to the frame's result (transforms that pull joints
-    // apart, the networks' own): whichever plays nearer the result.
+    // The frame's own rotations, joined up the hierarchy: exact where they keep the joints
+    // together (a fitted pose). Where they pull joints apart (the networks' own), also those
+    // fitted to the frame's result, and whichever plays nearer it.
     ArticulatedPose pose = keyed_as_given(rig, transforms[t]);
     Vertices played = play(rig, source.vertices, pose);
     double squared = (frames[t].vertices - played).rowwise().squaredNorm().cast<double>().sum();
-    const ArticulatedPose fitted =
-        fit_articulated_pose(source.vertices, frames[t].vertices, rig.vertex_joints, rig.vertex_weights, rig.joints, rig.joint_parents);
-    Vertices fitted_played = play(rig, source.vertices, fitted);
-    if (const double fitted_squared = (frames[t].vertices - fitted_played).rowwise().squaredNorm().cast<double>().sum(); fitted_squared < squared) {
-      pose = fitted, played = std::move(fitted_played), squared = fitted_squared;
+    if (joint_gap(transforms[t], rig.joints, rig.joint_parents) > kJoined * height) {
+      const ArticulatedPose fitted =
+          fit_articulated_pose(source.vertices, frames[t].vertices, rig.vertex_joints, rig.vertex_weights, rig.joints, rig.joint_parents);
+      Vertices fitted_played = play(rig, source.vertices, fitted);
+      if (const double fitted_squared = (frames[t].vertices - fitted_played).rowwise().squaredNorm().cast<double>().sum(); fitted_squared < squared) {
+        pose = fitted, played = std::move(fitted_played), squared = fitted_squared;
+      }
     }
     std::vector<Eigen::Quaternionf> local;
     for (const Eigen::Matrix3f& rotation : pose.local_rotations) local.push_back(Eigen::Quaternionf(rotation).normalized());
