@@ -1,28 +1,17 @@
 #!/usr/bin/env bash
 # The real-character benchmark (docs/real_characters.md): seven humanoids from Debian packages,
 # each posed by its own animation (`skinpose eval --real`), with a picture per character.
-# BCN_Epileptic.X comes with assimp-testmodels and the minetest player with minetest-data
-# (scripts/setup.sh installs both); the maidroid and the armoured player come out of their
-# minetest mod packages, downloaded and unpacked here (they would install the whole game);
-# three of 0 A.D.'s people, each with one of its clips, come out of 0ad-data
-# (scripts/zero_ad_art.sh). Nothing is copied into the project.
+# Four come from Debian packages (scripts/packaged_characters.sh); three of 0 A.D.'s people,
+# each with one of its clips, come out of 0ad-data (scripts/zero_ad_art.sh). Nothing is copied
+# into the project.
 # Usage: scripts/real_characters.sh [OUT_DIR] [MODEL...]   (default: runs/real, the shipped model)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-runs/real}
 shift || true
 skinpose=./build/apps/skinpose/skinpose
-characters=$out/characters
-mkdir -p "$characters" "$out/packages"
-ln -sf /usr/share/assimp/models/X/BCN_Epileptic.X "$characters/"
-ln -sf /usr/share/games/minetest/games/minetest_game/mods/player_api/models/character.b3d "$characters/"
-mods=$out/packages/unpacked/usr/share/games/minetest/mods
-if [[ ! -f $mods/maidroid/maidroid/models/maidroid.b3d || ! -f $mods/3d_armor/3d_armor/models/3d_armor_character.b3d ]]; then
-  (cd "$out/packages" && apt-get download minetest-mod-maidroid minetest-mod-3d-armor)
-  for deb in "$out"/packages/*.deb; do dpkg-deb -x "$deb" "$out/packages/unpacked"; done
-fi
-ln -sf "$(realpath "$mods/maidroid/maidroid/models/maidroid.b3d")" "$characters/"
-ln -sf "$(realpath "$mods/3d_armor/3d_armor/models/3d_armor_character.b3d")" "$characters/"
+source scripts/packaged_characters.sh
+characters=$(packaged_characters "$out")
 people=()
 if [[ ${ZERO_AD:-1} == 1 ]]; then  # 0 A.D.'s people: a 1.38 GB download the first time (ZERO_AD=0 skips them)
   source scripts/zero_ad_art.sh

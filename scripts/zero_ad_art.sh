@@ -14,15 +14,19 @@ zero_ad_zip() {
   echo "$zip"
 }
 
-# zero_ad_character ZIP DIR NAME MESH CLIP: DIR/characters/NAME/NAME.pmd, a copy of the mesh
-# art/meshes/skeletal/MESH.dae.cached.pmd, beside NAME_clip.psa, the animation
+# zero_ad_character ZIP DIR NAME MESH CLIP [SKELETON]: DIR/characters/NAME/NAME.pmd, a copy of
+# the mesh art/meshes/skeletal/MESH.dae.cached.pmd, beside NAME_clip.psa, the animation
 # art/animation/CLIP.dae.cached.psa (a PMD plays the .psa files named after it,
-# io/zero_ad_io.h). Prints the .pmd's path.
+# io/zero_ad_io.h), and with SKELETON, NAME.skeleton.xml, a copy of art/skeletons/SKELETON.xml
+# that names the mesh's bones. Prints the .pmd's path.
 zero_ad_character() {
-  local zip=$1 dir=$2 name=$3 mesh=art/meshes/skeletal/$4.dae.cached.pmd clip=art/animation/$5.dae.cached.psa
-  unzip -o -q "$zip" "$mesh" "$clip" -d "$dir"
+  local zip=$1 dir=$2 name=$3 mesh=art/meshes/skeletal/$4.dae.cached.pmd clip=art/animation/$5.dae.cached.psa skeleton=${6:-}
+  local files=("$mesh" "$clip")
+  [[ -z $skeleton ]] || files+=("art/skeletons/$skeleton.xml")
+  unzip -o -q "$zip" "${files[@]}" -d "$dir"
   mkdir -p "$dir/characters/$name"
   cp "$dir/$mesh" "$dir/characters/$name/$name.pmd"
   cp "$dir/$clip" "$dir/characters/$name/${name}_clip.psa"
+  [[ -z $skeleton ]] || cp "$dir/art/skeletons/$skeleton.xml" "$dir/characters/$name/$name.skeleton.xml"
   echo "$dir/characters/$name/$name.pmd"
 }

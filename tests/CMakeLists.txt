@@ -96,7 +96,7 @@ skinpose_add_tests(infer_tests infer/body_plan_test.cpp infer/facing_test.cpp in
 target_link_libraries(infer_tests PRIVATE skinpose_infer skinpose_nn)  # LibTorch to initialise the tiny networks' weights
 target_compile_definitions(infer_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(eval_tests eval/evaluation_test.cpp eval/facing_test.cpp eval/metrics_test.cpp eval/part_integrity_test.cpp eval/real_characters_test.cpp eval/resolution_sweep_test.cpp
+skinpose_add_tests(eval_tests eval/cross_characters_test.cpp eval/evaluation_test.cpp eval/facing_test.cpp eval/limb_directions_test.cpp eval/metrics_test.cpp eval/part_integrity_test.cpp eval/real_characters_test.cpp eval/resolution_sweep_test.cpp
                     eval/self_pair_test.cpp)
 target_link_libraries(eval_tests PRIVATE skinpose_eval)
 target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"

@@ -10,6 +10,7 @@
 #include "model_option.h"
 #include "transfer_settings.h"
 #include "skinpose/data/pair_dataset.h"
+#include "skinpose/eval/cross_characters.h"
 #include "skinpose/eval/evaluation.h"
 #include "skinpose/eval/real_characters.h"
 #include "skinpose/io/animation.h"
@@ -64,6 +65,17 @@ Image noise_picture(const std::string& pairs, const EvaluationReport& report) {
   return render_panels({{&reference, {}}, {&report.first_reference, {}}, {&report.first_result, {}}, {&target, {}}});
 }
 
+/// Pairs a row each, `columns` meshes to a row, small enough that ten rows stay readable.
+Image pair_rows_picture(const std::vector<Mesh>& meshes, int columns) {
+  std::vector<RenderPanel> panels;
+  for (const Mesh& mesh : meshes) panels.push_back({&mesh, {}});
+  RenderOptions layout;
+  layout.columns = columns;
+  layout.panel_width = 180;
+  layout.panel_height = 270;
+  return render_panels(panels, layout);
+}
+
 /// The first model's worst pairs against identity, a row each: source, reference, result, truth.
 Image worst_pairs_picture(const std::string& pairs, const EvaluationReport& report) {
   const auto identity = std::find_if(report.rows.begin(), report.rows.end(), [](const MethodScores& row) { return row.method == "identity"; });
@@ -81,13 +93,7 @@ Image worst_pairs_picture(const std::string& pairs, const EvaluationReport& repo
     meshes.back().vertices = report.results[i];
     meshes.push_back(read_mesh(files[i].target));
   }
-  std::vector<RenderPanel> panels;
-  for (const Mesh& mesh : meshes) panels.push_back({&mesh, {}});
-  RenderOptions layout;
-  layout.columns = 4;
-  layout.panel_width = 180;
-  layout.panel_height = 270;
-  return render_panels(panels, layout);
+  return pair_rows_picture(meshes, 4);
 }
 
 /// The animated files named, a folder standing for its animated files in name order.
@@ -130,13 +136,33 @@ void run_real_benchmark(const Options& options) {
   }
 }
 
+/// The cross-character benchmark; with `worst`, a PNG of its ten worst pairs, a row each:
+/// source, reference, result.
+template <typename Options>
+void run_cross_benchmark(const Options& options) {
+  CrossCharacterOptions cross;
+  cross.characters = animated_files(options.cross);
+  for (const std::string& model : options.models) cross.models.emplace_back(model);
+  cross.frames_per_reference = options.cross_frames;
+  cross.transfer = options.settings;
+  cross.keep_meshes = !options.worst.empty();
+  const CrossCharacterReport report = evaluate_cross_characters(cross);
+  fmt::print("{}", format_cross_report(report));
+  if (!options.json.empty()) write_json(options.json, cross_report_json(report));
+  if (options.worst.empty()) return;
+  std::vector<Mesh> meshes;
+  for (const std::size_t p : report.worst_pairs(kWorstPairs)) meshes.insert(meshes.end(), report.pair_meshes[p].begin(), report.pair_meshes[p].end());
+  write_png(options.worst, pair_rows_picture(meshes, 3));
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
   struct Options {
     std::string pairs, json;
-    std::vector<std::string> models, real;
+    std::vector<std::string> models, real, cross;
     int real_pairs = 12;
+    int cross_frames = 3;
     int max_pairs = -1;
     PoseTransferOptions settings;  ///< less its frames and names, set from the flags
     bool detect_facing = false;
@@ -151,6 +177,12 @@ void add_eval_command(CLI::App& app) {
   auto* real = command->add_option("--real", options->real,
                                    "instead of --pairs: animated characters (files, or folders of them), posed by their own animations");
   real->excludes(pairs);
+  auto* cross = command->add_option("--cross", options->cross,
+                                    "instead of --pairs: animated, skinned characters (files, or folders of them), each at rest posed like frames of "
+                                    "the others' animations, scored by limb direction from each file's own skin (degrees)");
+  cross->excludes(pairs)->excludes(real);
+  command->add_option("--cross-frames", options->cross_frames, "with --cross: frames of each reference's animation, spread over it")
+      ->check(CLI::Range(1, 1000));
   command->add_option("--real-pairs", options->real_pairs, "with --real: frame pairs drawn per character")->check(CLI::Range(1, 10000));
   command->add_option("--model", options->models, "model file; repeat for ablations (default: the shipped model)");
   command->add_option("--max-pairs", options->max_pairs, "use only the first N pairs")->check(CLI::Range(1, 10'000'000));
@@ -167,10 +199,17 @@ void add_eval_command(CLI::App& app) {
                       "with --noise: a PNG of the first pair at the largest sigma (reference, noisy reference, result, truth); "
                       "with --real: a folder of one PNG per character, its first four pairs (source, reference, result, truth)");
   command->add_option("--worst", options->worst,
-                      "with --pairs: a PNG of the first model's ten worst pairs against identity, a row each (source, reference, result, truth)");
+                      "with --pairs: a PNG of the first model's ten worst pairs against identity, a row each (source, reference, result, truth); "
+                      "with --cross: the same of its pairs (source, reference, result)");
   command->callback([options] {
-    if (options->pairs.empty() == options->real.empty()) throw InvalidInputError("eval: give --pairs DIR or --real FILE...");
+    const int sets = (options->pairs.empty() ? 0 : 1) + (options->real.empty() ? 0 : 1) + (options->cross.empty() ? 0 : 1);
+    if (sets != 1) throw InvalidInputError("eval: give one of --pairs DIR, --real FILE... or --cross FILE...");
     if (options->models.empty()) options->models.push_back(default_model_path());
+    if (!options->cross.empty()) {
+      if (!options->noise_percent.empty() || !options->plot.empty() || !options->picture.empty()) throw InvalidInputError("eval: --noise, --plot and --picture do not go with --cross");
+      run_cross_benchmark(*options);
+      return;
+    }
     if (!options->real.empty()) {
       if (!options->noise_percent.empty() || !options->plot.empty() || !options->worst.empty()) throw InvalidInputError("eval: --noise, --plot and --worst go with --pairs");
       run_real_benchmark(*options);

@@ -33,9 +33,11 @@ add_library(skinpose_mesh
   mesh/geometry.cpp
   mesh/hidden_parts.cpp
   mesh/isosurface.cpp
+  mesh/joint_names.cpp
   mesh/layer_weights.cpp
   mesh/mesh_info.cpp
   mesh/mesh_parts.cpp
+  mesh/nearest_rotation.cpp
   mesh/orientation.cpp
   mesh/point_grid.cpp
   mesh/rig.cpp
@@ -70,7 +72,8 @@ add_library(skinpose_io
   io/off_io.cpp
   io/ply_io.cpp
   io/text_lines.cpp
-  io/zero_ad_io.cpp)
+  io/zero_ad_io.cpp
+  io/zero_ad_skeleton.cpp)
 target_link_libraries(skinpose_io
   PUBLIC skinpose_mesh
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
@@ -198,7 +201,10 @@ skinpose_enable_warnings(skinpose_infer)
 
 # eval/: DESIGN §6 metrics, the report of every method on generated pairs, the real-character benchmark.
 add_library(skinpose_eval
+  eval/animated_character.cpp
+  eval/cross_characters.cpp
   eval/evaluation.cpp
+  eval/limb_directions.cpp
   eval/metrics.cpp
   eval/part_integrity.cpp
   eval/real_characters.cpp)

@@ -8,6 +8,7 @@
 
 #include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
+#include "skinpose/io/zero_ad_skeleton.h"
 #include "skinpose/util/error.h"
 #include "support/expect_error.h"
 #include "support/test_meshes.h"
@@ -77,6 +78,30 @@ TEST(ZeroAdIo, APmdIsItsBindPoseWithItsSkin) {
   EXPECT_EQ(mesh.skin->vertex_joints(2, 1), 1);
   EXPECT_FLOAT_EQ(mesh.skin->vertex_weights(2, 1), 0.5f);
   EXPECT_TRUE(mesh.skin->inverse_bind_matrices[1].isApprox(Eigen::Matrix4f(Eigen::Affine3f(Eigen::Translation3f(-1, 0, 0)).matrix())));
+}
+
+TEST(ZeroAdIo, ASkeletonFileBesideItNamesTheBonesAndGivesTheirTree) {
+  test::ScratchDir dir;
+  triangle_pmd().write(dir.path("man.pmd"));
+  // A three-bone skeleton first (not this mesh's), then the two-bone one that is.
+  std::ofstream(dir.path("man.skeleton.xml")) << R"(<?xml version='1.0'?><skeletons>
+    <standard_skeleton id="Three"><bone name="a"><bone name="b"/><bone name="c"/></bone></standard_skeleton>
+    <standard_skeleton id="Two"><bone name="hip"><bone name="thigh_L" /></bone></standard_skeleton>
+    <skeleton target="Two"><bone name="hip"><target>hip</target></bone></skeleton></skeletons>)";
+  const Mesh mesh = read_mesh(dir.path("man.pmd"));
+  ASSERT_TRUE(mesh.skin.has_value());
+  EXPECT_EQ(mesh.skin->joint_names, (std::vector<std::string>{"hip", "thigh_L"}));
+  EXPECT_EQ(mesh.skin->joint_parents, (std::vector<int>{-1, 0}));
+}
+
+TEST(ZeroAdIo, ABrokenSkeletonFileIsAOneLineError) {
+  EXPECT_FALSE(standard_skeleton("<standard_skeleton><bone name=\"a\"/></standard_skeleton>", 2, "s.xml").has_value());
+  for (const std::string xml : {"<standard_skeleton><bone name=\"a\"></standard_skeleton>", "<standard_skeleton><bone/></standard_skeleton>",
+                                "<standard_skeleton><bone name=\"a\"/>", "<standard_skeleton></bone></standard_skeleton>"}) {
+    const std::string message = test::error_message<ParseError>([&] { standard_skeleton(xml, 1, "s.xml"); });
+    EXPECT_EQ(message.rfind("s.xml: ", 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
 }
 
 TEST(ZeroAdIo, ItsAnimationsAreThePsaFilesNamedAfterIt) {

@@ -6,10 +6,10 @@
 #include <map>
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include "skinpose/body/skeleton.h"
+#include "skinpose/mesh/nearest_rotation.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -47,11 +47,6 @@ ClipFrame forward_kinematics(const BvhClip& clip, std::size_t frame) {
 Matrix3 heading_between(const Vector3& from, const Vector3& to) {
   const double angle = std::atan2(to.x(), to.z()) - std::atan2(from.x(), from.z());
   return Eigen::AngleAxisd(angle, Vector3::UnitY()).toRotationMatrix();
-}
-
-Matrix3 nearest_rotation(const Matrix3& m) {
-  const Eigen::JacobiSVD<Matrix3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  return svd.matrixU() * svd.matrixV().transpose();
 }
 
 /// The one child whose direction a joint's bone has, or −1 (none, or several: the pelvis and

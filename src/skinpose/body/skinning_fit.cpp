@@ -1,21 +1,13 @@
 #include "skinpose/body/skinning_fit.h"
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
+#include "skinpose/mesh/nearest_rotation.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
 
 namespace {
-
-/// The rotation nearest a cross-covariance Σ w y xᵀ (Kabsch: no reflection).
-Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& covariance) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * d * svd.matrixV().transpose();
-}
 
 /// Weighted first and second moments of each joint's points, in double: sums over thousands.
 struct JointMoments {

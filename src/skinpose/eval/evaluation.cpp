@@ -201,6 +201,11 @@ PairOutcomes pair_outcomes(const std::vector<double>& method, const std::vector<
   return out;
 }
 
+std::string model_label(const std::filesystem::path& path) {
+  const std::string folder = path.parent_path().filename().string();
+  return folder.empty() ? path.filename().string() : folder + "/" + path.filename().string();
+}
+
 std::vector<std::size_t> worst_pairs(const std::vector<double>& method, const std::vector<double>& identity, std::size_t count) {
   if (method.size() != identity.size()) throw InvalidInputError(fmt::format("worst pairs: {} pairs against {} of identity", method.size(), identity.size()));
   // A pair identity already explains (a self pair) ranks by its PMD alone, past every other.

@@ -68,6 +68,9 @@ PairOutcomes pair_outcomes(const std::vector<double>& method, const std::vector<
 /// The `count` pairs with the highest PMD / identity, worst first (ties: the earlier pair).
 std::vector<std::size_t> worst_pairs(const std::vector<double>& method, const std::vector<double>& identity, std::size_t count);
 
+/// How the real-character reports name a model file: its folder and name ("s23/model.pt").
+std::string model_label(const std::filesystem::path& path);
+
 /// How many worst pairs the report lists and pictures.
 inline constexpr std::size_t kWorstPairs = 10;
 

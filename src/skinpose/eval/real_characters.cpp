@@ -4,17 +4,14 @@
 #include <cmath>
 #include <memory>
 #include <set>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
+#include "skinpose/eval/animated_character.h"
+#include "skinpose/eval/evaluation.h"
 #include "skinpose/eval/metrics.h"
 #include "skinpose/infer/body_plan.h"
-#include "skinpose/infer/user_frame.h"
-#include "skinpose/io/animation.h"
-#include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/canonical_frame.h"
-#include "skinpose/mesh/geometry.h"
 #include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/progress_bar.h"
@@ -25,37 +22,6 @@ namespace skinpose {
 
 namespace {
 
-/// Most frames sampled from one animation.
-constexpr int kMaxFrames = 600;
-
-/// One character as every transfer of it reads it: the axes its file (skeleton names, or its
-/// shape at rest) gives, the units of its rest pose, for source and reference alike, as a user
-/// would pass `--up/--front/--meters-per-unit` for a posed frame that lost its skeleton.
-struct Character {
-  std::string name;
-  FrameOptions frame;
-  double height = 0;  ///< file units, the rest pose's extent along its up axis
-  AnimationFrames animation;
-};
-
-/// `plan`: the body plan the models rig (a horse's area is not a person's, nor its front).
-Character load_character(const std::filesystem::path& path, double frames_per_second, BodyPlan plan) {
-  Character character;
-  character.name = path.filename().string();
-  const Mesh rest = read_mesh(path);
-  FrameOptions detect = with_body_plan({}, plan);
-  detect.detect_axes = true;
-  const Orientation orientation = resolve_orientation(rest, detect);
-  character.frame.up = orientation.up;
-  character.frame.front = orientation.front;
-  character.frame.meters_per_unit = meters_per_unit_from_size(surface_area(rest), bounding_box(rest.vertices).extent().maxCoeff(), detect.body_sizes);
-  const Vertices canonical = to_canonical(canonical_frame(rest, character.frame, path.string()), rest.vertices);
-  character.height = (canonical.col(1).maxCoeff() - canonical.col(1).minCoeff()) / character.frame.meters_per_unit;
-  character.animation = sample_animation(path, frames_per_second, 0, kMaxFrames);
-  if (character.animation.frames.size() < 2) throw InvalidInputError(fmt::format("{}: its animation has a single frame", path.string()));
-  return character;
-}
-
 /// RMS distance between corresponding vertices, in mm per metre of `height`.
 double rms_per_height(const Vertices& predicted, const Vertices& truth, double height) {
   return 1000.0 * std::sqrt(point_mean_squared_distance(predicted, truth)) / height;
@@ -63,7 +29,7 @@ double rms_per_height(const Vertices& predicted, const Vertices& truth, double h
 
 /// Up to `count` frame pairs (a, b), a ≠ b, each drawn once, whose poses differ by at least
 /// `min_change` of the height.
-std::vector<std::pair<int, int>> draw_pairs(const Character& character, int count, double min_change, std::uint64_t seed) {
+std::vector<std::pair<int, int>> draw_pairs(const AnimatedCharacter& character, int count, double min_change, std::uint64_t seed) {
   const auto& frames = character.animation.frames;
   const auto n = static_cast<std::uint64_t>(frames.size());
   Random random(seed);
@@ -82,11 +48,6 @@ std::vector<int> parts_counted(const RealPairScore& pair, int PartIntegrity::*co
   std::vector<int> out;
   for (const PartIntegrity& parts : pair.model_parts) out.push_back(parts.*count);
   return out;
-}
-
-std::string model_label(const std::filesystem::path& path) {
-  const std::string folder = path.parent_path().filename().string();
-  return folder.empty() ? path.filename().string() : folder + "/" + path.filename().string();
 }
 
 }  // namespace
@@ -131,11 +92,11 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
   }
   report.self_rms.assign(models.size(), {});
 
-  std::vector<Character> characters;
+  std::vector<AnimatedCharacter> characters;
   std::vector<std::vector<std::pair<int, int>>> pairs;
   long long work = 0;
   for (std::size_t c = 0; c < options.characters.size(); ++c) {
-    characters.push_back(load_character(options.characters[c], options.frames_per_second, body_plan(models.front()->config().skeleton)));
+    characters.push_back(load_animated_character(options.characters[c], options.frames_per_second, body_plan(models.front()->config().skeleton)));
     report.characters.push_back(characters.back().name);
     // Seeded by the file's name, so a character's pairs do not change with what else is scored.
     const std::string file_name = options.characters[c].filename().string();
@@ -152,7 +113,7 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
   ProgressBar progress("transfers", work, options.show_progress ? stderr : nullptr);
   long long done = 0;
   for (std::size_t c = 0; c < characters.size(); ++c) {
-    const Character& character = characters[c];
+    const AnimatedCharacter& character = characters[c];
     const auto& frames = character.animation.frames;
     PoseTransferOptions transfer = options.transfer;
     transfer.source_frame = transfer.reference_frame = character.frame;
@@ -168,7 +129,6 @@ RealCharacterReport evaluate_real_characters(const RealCharacterOptions& options
         const PoseTransferResult result = transfer_pose(*models[m], frames[a], frames[b], transfer);
         score.model_rms.push_back(rms_per_height(result.posed.vertices, frames[b].vertices, character.height));
         score.model_parts.push_back(part_integrity(frames[a], result.posed.vertices, frames[b].vertices, character.height));
-        if (std::getenv("DUMP")) { write_mesh(fmt::format("/tmp/dump/{}_{}_src.obj", c, p), frames[a]); write_mesh(fmt::format("/tmp/dump/{}_{}_res.obj", c, p), result.posed); write_mesh(fmt::format("/tmp/dump/{}_{}_tru.obj", c, p), frames[b]); }
         if (m == 0) {
           if (p == 0) report.pair_meshes.emplace_back();
           std::vector<Mesh>& meshes = report.pair_meshes.back();

@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "skinpose/io/zero_ad_skeleton.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/notice.h"
 #include "skinpose/util/read_file.h"
 
 namespace skinpose {
@@ -137,6 +139,14 @@ Mesh read_pmd(const std::filesystem::path& path) {
     skin.joint_names.push_back(fmt::format("bone{}", b));
     skin.joint_parents.push_back(-1);
     skin.inverse_bind_matrices.push_back(in.state().inverse());
+  }
+  if (const std::filesystem::path names = pmd_skeleton_path(path); std::filesystem::exists(names)) {
+    if (const auto tree = standard_skeleton(read_file_bytes(names), static_cast<int>(bones), names.string())) {
+      skin.joint_names = tree->names;
+      skin.joint_parents = tree->parents;
+    } else {
+      notice(fmt::format("{}: no standard skeleton of {} bones; the bones stay unnamed", names.string(), bones));
+    }
   }
   // Rows are normalised as every reader's are; a vertex without a bone stays on bone 0.
   for (std::uint32_t v = 0; v < vertices && bones > 0; ++v) {

@@ -10,7 +10,9 @@
 ///        u32 B, u32 T; T × B bone states as above, in model space.
 /// Positions are the bind pose; a posed vertex is Σ_i w_i S_i(t) R_i⁻¹ v (R the rest state,
 /// S the frame's). The files hold no bone names or tree: the joints are "bone0", … and all
-/// roots (the names live in the game's skeleton XML).
+/// roots, unless NAME.skeleton.xml beside NAME.pmd (a copy of the game's skeleton XML,
+/// zero_ad_skeleton.h) has a standard skeleton of the mesh's bone count: it names them and
+/// gives their tree. The bones' states stay in model space either way.
 
 #include <filesystem>
 #include <vector>

@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
+#include "skinpose/mesh/joint_names.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -80,33 +81,7 @@ int axis_index(Axis axis) { return static_cast<int>(axis) / 2; }
 
 // ---- skeleton ---------------------------------------------------------------------------
 
-/// A joint name's words, lower case: "mixamorig:LeftFoot" → {left, foot}, "foot.L" →
-/// {foot, l}, "Bip01 L Toe0" → {bip, 01, l, toe, 0}, "lFoot" → {l, foot}.
-std::vector<std::string> name_tokens(std::string_view name) {
-  if (const auto colon = name.rfind(':'); colon != std::string_view::npos) name = name.substr(colon + 1);  // namespace prefix
-  std::vector<std::string> tokens;
-  std::string current;
-  auto flush = [&] {
-    if (!current.empty()) tokens.push_back(current);
-    current.clear();
-  };
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(name[i]);
-    if (!std::isalnum(c)) { flush(); continue; }
-    if (!current.empty()) {
-      const unsigned char previous = static_cast<unsigned char>(name[i - 1]);
-      const bool case_step = std::isupper(c) && std::islower(previous);       // camelCase
-      const bool digit_step = (std::isdigit(c) != 0) != (std::isdigit(previous) != 0);  // toe1
-      if (case_step || digit_step) flush();
-    }
-    current.push_back(static_cast<char>(std::tolower(c)));
-  }
-  flush();
-  return tokens;
-}
-
 enum class Part { none, head, hand, foot, neck };
-enum class Side { none, left, right };
 
 Part part_of(const std::vector<std::string>& tokens) {
   for (const std::string& t : tokens) {
@@ -116,14 +91,6 @@ Part part_of(const std::vector<std::string>& tokens) {
     if (t == "hand" || t == "wrist") return Part::hand;
   }
   return Part::none;
-}
-
-Side side_of(const std::vector<std::string>& tokens) {
-  for (const std::string& t : tokens) {
-    if (t == "l" || t == "left") return Side::left;
-    if (t == "r" || t == "right") return Side::right;
-  }
-  return Side::none;
 }
 
 struct Mean {
@@ -256,9 +223,9 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
     if (part == Part::head) head.add(position);
     if (part == Part::neck) neck.add(position);
     if (part == Part::foot) feet.add(position);
-    const Side side = side_of(tokens);
-    if (side == Side::left) left_parts[static_cast<std::size_t>(part)].add(position);
-    if (side == Side::right) right_parts[static_cast<std::size_t>(part)].add(position);
+    const JointSide side = side_of(tokens);
+    if (side == JointSide::left) left_parts[static_cast<std::size_t>(part)].add(position);
+    if (side == JointSide::right) right_parts[static_cast<std::size_t>(part)].add(position);
   }
   for (const Part part : {Part::hand, Part::foot}) {
     const auto p = static_cast<std::size_t>(part);
