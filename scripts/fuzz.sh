@@ -9,7 +9,7 @@
 # Usage: [TIMEOUT=S] scripts/fuzz.sh [SECONDS per target, default 20] [TARGET...]
 # TIMEOUT (default 1 s) is wall time per input: a campaign niced beside other work waits for
 # the cores, so it runs with a longer one and reads the slowest input from the final stats.
-# CI runs `scripts/fuzz.sh 20` (the smoke); a campaign runs it niced with a long time, and a
+# CI runs `scripts/fuzz.sh 5` (the smoke); a campaign runs it niced with a long time, and a
 # slow-unit report that replays fast alone is set aside as the cores' wait (set_aside_starved).
 # MERGE=1 then minimises what each target's corpus covers into fuzz/corpus/TARGET (committed).
 # A campaign may run two instances at once on different targets (one a core), the second
