@@ -136,7 +136,7 @@ if(SKINPOSE_BUILD_PYTHON)
                        TIMEOUT 600)
 endif()
 
-# The Blender add-on in Debian's Blender, headless (skips where Blender or MakeHuman is absent).
+# The Blender add-on in Debian's Blender, headless (skips where Blender is absent; needs only the bundled examples).
 if(SKINPOSE_BUILD_PYTHON)
   add_test(NAME Blender.addon COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:skinpose_cli>
                                       ${CMAKE_CURRENT_BINARY_DIR}/blender_work)

@@ -1,11 +1,11 @@
 """The Blender add-on in Debian's Blender, headless:
   blender --background --factory-startup --python tests/blender/test_addon.py -- REPO CLI WORK [PICTURE.png]
-Enables the add-on from the repository, rigs a generated body (bones, groups, deformation),
+Enables the add-on from the repository, rigs a bundled body (examples/bodies/: bones, groups, deformation),
 poses it like another body ("Pose like active", equal to the Python module's transfer) and
 like an animation ("Pose like animation"). Then imports the GLBs of `skinpose rig` and
-`skinpose transfer` with Blender's own glTF importer, as a user would, for a generated body
+`skinpose transfer` with Blender's own glTF importer, as a user would, for that body
 and for BCN_Epileptic.X (assimp-testmodels), and checks their armatures deform sensibly.
-Exit 0: passed, 1: failed, 77: skipped (no data).
+Needs no MakeHuman data. Exit 0: passed, 1: failed.
 """
 import math
 import os
@@ -22,10 +22,7 @@ import numpy as np  # noqa: E402
 
 repo, cli, work = sys.argv[sys.argv.index("--") + 1:][:3]
 picture = (sys.argv[sys.argv.index("--") + 1:] + [None])[3]
-makehuman = os.environ.get("SKINPOSE_MAKEHUMAN", os.path.join(repo, "..", "shared", "data", "makehuman"))
-if not os.path.isdir(makehuman):
-    print(f"skipped: MakeHuman data not found at {makehuman} (set SKINPOSE_MAKEHUMAN)")
-    sys.exit(77)
+examples = os.path.join(repo, "examples", "bodies")
 
 sys.path.insert(0, os.path.join(repo, "blender"))
 sys.path.insert(0, os.path.join(repo, "build", "python"))
@@ -67,9 +64,10 @@ def evaluated_local(obj):
 
 def main():
     os.makedirs(work, exist_ok=True)
-    subprocess.run([cli, "generate", "--body", f"makehuman:{makehuman}", "--out", work, "--pairs", "1", "--seed", "21", "--vertices", "1500"],
-                   check=True, capture_output=True)
-    source_file, reference_file, target_file = (skinpose.load_mesh(os.path.join(work, f"00000_{r}.obj")) for r in ("source", "reference", "target"))
+    # A bundled body and another bundled body in a pose (4002 vertices each), as OBJ files for the CLI.
+    for example, role in (("body_1", "source"), ("pose_1", "reference")):
+        subprocess.run([cli, "convert", os.path.join(examples, f"{example}.ply"), os.path.join(work, f"00000_{role}.obj")], check=True, capture_output=True)
+    source_file, reference_file = (skinpose.load_mesh(os.path.join(work, f"00000_{r}.obj")) for r in ("source", "reference"))
     bpy.ops.wm.read_factory_settings(use_empty=True)
     skinpose_addon.register()
     source, reference = body("source", source_file), body("reference", reference_file)
@@ -111,60 +109,84 @@ def main():
     posed = np.empty(len(key.data) * 3, dtype=np.float32)
     key.data.foreach_get("co", posed)
     posed = posed.reshape(-1, 3)
-    expected = skinpose.Model().transfer(source_file.vertices, source_file.faces, reference_file.vertices, reference_file.faces)
-    # Blender's world matrix perturbs the coordinates by ~1e-7 m, and the pipeline answers
-    # such noise with a few mm on average (measured: 4 mm mean, 2.5 cm max for 1e-7 m noise).
+    # The add-on hands the module the meshes as the scene holds them (world space, Z up), so the
+    # module's transfer of those same arrays is what it must equal. (Against the file's own
+    # coordinates it differs by millimetres: Blender's world matrix moves them by ~1e-7 m, and the
+    # pipeline answers such noise with a few mm on average.)
+    world_source, world_reference = skinpose_addon._world_arrays(source), skinpose_addon._world_arrays(reference)
+    expected = skinpose_addon._to_local(source, skinpose.Model().transfer(*world_source, *world_reference, up="z"))
     gap = np.linalg.norm(posed - expected, axis=1)
-    check(gap.mean() < 0.01 and gap.max() < 0.06, f"add-on vs module: mean {gap.mean():.4f} m, max {gap.max():.4f} m")
+    check(gap.max() < 1e-4, f"add-on vs module: mean {gap.mean():.6f} m, max {gap.max():.6f} m")
+    # Another body has no ground truth: how near the reference's surface the result comes instead
+    # (the module's transfer of these two, measured: 22 mm against the unchanged source's 247 mm).
     centred = lambda v: v - 0.5 * (v.max(axis=0) + v.min(axis=0))
-    identity = np.linalg.norm(centred(source_file.vertices) - centred(target_file.vertices), axis=1).mean()
-    error = np.linalg.norm(centred(posed) - centred(target_file.vertices), axis=1).mean()
-    check(error < 0.5 * identity, f"pose error {error:.4f} m vs unchanged {identity:.4f} m")
-    print(f"pose like active: {error * 1000:.1f} mm mean error (unchanged {identity * 1000:.1f} mm); add-on vs module mean {gap.mean() * 1000:.1f} mm")
+    surface_gap = lambda v: np.sqrt(((centred(v)[:, None, :] - centred(reference_file.vertices)[None, :, :]) ** 2).sum(axis=2).min(axis=1)).mean()
+    identity, error = surface_gap(source_file.vertices), surface_gap(posed)
+    check(error < 0.3 * identity, f"pose: {error:.4f} m from the reference's surface vs unchanged {identity:.4f} m")
+    print(f"pose like active: {error * 1000:.1f} mm from the reference's surface (unchanged {identity * 1000:.1f} mm); add-on vs module mean {gap.mean() * 1000:.1f} mm")
     bpy.context.scene.skinpose.output = "NEW_OBJECT"
     check(bpy.ops.skinpose.pose_like_active() == {"FINISHED"}, "pose_like_active (new object) failed")
     check("source posed like reference" in bpy.data.objects, "a posed copy")
 
-    # Pose like animation: the rigged source, its knee keyed over 3 frames, drives the reference body.
+    # Pose like animation: the rigged source, its knee keyed over 3 frames, drives another
+    # bundled body standing in a library pose.
+    driven_file = skinpose.load_mesh(os.path.join(examples, "body_2.ply"))
+    driven = body("driven", driven_file)
     scene = bpy.context.scene
     scene.frame_start, scene.frame_end = 1, 3
     for frame, degrees in ((1, 0), (2, 45), (3, 90)):
         knee.rotation_euler = (math.radians(degrees), 0, 0)
         knee.keyframe_insert("rotation_euler", frame=frame)
-    select(source, reference)
+    select(source, driven)
     check(bpy.ops.skinpose.pose_like_animation() == {"FINISHED"}, "pose_like_animation failed")
-    keys = [k.name for k in reference.data.shape_keys.key_blocks]
+    keys = [k.name for k in driven.data.shape_keys.key_blocks]
     check(all(f"skinpose frame {f}" in keys for f in (1, 2, 3)), f"shape keys: {keys}")
-    check(reference.data.shape_keys.animation_data is not None, "the shape keys are animated")
+    check(driven.data.shape_keys.animation_data is not None, "the shape keys are animated")
     shapes = []
     for frame in (1, 3):
         scene.frame_set(frame)
-        shapes.append(evaluated_local(reference))
-    change = np.linalg.norm(shapes[1] - shapes[0], axis=1)
+        shapes.append(evaluated_local(driven))
+    # Up to a shift of the whole (a result is placed by its bounding box, which the bent leg
+    # moves): the median vertex's move.
+    moved = shapes[1] - shapes[0]
+    change = np.linalg.norm(moved - np.median(moved, axis=0), axis=1)
     check(np.percentile(change, 95) > 0.1 and np.median(change) < 0.05, f"frame 1 -> 3 change: median {np.median(change):.3f}, p95 {np.percentile(change, 95):.3f}")
     print(f"pose like animation: 3 keyed shapes; frame 1 -> 3 moves the leg (p95 {np.percentile(change, 95) * 100:.1f} cm), median {np.median(change) * 100:.2f} cm")
 
-    # The same as an armature action: the reference rigged, its 24 bones keyed at every frame,
+    # The same as an armature action: the driven body rigged, its 24 bones keyed at every frame,
     # playing what the shape keys show within plain skinning's error.
-    reference.shape_key_clear()
+    driven.shape_key_clear()
     scene.skinpose.output = "ARMATURE_ACTION"
-    select(source, reference)
+    select(source, driven)
     check(bpy.ops.skinpose.pose_like_animation() == {"FINISHED"}, "pose_like_animation (armature action) failed")
-    animated = next(o for o in bpy.data.objects if o.type == "ARMATURE" and o.name.startswith("reference rig"))
+    animated = next(o for o in bpy.data.objects if o.type == "ARMATURE" and o.name.startswith("driven rig"))
     action = animated.animation_data.action
-    check(action is not None, "the reference's armature has no action")
+    check(action is not None, "the driven body's armature has no action")
     keyed_bones = {curve.data_path.split('"')[1] for curve in action.fcurves if curve.data_path.endswith("rotation_quaternion")}
     check(len(keyed_bones) == 24, f"{len(keyed_bones)} bones keyed")
     keyed_frames = sorted({round(point.co[0]) for curve in action.fcurves for point in curve.keyframe_points})
     check(keyed_frames == [1, 2, 3], f"keys at frames {keyed_frames}")
-    gaps = []
-    for frame, shape in zip((1, 3), shapes):
+    # It plays the animation the module makes of the same frames within the error the module
+    # states for plain skinning (mm per metre of height), and near the shape keys' poses.
+    references = []
+    for frame in (1, 2, 3):
         scene.frame_set(frame)
-        gaps.append(np.linalg.norm(evaluated_local(reference) - shape, axis=1))
-    gap = np.concatenate(gaps)
-    check(np.median(gap) < 0.005 and np.percentile(gap, 95) < 0.03, f"armature action vs shape keys: median {np.median(gap):.4f} m, p95 {np.percentile(gap, 95):.4f} m")
-    print(f"pose like animation, armature action: 24 bones keyed at frames 1-3; against the shape keys median {np.median(gap) * 1000:.1f} mm, "
-          f"p95 {np.percentile(gap, 95) * 1000:.1f} mm")
+        references.append(skinpose_addon._world_arrays(source, bpy.context.evaluated_depsgraph_get()))
+    world_driven = skinpose_addon._world_arrays(driven)
+    stated = skinpose.Model().animate_sequence(*world_driven, references, fps=scene.render.fps / scene.render.fps_base, up="z")
+    height = np.ptp(world_driven[0][:, 2])
+    gaps, to_shapes = [], []
+    for index, (frame, shape) in enumerate(zip((1, 3), shapes)):
+        scene.frame_set(frame)
+        played = evaluated_local(driven)
+        gaps.append(np.linalg.norm(played - skinpose_addon._to_local(driven, stated.frames[2 * index]), axis=1))
+        to_shapes.append(np.linalg.norm(played - shape, axis=1))
+    gap, to_shape = np.concatenate(gaps), np.concatenate(to_shapes)
+    bound = stated.max_error_mm_per_m * height / 1000 + 1e-4
+    check(gap.max() <= bound, f"armature action vs the animation's frames: max {gap.max():.4f} m, stated {bound:.4f} m")
+    check(np.median(to_shape) < 0.005, f"armature action vs shape keys: median {np.median(to_shape):.4f} m")
+    print(f"pose like animation, armature action: 24 bones keyed at frames 1-3; within {gap.max() * 1000:.1f} mm of the animation's frames "
+          f"(stated: {bound * 1000:.1f} mm); against the shape keys median {np.median(to_shape) * 1000:.1f} mm, p95 {np.percentile(to_shape, 95) * 1000:.1f} mm")
     scene.skinpose.output = "SHAPE_KEY"
 
     # Errors are reports, not crashes.
@@ -179,7 +201,7 @@ def main():
     if picture:
         render(scene, source, reference, picture)
 
-    for name, mesh_file in [("generated", os.path.join(work, "00000_source.obj")), ("BCN", "/usr/share/assimp/models/X/BCN_Epileptic.X")]:
+    for name, mesh_file in [("bundled", os.path.join(work, "00000_source.obj")), ("BCN", "/usr/share/assimp/models/X/BCN_Epileptic.X")]:
         if not os.path.exists(mesh_file):
             print(f"{name}: {mesh_file} not installed (apt-get install assimp-testmodels): its GLB check skipped")
             continue
