@@ -102,7 +102,7 @@ target_link_libraries(eval_tests PRIVATE skinpose_eval)
 target_compile_definitions(eval_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                               SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(train_tests train/checkpoint_test.cpp train/trainer_test.cpp train/distributed_training_test.cpp)
+skinpose_add_tests(train_tests train/checkpoint_test.cpp train/trainer_test.cpp train/distributed_training_test.cpp train/training_recipe_test.cpp)
 target_link_libraries(train_tests PRIVATE skinpose_train)
 # The other ranks of the distributed tests run as processes of their own.
 add_executable(distributed_training_worker train/distributed_training_worker.cpp)

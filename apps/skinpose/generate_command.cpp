@@ -26,8 +26,8 @@ void add_generate_command(CLI::App& app) {
     float noise = 0.0f;
     float yaw = 0.0f;
     double library = 0.15;
-    StylisedFlags stylised;
-    MocapFlags mocap;
+    StylisedSettings stylised;
+    MocapSettings mocap;
     int subdivisions = 0;
     int motion_frames = 0;
     std::string protocol = "generated";
@@ -66,8 +66,8 @@ void add_generate_command(CLI::App& app) {
     generator_options.input_noise = options->noise;
     generator_options.poses.max_yaw_degrees = options->yaw;
     if (!native) generator_options.library_probability = options->library;
-    options->stylised.apply(*body, generator_options);
-    options->mocap.apply(*body, generator_options);
+    set_stylised(*body, options->stylised, generator_options);
+    set_mocap_poses(*body, options->mocap, generator_options);
     generator_options.midpoint_subdivisions = options->subdivisions;
     const PairGenerator generator(body, generator_options);
     if (options->motion_frames > 0) {

@@ -109,6 +109,7 @@ skinpose_enable_warnings(skinpose_body)
 
 # data/: training pairs and data sets on disk.
 add_library(skinpose_data
+  data/generator_settings.cpp
   data/pair_dataset.cpp
   data/pair_generator.cpp)
 target_link_libraries(skinpose_data PUBLIC skinpose_body)
@@ -157,6 +158,7 @@ add_library(skinpose_train
   train/data_parallel.cpp
   train/losses.cpp
   train/trainer.cpp
+  train/training_recipe.cpp
   train/training_batch.cpp
   train/training_log.cpp
   train/training_step.cpp)

@@ -1,4 +1,6 @@
 // Runs the real `skinpose` executable, as scripts outside the project do.
+#include <sstream>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -248,6 +250,43 @@ TEST(Cli, TrainOnBoxFiguresRecordsTheirShareAndRefusesAllBoxes) {
                         "--box-figures");
   expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --body 'boxes:smpl:{}' --box-figures 0.2 --steps 1", dir.path("b.pt").string(), smpl.string())),
                         "already made of boxes");
+}
+
+TEST(Cli, TrainRecipeRerunsTheDataAModelRecordedAndFlagsOverrideIt) {
+  test::ScratchDir dir;
+  const auto smpl = test::write_synthetic_smpl(dir.path("smpl.npz"));
+  const std::string schedule = "--stage 1 --steps 2 --batch 1 --validation-pairs 1 --validate-every 2";
+  ASSERT_EQ(run_cli(dir, fmt::format("--threads 1 train --out '{}' --body 'smpl:{}' --vertices 300 --yaw 40 --turn-around 0.5 --box-figures 0.25 {}",
+                                     dir.path("a.pt").string(), smpl.string(), schedule))
+                .exit_code,
+            0);
+  const nlohmann::json recorded = read_model_file(dir.path("a.pt")).metadata["data"];
+  EXPECT_EQ(recorded["body_spec"], fmt::format("smpl:{}", smpl.string()));
+  EXPECT_EQ(recorded["vertices"], 300);
+  // Again from the record alone: the same data, so the same losses step by step.
+  ASSERT_EQ(run_cli(dir, fmt::format("--threads 1 train --out '{}' --recipe '{}' {}", dir.path("b.pt").string(), dir.path("a.pt").string(), schedule))
+                .exit_code,
+            0);
+  EXPECT_EQ(read_model_file(dir.path("b.pt")).metadata["data"], recorded);
+  const auto losses = [&](const char* log) {  // every logged line but its wall time
+    std::vector<nlohmann::json> out;
+    std::istringstream lines(read_file_bytes(dir.path(log)));
+    for (std::string line; std::getline(lines, line);) {
+      out.push_back(nlohmann::json::parse(line));
+      out.back().erase("seconds");
+    }
+    return out;
+  };
+  EXPECT_EQ(losses("b.pt.log.jsonl"), losses("a.pt.log.jsonl"));
+  // A flag given beside it wins over the record; the rest stays recorded.
+  ASSERT_EQ(run_cli(dir, fmt::format("--threads 1 train --out '{}' --recipe '{}' --yaw 10 {}", dir.path("c.pt").string(), dir.path("a.pt").string(), schedule))
+                .exit_code,
+            0);
+  const nlohmann::json changed = read_model_file(dir.path("c.pt")).metadata["data"];
+  EXPECT_DOUBLE_EQ(changed["yaw_degrees"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(changed["box_figures"].get<double>(), 0.25);
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --recipe '{}' --steps 1", dir.path("d.pt").string(), dir.path("none.pt").string())),
+                        "none.pt");
 }
 
 TEST(Cli, DistributedLauncherTrainsTwoRanks) {

@@ -1,6 +1,8 @@
 #include "skinpose/train/trainer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -119,6 +121,11 @@ const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t see
   if (uniform < boxes) return *data.box_generators[draw % data.box_generators.size()];
   if (!data.low_poly_generators.empty() && uniform < boxes + data.low_poly_share) return *data.low_poly_generators[draw % data.low_poly_generators.size()];
   return *data.generators[draw % data.generators.size()];
+}
+
+std::vector<long long> split_over_stages(long long steps) {
+  const auto part = [&](double fraction) { return std::max(1LL, static_cast<long long>(std::llround(fraction * static_cast<double>(steps)))); };
+  return {part(0.3), part(0.5), part(0.2)};
 }
 
 Validation train(const TrainOptions& options, const TrainingData& data) {

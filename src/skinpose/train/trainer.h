@@ -89,6 +89,9 @@ struct TrainingData {
 /// `generators`; within each kind uniformly.
 const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step);
 
+/// `--stage all`'s steps: `steps` split 30/50/20 over stages 1, 2 and 3, each at least 1.
+std::vector<long long> split_over_stages(long long steps);
+
 /// Runs the stages; returns the last validation. Throws skinpose errors for bad options or
 /// an unreadable checkpoint.
 Validation train(const TrainOptions& options, const TrainingData& data);
