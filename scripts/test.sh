@@ -6,23 +6,29 @@
 # Exits with ctest's status.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-ctest --test-dir build --output-on-failure -j2 "$@"
-status=$?
+summary=$(mktemp)
+trap 'rm -f "$summary"' EXIT
+ctest --test-dir build --output-on-failure -j2 "$@" | tee "$summary"
+status=${PIPESTATUS[0]}
 log=build/Testing/Temporary/LastTest.log
-if [[ -f $log ]]; then
-  # A test's block in the log runs from its "N/M Test: NAME" line to the next; it skipped for want
-  # of data where it says so and ctest saw the skip.
-  read -r data other < <(awk '
-    function close_block() { if (skipped) { if (wants_data) data++; else other++ } }
-    /^[0-9]+\/[0-9]+ Test: / { close_block(); skipped = 0; wants_data = 0; next }
-    /MakeHuman data not found|motion capture not found/ { wants_data = 1 }
-    /^Skip (regular expression found|return code)/ { skipped = 1 }
-    END { close_block(); print data + 0, other + 0 }' "$log")
-  if (( data > 0 )); then
-    echo "tests: $data skipped for want of MakeHuman's data or the motion-capture clips (not found at ../shared/data or \$SKINPOSE_MAKEHUMAN): the generator's and training's tests; bash scripts/get_makehuman.sh fetches MakeHuman's"
+# ctest lists the skipped tests at its end; a test's block in its log (from its "N/M Test:
+# NAME" line to the next) says whether it wanted the data.
+skipped=$(sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (Skipped)$/\1/p' "$summary")
+data=0 other=0
+for name in $skipped; do
+  if [[ -f $log ]] && awk -v name="$name" '
+      /^[0-9]+\/[0-9]+ Test: / { inside = ($3 == name); next }
+      inside && /MakeHuman data not found|motion capture not found/ { found = 1 }
+      END { exit !found }' "$log"; then
+    data=$((data + 1))
   else
-    echo "tests: none skipped for want of data"
+    other=$((other + 1))
   fi
-  (( other == 0 )) || echo "tests: $other more skipped for want of a package (their lines above say which)"
+done
+if (( data > 0 )); then
+  echo "tests: $data skipped for want of MakeHuman's data or the motion-capture clips (not found at ../shared/data or \$SKINPOSE_MAKEHUMAN): the generator's and training's tests; bash scripts/get_makehuman.sh fetches MakeHuman's"
+else
+  echo "tests: none skipped for want of data"
 fi
+(( other == 0 )) || echo "tests: $other more skipped for want of a package (their lines above say which)"
 exit "$status"

@@ -39,6 +39,7 @@ struct PreparedSource::State {
   std::shared_ptr<const SubsetInterpolator> interpolator;  ///< shared by the readings: it does not turn
   VertexRings kept_rings;  ///< of the network mesh, for smoothing residuals
   std::vector<std::vector<Eigen::Index>> rigid_parts;  ///< welded vertices of each small separate part
+  std::shared_ptr<const TearRepairTopology> tear_topology;  ///< of the welded mesh: built once, however many frames are mended
 };
 
 namespace {
@@ -139,6 +140,7 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.interpolator = std::make_shared<const SubsetInterpolator>(s.welded.mesh, s.network.simplified.kept_vertices);
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
   s.rigid_parts = small_parts(s.welded.mesh);
+  s.tear_topology = std::make_shared<const TearRepairTopology>(tear_repair_topology(s.welded.mesh));
   skin_from_network_rig(s, weight_diffusion);
   complete_rig();
 }
@@ -180,6 +182,7 @@ std::vector<PreparedSource> PreparedSource::readings(PoseNetworks& networks, con
     c.interpolator = s.interpolator;
     c.kept_rings = s.kept_rings;
     c.rigid_parts = s.rigid_parts;
+    c.tear_topology = s.tear_topology;
     skin_from_network_rig(c, weight_diffusion);
     out.push_back(std::move(copy));
   }
@@ -201,12 +204,13 @@ JointPositions PreparedSource::canonical_joints() const { return state_->rig.joi
 
 Transforms PreparedSource::file_transforms(const Transforms& canonical) const { return from_canonical(state_->frame, canonical); }
 
-Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears) const {
+Mesh PreparedSource::assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears, Vertices* unmended) const {
   const State& s = *state_;
   const Vertices skinned = skin_vertices(s.welded.mesh.vertices, s.rig.vertex_joints, s.rig.vertex_weights, canonical_transforms);
   Vertices posed = skinned + s.interpolator->interpolate(kept_residual);
   make_parts_rigid(s.welded.mesh.vertices, posed, s.rigid_parts);
-  if (repair_tears) skinpose::repair_tears(s.welded.mesh, posed);
+  if (unmended != nullptr) *unmended = from_canonical(s.frame, unweld(posed, s.welded.original_to_welded));
+  if (repair_tears) skinpose::repair_tears(s.welded.mesh, *s.tear_topology, posed);
   Mesh out = s.file_mesh;
   out.vertices = from_canonical(s.frame, unweld(posed, s.welded.original_to_welded));
   return out;

@@ -113,8 +113,9 @@ class PreparedSource {
   /// Canonical-frame transforms → the file's frame.
   Transforms file_transforms(const Transforms& canonical) const;
   /// The posed file mesh from canonical transforms and the residual at the kept vertices;
-  /// with `repair_tears`, mended where skinning tore it (mesh/tear_repair.h).
-  Mesh assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears) const;
+  /// with `repair_tears`, mended where skinning tore it (mesh/tear_repair.h), and then where
+  /// `unmended` is given, the same vertices before the mend go there.
+  Mesh assemble(const Transforms& canonical_transforms, const Vertices& kept_residual, bool repair_tears, Vertices* unmended = nullptr) const;
 
   struct State;
   const State& state() const { return *state_; }

@@ -82,17 +82,20 @@ std::vector<FramePose> smoothed(const std::vector<FramePose>& frames, const Join
 /// frames like the pose: a patch that a frame's stretch crosses into would otherwise jump in
 /// and out from one frame to the next.
 std::vector<Mesh> assembled(const PreparedSource& prepared, const std::vector<FramePose>& frames, bool repair_tears, double sigma) {
-  std::vector<Mesh> out, mended;
+  std::vector<Mesh> out;
+  const bool smooth_mend = repair_tears && sigma > 0;
+  std::vector<Vertices> mend;  // [frames] with smooth_mend: the mend, mended − unmended
   for (const FramePose& f : frames) {
-    out.push_back(prepared.assemble(f.transforms, f.kept_residual, repair_tears && sigma <= 0));
-    if (repair_tears && sigma > 0) mended.push_back(prepared.assemble(f.transforms, f.kept_residual, true));
+    Vertices unmended;
+    out.push_back(prepared.assemble(f.transforms, f.kept_residual, repair_tears, smooth_mend ? &unmended : nullptr));
+    if (!smooth_mend) continue;
+    mend.push_back(out.back().vertices - unmended);
+    out.back().vertices = std::move(unmended);
   }
-  if (mended.empty()) return out;
+  if (!smooth_mend) return out;
   const std::vector<double> window = gaussian_window(sigma);
   const int radius = static_cast<int>(window.size() / 2);
   const auto count = static_cast<int>(frames.size());
-  std::vector<Vertices> mend;
-  for (int t = 0; t < count; ++t) mend.push_back(mended[static_cast<std::size_t>(t)].vertices - out[static_cast<std::size_t>(t)].vertices);
   for (int t = 0; t < count; ++t) {
     double total = 0;
     Vertices sum = Vertices::Zero(mend.front().rows(), 3);

@@ -18,9 +18,8 @@ namespace {
 using Rotations = std::vector<Eigen::Matrix3d>;
 
 /// Per vertex, the worst stretch (≥ 1, either way) of its edges past `onset`; 1 elsewhere.
-std::vector<double> stretch_at_vertices(const Mesh& rest, const Vertices& posed, const TearRepairOptions& options, TearRepair& report) {
+std::vector<double> stretch_at_vertices(const Mesh& rest, const Edges& edges, const Vertices& posed, const TearRepairOptions& options, TearRepair& report) {
   std::vector<double> worst(static_cast<std::size_t>(rest.vertex_count()), 1.0);
-  const Edges edges = unique_edges(rest.triangles);
   for (Eigen::Index e = 0; e < edges.rows(); ++e) {
     const double at_rest = (rest.vertices.row(edges(e, 0)) - rest.vertices.row(edges(e, 1))).norm();
     const double now = (posed.row(edges(e, 0)) - posed.row(edges(e, 1))).norm();
@@ -162,12 +161,20 @@ std::vector<std::vector<int>> patch_pieces(const VertexRings& rings, const std::
 
 }  // namespace
 
+TearRepairTopology tear_repair_topology(const Mesh& rest) {
+  return {unique_edges(rest.triangles), vertex_rings(rest.vertex_count(), rest.triangles), connected_components(rest.vertex_count(), rest.triangles)};
+}
+
 TearRepair repair_tears(const Mesh& rest, Vertices& posed, const TearRepairOptions& options) {
+  return repair_tears(rest, tear_repair_topology(rest), posed, options);
+}
+
+TearRepair repair_tears(const Mesh& rest, const TearRepairTopology& topology, Vertices& posed, const TearRepairOptions& options) {
   TearRepair report;
   const auto vertex_count = static_cast<int>(rest.vertex_count());
-  const std::vector<double> stretch = stretch_at_vertices(rest, posed, options, report);
+  const std::vector<double> stretch = stretch_at_vertices(rest, topology.edges, posed, options, report);
   if (report.stretched_edges == 0) return report;
-  const VertexRings rings = vertex_rings(vertex_count, rest.triangles);
+  const VertexRings& rings = topology.rings;
   std::vector<char> in_patch(static_cast<std::size_t>(vertex_count), 0);
   for (int v = 0; v < vertex_count; ++v) in_patch[static_cast<std::size_t>(v)] = stretch[static_cast<std::size_t>(v)] > 1 ? 1 : 0;
   for (int ring = 0; ring < options.rings; ++ring) {
@@ -179,7 +186,7 @@ TearRepair repair_tears(const Mesh& rest, Vertices& posed, const TearRepairOptio
     in_patch = std::move(grown);
   }
   // Separate parts with a vertex outside the patch are held by it; the others turn rigidly.
-  const Components parts = connected_components(vertex_count, rest.triangles);
+  const Components& parts = topology.parts;
   std::vector<char> held(static_cast<std::size_t>(parts.count), 0);
   std::vector<std::vector<int>> loose(static_cast<std::size_t>(parts.count));
   for (int v = 0; v < vertex_count; ++v) {

@@ -10,6 +10,7 @@
 /// past the onset frame by frame changes smoothly rather than snapping.
 
 #include "skinpose/mesh/mesh.h"
+#include "skinpose/mesh/topology.h"
 
 namespace skinpose {
 
@@ -31,9 +32,19 @@ struct TearRepair {
   int rigid_parts = 0;       ///< separate parts the patch covered whole, turned rigidly instead
 };
 
+/// What the mend reads of the mesh that no pose changes: its edges, their rings and its
+/// separate parts. Built once for a mesh posed many times (the frames of a sequence).
+struct TearRepairTopology {
+  Edges edges;
+  VertexRings rings;
+  Components parts;
+};
+TearRepairTopology tear_repair_topology(const Mesh& rest);
+
 /// `posed` [V,3] (the vertices of `rest` after skinning) mended in place. A separate part the
 /// patch covers whole has nothing around it to take a pose from (a box of a box figure): it
 /// takes its rest shape under the rigid motion that best fits it.
+TearRepair repair_tears(const Mesh& rest, const TearRepairTopology& topology, Vertices& posed, const TearRepairOptions& options = {});
 TearRepair repair_tears(const Mesh& rest, Vertices& posed, const TearRepairOptions& options = {});
 
 }  // namespace skinpose
