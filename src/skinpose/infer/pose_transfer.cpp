@@ -368,8 +368,10 @@ bool settled(const FramePose& frame, const PoseFitOptions& fit) { return frame.r
 /// chosen reading whose fit explains nothing. An animal's rolled copies all go through it.
 /// `first_by_network`: whether each reference's first copy goes through it (the source as
 /// read does).
+/// `with_reference_rig`: also the reference's rig at every vertex (FramePose::reference_rig),
+/// which a single transfer reports and a sequence's frames do not need.
 std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource::State& s, const RiggedReferences& references,
-                                   int residual_smoothing, const PoseFitOptions& fit, bool first_by_network = true) {
+                                   int residual_smoothing, const PoseFitOptions& fit, bool first_by_network = true, bool with_reference_rig = true) {
   const BodyPlan plan = body_plan(s.config.skeleton);
   const auto by_network = [&](std::size_t copy) { return plan != BodyPlan::biped || (first_by_network && copy == 0); };
   const auto predict = [&](const std::vector<const ReferenceCopy*>& copies) {
@@ -409,9 +411,11 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
     // the reference is, in the source's frame.
     const Eigen::Matrix3f relative = s.rotation * r.rotation.transpose();
     if (!relative.isIdentity()) rotate(frame, relative, s.network.centre);
-    const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
-    const Rig full = full_resolution_rig(s.config, r.welded.mesh, r.network, rig, interpolator);
-    frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
+    if (with_reference_rig) {
+      const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
+      const Rig full = full_resolution_rig(s.config, r.welded.mesh, r.network, rig, interpolator);
+      frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
+    }
     frame.reference_frame = r.frame;
     frame.reference_turned = r.turned;
     frame.reference_reading = copies[chosen].reading;
@@ -429,14 +433,15 @@ std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource&
   std::vector<FramePose> frames;
   while (frames.size() < references.size()) {
     const RiggedReferences rigged = rig_references(networks, s.config, references, frames.size(), reference_frame, names, batch, fit);
-    std::vector<FramePose> posed = pose_rigged(networks, s, rigged, residual_smoothing, fit);
+    std::vector<FramePose> posed = pose_rigged(networks, s, rigged, residual_smoothing, fit, true, false);
     // Frames no fit explains well are read turned too, in one batch (readings.h).
     std::vector<std::size_t> unsettled;
     for (std::size_t r = 0; r < posed.size() && reads_turns(fit, s.config); ++r) {
       if (!settled(posed[r], fit)) unsettled.push_back(r);
     }
     if (!unsettled.empty()) {
-      const std::vector<FramePose> turned = pose_rigged(networks, s, reference_readings(networks, s.config, rigged, unsettled), residual_smoothing, fit, false);
+      const std::vector<FramePose> turned =
+          pose_rigged(networks, s, reference_readings(networks, s.config, rigged, unsettled), residual_smoothing, fit, false, false);
       for (std::size_t u = 0; u < unsettled.size(); ++u) {
         if (clearly_nearer(turned[u], posed[unsettled[u]], BodyPlan::biped, fit)) posed[unsettled[u]] = turned[u];
       }

@@ -133,7 +133,7 @@ class PreparedSource {
 struct FramePose {
   Transforms transforms;  ///< [J] fitted to the network's output
   Vertices kept_residual; ///< [V',3] network output − LBS at the kept vertices
-  Rig reference_rig;      ///< in the reference's file frame
+  Rig reference_rig;      ///< in the reference's file frame; a single transfer's only (pose_frames leaves it empty)
   CanonicalFrame reference_frame;
   bool reference_turned = false;  ///< turned round to face the networks (facing.h)
   /// meters: the mean part-wise distance of the fit that posed it; infinite where the
