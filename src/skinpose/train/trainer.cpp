@@ -128,19 +128,15 @@ std::vector<long long> split_over_stages(long long steps) {
   return {part(0.3), part(0.5), part(0.2)};
 }
 
-Validation train(const TrainOptions& options, const TrainingData& data) {
-  if (options.stages.empty() || options.stages.size() != options.steps.size()) throw InvalidInputError("train: one step count per stage");
-  if (data.generators.empty() || !data.validation) throw InvalidInputError("train: no training data");
-  if (options.batch < 1) throw InvalidInputError(fmt::format("--batch: expected at least 1, got {}", options.batch));
-  const torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
-  if (device.is_cuda() && !torch::cuda::is_available()) {
-    throw InvalidInputError("--device cuda: this LibTorch build has no CUDA, or no GPU is visible");
-  }
-  const auto started = std::chrono::steady_clock::now();
+namespace {
+
+/// The weights a run starts from: fresh by --seed, then --init, --init-shared, --init-rigging
+/// (a resumed run's checkpoint holds every weight, so those are not read).
+SkinposeModel starting_model(const TrainOptions& options) {
   // The initial weights follow --seed: a run started again from scratch is the same run.
   torch::manual_seed(options.seed);
   SkinposeModel model(options.network);
-  if (!options.init.empty() && !options.resume) {  // a checkpoint already holds every weight
+  if (!options.init.empty() && !options.resume) {
     const LoadedModel initial = load_model(options.init);
     // The resolution meshes are resampled to is no weight: a model may go on at another one.
     nlohmann::json before = config_to_json(initial.model->config()), now = config_to_json(options.network);
@@ -154,30 +150,166 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     const LoadedModel initial = load_model(options.init_rigging);
     copy_parameters(*initial.model->rigging, *model->rigging, options.init_rigging, "--init-rigging");
   }
-  model->to(device);
+  return model;
+}
+
+/// The fixed validation pairs (rank 0's alone): the training distribution's and the native
+/// protocol's.
+struct ValidationSets {
+  std::vector<TrainingBatch> generated, native;
+
+  Validation run(SkinposeModel& model) const {
+    Validation v;
+    v.generated = validate(model, generated);
+    v.has_native = !native.empty();
+    if (v.has_native) v.native = validate(model, native);
+    return v;
+  }
+};
+
+ValidationSets validation_sets(const TrainOptions& options, const TrainingData& data, bool leader, const torch::Device& device) {
+  if (!leader) return {};
+  const std::uint64_t seed = mix_seed((options.validation_seed != 0 ? options.validation_seed : options.seed) ^ 0x76616c6964ull);
   const int joints = options.network.joint_count();
+  ValidationSets sets;
+  sets.generated = validation_batches(*data.validation, seed, options.validation_pairs, options.batch, joints, options.network.knn, device);
+  if (data.native_validation) {
+    sets.native = validation_batches(*data.native_validation, seed, options.validation_pairs, options.batch, joints, options.network.knn, device);
+  }
+  return sets;
+}
+
+/// What one run shares across its stages.
+struct Run {
+  const TrainOptions& options;
+  const TrainingData& data;
+  SkinposeModel& model;
+  const ValidationSets& validation;
+  torch::Device device;
+  std::filesystem::path checkpoint_path;
+  std::ofstream& log;
+  std::chrono::steady_clock::time_point started;
+  DataParallel* parallel;
+  bool leader;
+  int shard, shards;
+  Validation last;
+  long long steps_this_run = 0;
+};
+
+/// Stage `index` of the run from `position` (a resumed stage from its checkpoint's step),
+/// validating and checkpointing as it goes. Returns false where --stop-after ended the run.
+bool run_stage(Run& run, std::size_t index, const Checkpoint& position) {
+  const TrainOptions& options = run.options;
+  SkinposeModel& model = run.model;
+  StageSettings stage = stage_settings(options.stages[index]);
+  stage.learning_rate *= options.learning_rate_scale;
+  stage.weight_support = !options.paper_weight_loss;
+  stage.ground_truth_top_k = options.ground_truth_top_k;
+  const long long steps = options.steps[index];
+  torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
+  long long step = 0;
+  double best = 1e30;
+  if (options.resume && static_cast<long long>(index) == position.stage_index) {
+    const Checkpoint again = load_checkpoint(run.checkpoint_path, model, &optimizer, run.device);
+    step = again.step;
+    best = again.best;
+  }
+  const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
+  const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
+  // Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
+  // data-parallel); its vertex subset depends on the step alone, so every rank's shard
+  // has the same vertex count.
+  const int batch = options.batch, knn = options.network.knn, joints = options.network.joint_count();
+  const TrainingData& data = run.data;
+  const int shard = run.shard, shards = run.shards;
+  BatchPrefetcher batches(
+      [&data, stage_seed, batch, shard, shards, joints, knn](long long s) {
+        const PairGenerator& generator = batch_generator(data, stage_seed, s);
+        const auto first_pair = static_cast<std::uint64_t>((s * shards + shard) * batch);
+        return make_training_batch(generator.generate_batch(stage_seed, first_pair, batch, 1), joints, knn);
+      },
+      step, steps);
+  ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress && run.leader ? stderr : nullptr, step);
+  for (; step < steps; ++step) {
+    schedule.apply(optimizer, step);
+    const TrainingBatch pairs = batches.next().to(run.device);
+    const StageLosses losses = training_step(model, optimizer, pairs, stage, options.gradient_clip, run.parallel);
+    const long long done = step + 1;
+    // The loss of the whole step's pairs: each rank's loss is a mean over an equal shard.
+    std::vector<double> terms = {losses.total.item<double>(), losses.weights.item<double>(), losses.joints.item<double>(),
+                                 losses.vertices.item<double>(), losses.edges.item<double>()};
+    if (run.parallel != nullptr) terms = run.parallel->average(terms);
+    if (run.leader && (done % options.log_every == 0 || done == steps)) {
+      run.log << nlohmann::json{{"stage", stage.stage}, {"step", done}, {"loss", terms[0]}, {"weights", terms[1]}, {"joints", terms[2]},
+                                {"vertices", terms[3]}, {"edges", terms[4]}, {"lr", schedule.rate(step)},
+                                {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count()}}
+                     .dump()
+              << '\n' << std::flush;
+    }
+    progress.update(done, fmt::format("loss {:.3e}", terms[0]));
+    ++run.steps_this_run;
+    const bool stopped = options.stop_after >= 0 && run.steps_this_run >= options.stop_after;
+    const bool validating = done % options.validate_every == 0 || done == steps || stopped;
+    if (run.parallel != nullptr && (options.replica_check_every > 0 ? done % options.replica_check_every == 0 : validating)) {
+      run.parallel->check_replicas(model->parameters(), fmt::format("after stage {} step {}", stage.stage, done));
+    }
+    if (validating && run.leader) {
+      run.last = run.validation.run(model);
+      nlohmann::json line = validation_json(run.last);
+      line["stage"] = stage.stage;
+      line["step"] = done;
+      line["validation"] = true;
+      run.log << line.dump() << '\n' << std::flush;
+      if (objective(run.last, stage) < best) {
+        best = objective(run.last, stage);
+        save_model(beside(options.out, ".best"), model, {{"stage", stage.stage}, {"step", done}, {"validation", validation_json(run.last)}});
+      }
+      const bool stage_done = done == steps;
+      save_checkpoint(run.checkpoint_path, model, optimizer,
+                      {static_cast<long long>(stage_done ? index + 1 : index), stage_done ? 0 : done, stage_done ? 1e30 : best});
+    }
+    if (stopped) return false;
+  }
+  const ValidationResult& shown = run.last.has_native ? run.last.native : run.last.generated;
+  progress.finish(fmt::format("{}PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", run.last.has_native ? "native " : "", shown.pmd * 1e4,
+                              shown.identity_pmd * 1e4, shown.joint_error_mm));
+  return true;
+}
+
+/// What the model file records of the run that made it.
+nlohmann::json run_record(const TrainOptions& options, int shards, double seconds, const Validation& last) {
+  return {{"data", options.data_description},
+          {"stages", options.stages},
+          {"steps", options.steps},
+          {"batch", options.batch},
+          {"learning_rate_scale", options.learning_rate_scale},
+          {"warmup_steps", options.warmup_steps},
+          {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
+          {"sparse_softmax_support", options.ground_truth_top_k ? "ground truth's top k" : "own top k"},
+          {"seed", options.seed},
+          {"device", options.device},
+          {"world_size", shards},
+          {"wall_seconds_last_run", seconds},
+          {"validation", validation_json(last)},
+          {"revision", SKINPOSE_GIT_REVISION}};
+}
+
+}  // namespace
+
+Validation train(const TrainOptions& options, const TrainingData& data) {
+  if (options.stages.empty() || options.stages.size() != options.steps.size()) throw InvalidInputError("train: one step count per stage");
+  if (data.generators.empty() || !data.validation) throw InvalidInputError("train: no training data");
+  if (options.batch < 1) throw InvalidInputError(fmt::format("--batch: expected at least 1, got {}", options.batch));
+  const torch::Device device(options.device == "cuda" ? torch::kCUDA : torch::kCPU);
+  if (device.is_cuda() && !torch::cuda::is_available()) {
+    throw InvalidInputError("--device cuda: this LibTorch build has no CUDA, or no GPU is visible");
+  }
+  const auto started = std::chrono::steady_clock::now();
+  SkinposeModel model = starting_model(options);
+  model->to(device);
   DataParallel* const parallel = options.parallel;
   const bool leader = parallel == nullptr || parallel->leader();
-  const int shard = parallel != nullptr ? parallel->rank() : 0, shards = parallel != nullptr ? parallel->world_size() : 1;
-  const auto check_replicas = [&](const std::string& when) {
-    if (parallel != nullptr) parallel->check_replicas(model->parameters(), when);
-  };
-
-  const std::uint64_t validation_seed = mix_seed((options.validation_seed != 0 ? options.validation_seed : options.seed) ^ 0x76616c6964ull);
-  const std::vector<TrainingBatch> validation =
-      leader ? validation_batches(*data.validation, validation_seed, options.validation_pairs, options.batch, joints, options.network.knn, device)
-             : std::vector<TrainingBatch>{};
-  const std::vector<TrainingBatch> native_validation =
-      leader && data.native_validation ? validation_batches(*data.native_validation, validation_seed, options.validation_pairs, options.batch, joints,
-                                                  options.network.knn, device)
-                             : std::vector<TrainingBatch>{};
-  const auto validate_all = [&] {
-    Validation v;
-    v.generated = validate(model, validation);
-    v.has_native = !native_validation.empty();
-    if (v.has_native) v.native = validate(model, native_validation);
-    return v;
-  };
+  const ValidationSets validation = validation_sets(options, data, leader, device);
 
   Checkpoint position;
   const std::filesystem::path checkpoint_path = beside(options.out, ".ckpt");
@@ -193,100 +325,15 @@ Validation train(const TrainOptions& options, const TrainingData& data) {
     if (options.resume) trim_training_log(beside(options.out, ".log.jsonl"), options.stages, position);
     log.open(beside(options.out, ".log.jsonl"), options.resume ? std::ios::app : std::ios::trunc);
   }
-  Validation last;
-  long long steps_this_run = 0;
-  bool stopped = false;
+  Run run{options, data, model, validation, device, checkpoint_path, log, started, parallel, leader,
+          parallel != nullptr ? parallel->rank() : 0, parallel != nullptr ? parallel->world_size() : 1, {}, 0};
   for (std::size_t index = static_cast<std::size_t>(position.stage_index); index < options.stages.size(); ++index) {
-    StageSettings stage = stage_settings(options.stages[index]);
-    stage.learning_rate *= options.learning_rate_scale;
-    stage.weight_support = !options.paper_weight_loss;
-    stage.ground_truth_top_k = options.ground_truth_top_k;
-    const long long steps = options.steps[index];
-    torch::optim::Adam optimizer(stage_parameters(model, stage), torch::optim::AdamOptions(stage.learning_rate));
-    long long step = 0;
-    double best = 1e30;
-    if (options.resume && static_cast<long long>(index) == position.stage_index) {
-      const Checkpoint again = load_checkpoint(checkpoint_path, model, &optimizer, device);
-      step = again.step;
-      best = again.best;
-    }
-    const CosineSchedule schedule(stage.learning_rate, steps, 0.0, options.warmup_steps);
-    const std::uint64_t stage_seed = mix_seed(options.seed + 1000003ull * static_cast<std::uint64_t>(stage.stage));
-    // Batch s holds pairs s·B … s·B+B−1 of the stage's stream (one rank's shard of them when
-    // data-parallel); its vertex subset depends on the step alone, so every rank's shard
-    // has the same vertex count.
-    const int batch = options.batch, knn = options.network.knn;
-    BatchPrefetcher batches(
-        [&data, stage_seed, batch, shard, shards, joints, knn](long long s) {
-          const PairGenerator& generator = batch_generator(data, stage_seed, s);
-          const auto first_pair = static_cast<std::uint64_t>((s * shards + shard) * batch);
-          return make_training_batch(generator.generate_batch(stage_seed, first_pair, batch, 1), joints, knn);
-        },
-        step, steps);
-    ProgressBar progress(fmt::format("stage {}", stage.stage), steps, options.show_progress && leader ? stderr : nullptr, step);
-    for (; step < steps; ++step) {
-      schedule.apply(optimizer, step);
-      const TrainingBatch batch = batches.next().to(device);
-      const StageLosses losses = training_step(model, optimizer, batch, stage, options.gradient_clip, parallel);
-      const long long done = step + 1;
-      // The loss of the whole step's pairs: each rank's loss is a mean over an equal shard.
-      std::vector<double> terms = {losses.total.item<double>(), losses.weights.item<double>(), losses.joints.item<double>(),
-                                   losses.vertices.item<double>(), losses.edges.item<double>()};
-      if (parallel != nullptr) terms = parallel->average(terms);
-      if (leader && (done % options.log_every == 0 || done == steps)) {
-        log << nlohmann::json{{"stage", stage.stage}, {"step", done}, {"loss", terms[0]}, {"weights", terms[1]}, {"joints", terms[2]},
-                              {"vertices", terms[3]}, {"edges", terms[4]}, {"lr", schedule.rate(step)},
-                              {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}}
-                   .dump()
-            << '\n' << std::flush;
-      }
-      progress.update(done, fmt::format("loss {:.3e}", terms[0]));
-      ++steps_this_run;
-      stopped = options.stop_after >= 0 && steps_this_run >= options.stop_after;
-      const bool validating = done % options.validate_every == 0 || done == steps || stopped;
-      if (options.replica_check_every > 0 ? done % options.replica_check_every == 0 : validating) {
-        check_replicas(fmt::format("after stage {} step {}", stage.stage, done));
-      }
-      if (validating && leader) {
-        last = validate_all();
-        nlohmann::json line = validation_json(last);
-        line["stage"] = stage.stage;
-        line["step"] = done;
-        line["validation"] = true;
-        log << line.dump() << '\n' << std::flush;
-        if (objective(last, stage) < best) {
-          best = objective(last, stage);
-          save_model(beside(options.out, ".best"), model, {{"stage", stage.stage}, {"step", done}, {"validation", validation_json(last)}});
-        }
-        const bool stage_done = done == steps;
-        save_checkpoint(checkpoint_path, model, optimizer,
-                        {static_cast<long long>(stage_done ? index + 1 : index), stage_done ? 0 : done, stage_done ? 1e30 : best});
-      }
-      if (stopped) break;
-    }
-    if (stopped) break;
-    const ValidationResult& shown = last.has_native ? last.native : last.generated;
-    progress.finish(fmt::format("{}PMD {:.2f}e-4 (identity {:.2f}e-4), joints {:.1f} mm", last.has_native ? "native " : "", shown.pmd * 1e4,
-                                shown.identity_pmd * 1e4, shown.joint_error_mm));
+    if (!run_stage(run, index, position)) break;
   }
-  if (!leader) return last;
+  if (!leader) return run.last;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  save_model(options.out, model,
-             {{"data", options.data_description},
-              {"stages", options.stages},
-              {"steps", options.steps},
-              {"batch", options.batch},
-              {"learning_rate_scale", options.learning_rate_scale},
-              {"warmup_steps", options.warmup_steps},
-              {"weight_loss", options.paper_weight_loss ? "eq. 17" : "eq. 17 + dense support"},
-              {"sparse_softmax_support", options.ground_truth_top_k ? "ground truth's top k" : "own top k"},
-              {"seed", options.seed},
-              {"device", options.device},
-              {"world_size", shards},
-              {"wall_seconds_last_run", seconds},
-              {"validation", validation_json(last)},
-              {"revision", SKINPOSE_GIT_REVISION}});
-  return last;
+  save_model(options.out, model, run_record(options, run.shards, seconds, run.last));
+  return run.last;
 }
 
 }  // namespace skinpose
