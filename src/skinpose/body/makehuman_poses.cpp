@@ -5,11 +5,11 @@
 #include <map>
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include "skinpose/body/makehuman_body.h"
 #include "skinpose/body/skeleton.h"
+#include "skinpose/mesh/nearest_rotation.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -92,8 +92,7 @@ Pose makehuman_pose_from_bvh(const MakeHumanData& data, const BvhFrame& frame) {
     }
     const Eigen::Matrix3d relative = parent < 0 ? world[j] : Eigen::Matrix3d(world[parent].transpose() * world[j]);
     // Re-orthonormalise: the product of many float rotations drifts a little.
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(relative, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    pose.rotations[j] = (svd.matrixU() * svd.matrixV().transpose()).cast<float>();
+    pose.rotations[j] = nearest_rotation(relative).cast<float>();
   }
   return pose;
 }

@@ -8,9 +8,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <fmt/format.h>
 
+#include "skinpose/mesh/nearest_rotation.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {
@@ -328,13 +328,7 @@ Transforms articulated(const Transforms& transforms, const JointPositions& rest,
   Transforms out = transforms;
   for (std::size_t j = 0; j < transforms.size(); ++j) {
     // The nearest rotation: a blend-fitted transform need not be exactly rigid.
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(transforms[j].topLeftCorner<3, 3>().cast<double>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d rotation = svd.matrixU() * svd.matrixV().transpose();
-    if (rotation.determinant() < 0) {
-      Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
-      flip(2, 2) = -1;
-      rotation = svd.matrixU() * flip * svd.matrixV().transpose();
-    }
+    const Eigen::Matrix3d rotation = nearest_rotation(transforms[j].topLeftCorner<3, 3>().cast<double>());
     const Eigen::Vector3d joint = rest.row(static_cast<Eigen::Index>(j)).transpose().cast<double>();
     const int parent = parents[j];
     const Eigen::Vector3d posed = parent < 0 ? apply(transforms[j], joint) : apply(out[static_cast<std::size_t>(parent)], joint);
