@@ -49,6 +49,7 @@ TEST(CrossCharacters, EachCharacterIsPosedLikeTheOthersFramesAndScoredLimbByLimb
   }
   EXPECT_EQ(report.worst_pairs(10).size(), 4u);
   EXPECT_NE(format_cross_report(report).find("BCN_Epileptic.X              source"), std::string::npos) << format_cross_report(report);
+  EXPECT_NE(format_cross_report(report).find("worse than identity on average: "), std::string::npos);
   EXPECT_EQ(cross_report_json(report)["pairs"].size(), 4u);
 }
 

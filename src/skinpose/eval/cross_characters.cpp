@@ -168,6 +168,7 @@ std::string format_cross_report(const CrossCharacterReport& report) {
   }
   // A character as source and as reference: the mean over its pairs, identity beside it.
   out += fmt::format("\n{:<28} {:<10} {:>5} {:>9} {:>9} {:>8}\n", "character", "as", "pairs", report.models.front(), "identity", "beat id");
+  std::string worse;  // the characters, as source or reference, that the model leaves worse than identity on average
   for (std::size_t c = 0; c < report.characters.size(); ++c) {
     for (const bool as_source : {true, false}) {
       double model = 0, baseline = 0;
@@ -180,8 +181,10 @@ std::string format_cross_report(const CrossCharacterReport& report) {
       if (count == 0) continue;
       out += fmt::format("{:<28} {:<10} {:>5} {:>9.1f} {:>9.1f} {:>8}\n", report.characters[c], as_source ? "source" : "reference", count, model / count,
                          baseline / count, beat);
+      if (model > baseline) worse += fmt::format("{}{} as {}", worse.empty() ? "" : ", ", report.characters[c], as_source ? "source" : "reference");
     }
   }
+  out += fmt::format("worse than identity on average: {}\n", worse.empty() ? "none" : worse);
   out += fmt::format("\nworst pairs ({}):\n", report.models.front());
   for (const std::size_t p : report.worst_pairs(kWorstPairs)) {
     const CrossPairScore& pair = report.pairs[p];
