@@ -113,6 +113,8 @@ void add_bench_command(CLI::App& app) {
     write_mesh(scratch / "octahedron.obj", octahedron());
     write_mesh(scratch / "body.ply", big.source);
     const Motion motion = network.generate_motion(7, 16);
+    // Issue 41's bar is a sequence at full resolution (source and frames alike).
+    const Motion full_motion = full.generate_motion(7, 16);
     std::vector<std::string> names(motion.frames.size(), "frame");
     SequenceOptions sequence;
     sequence.show_progress = false;
@@ -143,6 +145,9 @@ void add_bench_command(CLI::App& app) {
     const double sequence_ms = median_ms(r, [&] { (void)transfer_sequence(model, motion.source, motion.frames, names, sequence); });
     timings.push_back({fmt::format("sequence of {} frames, batch {}", motion.frames.size(), sequence.batch), sequence_ms,
                        1000.0 * static_cast<double>(motion.frames.size()) / sequence_ms, "frames"});
+    const double full_sequence_ms = median_ms(r, [&] { (void)transfer_sequence(model, full_motion.source, full_motion.frames, names, sequence); });
+    timings.push_back({fmt::format("sequence of {} frames, {} vertices, batch {}", full_motion.frames.size(), full_motion.source.vertex_count(), sequence.batch),
+                       full_sequence_ms, 1000.0 * static_cast<double>(full_motion.frames.size()) / full_sequence_ms, "frames"});
     std::filesystem::remove_all(scratch);
 
     if (!options->json.empty()) {

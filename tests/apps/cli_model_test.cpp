@@ -277,12 +277,14 @@ TEST(CliModel, BenchTimesEveryStepAsJson) {
   const CliRun run = run_cli(f.dir, fmt::format("--threads 1 bench --json --repeat 1 --model '{}' --body 'smpl:{}'", f.model, smpl.string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json report = nlohmann::json::parse(run.out);
-  ASSERT_EQ(report["rows"].size(), 11u);
+  ASSERT_EQ(report["rows"].size(), 12u);
   for (const auto& row : report["rows"]) EXPECT_GT(row["median_ms"].get<double>(), 0.0) << row["what"];
   EXPECT_EQ(report["rows"][0]["what"].get<std::string>().rfind("process: skinpose info", 0), 0u);
   EXPECT_EQ(report["rows"][1]["what"].get<std::string>().rfind("process: skinpose transfer", 0), 0u);
   EXPECT_NE(report["rows"][9]["what"].get<std::string>().find("fit steps"), std::string::npos);
   EXPECT_GT(report["rows"][10]["frames_per_second"].get<double>(), 0.0);
+  EXPECT_NE(report["rows"][11]["what"].get<std::string>().find("vertices"), std::string::npos);  // the full-resolution sequence
+  EXPECT_GT(report["rows"][11]["frames_per_second"].get<double>(), 0.0);
 }
 
 TEST(CliModel, BadModelsAndOutputsAreOneLineErrors) {
