@@ -16,6 +16,7 @@
 #include "skinpose/train/data_parallel.h"
 #include "skinpose/train/trainer.h"
 #include "skinpose/train/training_recipe.h"
+#include "skinpose/util/error.h"
 
 namespace skinpose::cli {
 
@@ -40,16 +41,19 @@ class RecipeFlags {
       if (option->count() == 0) copy(recorded, recipe_);
     }
   }
+  /// Whether the flag bound to `option` was given.
+  static bool given(const CLI::Option* option) { return option->count() > 0; }
 
  private:
   TrainingRecipe& recipe_;
   std::vector<std::pair<CLI::Option*, std::function<void(const TrainingRecipe&, TrainingRecipe&)>>> fields_;
 };
 
-void add_recipe_flags(CLI::App* command, RecipeFlags& flags, TrainingRecipe& recipe) {
+/// Returns --vertices, which a record from before 22 Dec lacks.
+CLI::Option* add_recipe_flags(CLI::App* command, RecipeFlags& flags, TrainingRecipe& recipe) {
   flags.add(command, "--body", &TrainingRecipe::body,
             "makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped (the procedural animal), or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)");
-  flags.add(command, "--vertices", &TrainingRecipe::vertices, "network resolution")->check(CLI::Range(100, 100'000));
+  CLI::Option* vertices = flags.add(command, "--vertices", &TrainingRecipe::vertices, "network resolution")->check(CLI::Range(100, 100'000));
   flags.add(command, "--noise", &TrainingRecipe::noise, "Gaussian noise on input vertices (meters)")->check(CLI::Range(0.0f, 0.05f));
   flags.add(command, "--subsets", &TrainingRecipe::subsets, "train on this many random vertex subsets per body (1: the network's own only)")->check(CLI::Range(1, 64));
   flags.add(command, "--subset-vertices", &TrainingRecipe::subset_vertices, "MIN MAX: the vertex counts of --subsets")->expected(2)->check(CLI::Range(100, 13380));
@@ -78,6 +82,7 @@ void add_recipe_flags(CLI::App* command, RecipeFlags& flags, TrainingRecipe& rec
   flags.add(command, "--low-poly", &TrainingRecipe::low_poly,
             "share of the training batches drawn from low-poly bodies (150, 300 and 450 vertices, midpoint-subdivided once, as a low-poly file reaches the networks)")
       ->check(CLI::Range(0.0, 0.9));
+  return vertices;
 }
 
 }  // namespace
@@ -87,6 +92,7 @@ void add_train_command(CLI::App& app) {
     TrainOptions train;
     TrainingRecipe recipe;
     std::unique_ptr<RecipeFlags> recipe_flags;
+    CLI::Option* vertices = nullptr;
     std::string out, init, init_rigging, init_shared, recipe_from;
     std::string stage = "all";
     long long steps = 10000;
@@ -108,7 +114,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--device", train_options.device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
   command->add_option("--recipe", options->recipe_from,
                       "train on the data this model file recorded (its body, subsets, poses and kinds of bodies); flags given here override it");
-  add_recipe_flags(command, *options->recipe_flags, options->recipe);
+  options->vertices = add_recipe_flags(command, *options->recipe_flags, options->recipe);
   command->add_option("--seed", train_options.seed, "seed of the training and validation pairs");
   command->add_option("--validation-seed", train_options.validation_seed, "seed of the validation pairs alone (default: from --seed)");
   command->add_option("--validate-every", train_options.validate_every, "steps between validations and checkpoints")->check(CLI::Range(1LL, 1'000'000LL));
@@ -144,7 +150,12 @@ void add_train_command(CLI::App& app) {
     if (distributed.distributed()) parallel = std::make_unique<DataParallel>(distributed);
     if (!options->recipe_from.empty()) {
       const ModelFile recorded = read_model_file(options->recipe_from);
-      options->recipe_flags->fill_unset(recipe_from_json(recorded.metadata.value("data", nlohmann::json()), options->recipe_from));
+      const nlohmann::json data = recorded.metadata.value("data", nlohmann::json());
+      if (data.is_object() && !data.contains("vertices") && !RecipeFlags::given(options->vertices)) {
+        throw InvalidInputError(fmt::format("{}: its recipe does not record the resolution asked for (models before 22 Dec); give --vertices (its network has {})",
+                                            options->recipe_from, recorded.config.network_vertices));
+      }
+      options->recipe_flags->fill_unset(recipe_from_json(data, options->recipe_from));
     }
     const RecipeData recipe = make_training_data(options->recipe, options->train.seed, options->train.validation_seed);
     TrainOptions train_options = options->train;

@@ -287,6 +287,9 @@ TEST(Cli, TrainRecipeRerunsTheDataAModelRecordedAndFlagsOverrideIt) {
   EXPECT_DOUBLE_EQ(changed["box_figures"].get<double>(), 0.25);
   expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --recipe '{}' --steps 1", dir.path("d.pt").string(), dir.path("none.pt").string())),
                         "none.pt");
+  // The shipped model's record is older than the resolution's: it asks for --vertices.
+  expect_one_line_error(run_cli(dir, fmt::format("train --out '{}' --recipe '{}' --steps 1", dir.path("e.pt").string(), std::string(SKINPOSE_SOURCE_DIR) + "/models/skinpose.pt")),
+                        "give --vertices (its network has 1002)");
 }
 
 TEST(Cli, DistributedLauncherTrainsTwoRanks) {
