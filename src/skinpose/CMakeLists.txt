@@ -201,7 +201,7 @@ add_library(skinpose_infer
 target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
 skinpose_enable_warnings(skinpose_infer)
 
-# eval/: DESIGN §6 metrics, the report of every method on generated pairs, the real-character benchmark.
+# eval/: docs/design.md §6 metrics, the report of every method on generated pairs, the real-character benchmark.
 add_library(skinpose_eval
   eval/animated_character.cpp
   eval/cross_characters.cpp

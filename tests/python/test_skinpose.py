@@ -28,7 +28,7 @@ def example(name):
 
 
 def centred(vertices):
-    """Bounding-box centred, as DESIGN's metrics compare meshes."""
+    """Bounding-box centred, as docs/design.md §6's metrics compare meshes."""
     return vertices - 0.5 * (vertices.max(axis=0) + vertices.min(axis=0))
 
 

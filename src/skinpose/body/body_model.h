@@ -63,7 +63,7 @@ class BodyModel {
   virtual PosedBody posed(const ShapedBody& body, const Pose& pose) const = 0;
 
   /// The body posed by the model's own full rig where it has one (MakeHuman: all 163 bones
-  /// with their own weights, DESIGN §12), every fine bone turned at random by up to
+  /// with their own weights, docs/design.md §12), every fine bone turned at random by up to
   /// `perturbation_degrees`; a model without one poses by posed().
   virtual PosedBody posed_natively(const ShapedBody& body, const Pose& pose, float perturbation_degrees, Random& random) const;
   virtual bool has_native_skinning() const { return false; }

@@ -1,7 +1,7 @@
 #pragma once
 /// \file makehuman_native_skinning.h
 /// MakeHuman's own skinning, as a ground truth that is not our 24-joint top-4 LBS
-/// (DESIGN §12): all bones of the default rig (163) with their own weights (normalised per
+/// (docs/design.md §12): all bones of the default rig (163) with their own weights (normalised per
 /// vertex, up to 12 influences), posed by forward kinematics over the bone tree. A 24-joint
 /// pose is spread over the fine bones the way a body bends (the spine and neck over their
 /// vertebrae, half of each limb's twist into its twist bone), and every bone's rotation can

@@ -5,7 +5,7 @@
 /// the rotation plane), G_b = G_parent · Rest_parent⁻¹ · Rest_b · P_b. Each of the 24 joints
 /// takes the world rotation G_b · Rest_b⁻¹ of one representative MakeHuman bone, and its
 /// local rotation is its parent's world rotation undone. The pelvis keeps only its heading,
-/// so every library pose stands upright (DESIGN §4).
+/// so every library pose stands upright (docs/design.md §4).
 
 #include <string>
 #include <vector>

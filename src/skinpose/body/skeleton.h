@@ -2,7 +2,7 @@
 /// \file skeleton.h
 /// A skeleton as data: joint names, parents, left/right pairs and the family of bodies it
 /// belongs to. It comes with the body model, is written into the model file, and sizes the
-/// networks. Every skeleton shares the rest conventions of DESIGN §3: meters, Y up, the body
+/// networks. Every skeleton shares the rest conventions of docs/design.md §3: meters, Y up, the body
 /// facing +Z (a quadruped's head towards +Z), the character's left at +X; a joint's frame
 /// at rest has the world's axes.
 ///
@@ -50,7 +50,7 @@ class Skeleton {
   std::vector<int> mirror_;
 };
 
-/// The 24-joint human skeleton every shipped human model uses (DESIGN §3).
+/// The 24-joint human skeleton every shipped human model uses (docs/design.md §3).
 const Skeleton& human_skeleton();
 
 /// {"family", "joint_names", "joint_parents"}

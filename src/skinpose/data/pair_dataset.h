@@ -1,6 +1,6 @@
 #pragma once
 /// \file pair_dataset.h
-/// Test sets on disk (DESIGN §4): DIR/manifest.json and, per pair NNNNN,
+/// Test sets on disk (docs/design.md §4): DIR/manifest.json and, per pair NNNNN,
 /// NNNNN_source.obj, NNNNN_reference.obj, NNNNN_target.obj (target in source vertex order),
 /// NNNNN_source.rig.json and NNNNN_reference.rig.json. Any tool can read it.
 

@@ -78,7 +78,7 @@ struct PairGeneratorOptions {
   int midpoint_subdivisions = 0;
 };
 
-/// The two ways pairs are made (DESIGN §12): our generator's training distribution, and the
+/// The two ways pairs are made (docs/design.md §12): our generator's training distribution, and the
 /// native protocol that judges from outside it (MakeHuman's own skinning, held-out BVH and
 /// extreme anatomical poses, per-bone perturbations).
 PairGeneratorOptions native_protocol_options();

@@ -1,7 +1,7 @@
 #pragma once
 /// \file evaluation.h
 /// The evaluation report (the seed's Tables 1–2 on our data): every method on the same
-/// generated pairs, one row each, with DESIGN §6's metrics averaged over pairs.
+/// generated pairs, one row each, with docs/design.md §6's metrics averaged over pairs.
 ///   model rows      the full pipeline of `transfer_pose` with each model given
 ///   N(D)            skeleton LBS: bone-aligning transforms between the first model's
 ///                   predicted source and reference skeletons, applied with its predicted

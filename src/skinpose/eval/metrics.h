@@ -1,6 +1,6 @@
 #pragma once
 /// \file metrics.h
-/// The evaluation metrics of DESIGN §6, exactly: meshes in meters, each bounding-box centred
+/// The evaluation metrics of docs/design.md §6, exactly: meshes in meters, each bounding-box centred
 /// before comparison, no rescaling. Prediction and ground truth share vertex order.
 
 #include <Eigen/Core>
@@ -20,7 +20,7 @@ double point_mean_squared_distance(const Vertices& predicted, const Vertices& tr
 double edge_length_error(const Vertices& predicted, const Vertices& truth, const Triangles& triangles);
 
 /// Torn edges: the fraction of the unique edges of `triangles` whose predicted length is more
-/// than `ratio` times longer or shorter than the truth's (DESIGN §12; a zero-length truth
+/// than `ratio` times longer or shorter than the truth's (docs/design.md §12; a zero-length truth
 /// edge counts when the prediction's is not zero).
 double torn_edge_fraction(const Vertices& predicted, const Vertices& truth, const Triangles& triangles, double ratio = 2.0);
 

@@ -14,7 +14,7 @@ NetworkMesh prepare_network_mesh(const Mesh& mesh, const NetworkConfig& config, 
     throw InvalidInputError(fmt::format("{}: {} vertices; the network needs more than {}", name, mesh.vertex_count(), config.knn));
   }
   NetworkMesh out;
-  // A point cloud's static ring is its xyz kNN (ring_neighbors' fallback, DESIGN §5).
+  // A point cloud's static ring is its xyz kNN (ring_neighbors' fallback, docs/design.md §5).
   out.simplified = mesh.triangle_count() == 0 ? sample_point_cloud(mesh, config.network_vertices)
                                               : simplify_to_vertex_count(mesh, config.network_vertices);
   const Mesh& small = out.simplified.mesh;

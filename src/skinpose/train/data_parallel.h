@@ -1,6 +1,6 @@
 #pragma once
 /// \file data_parallel.h
-/// Data-parallel training over PyTorch's own distributed layer (c10d; DESIGN §11): every
+/// Data-parallel training over PyTorch's own distributed layer (c10d; docs/design.md §11): every
 /// rank holds a full replica, draws its own shard of the pairs, and after each backward pass
 /// the gradients are summed over the ranks and averaged, so every replica takes the same
 /// optimizer step. Gloo on CPUs (what Debian's LibTorch ships), NCCL where built against a

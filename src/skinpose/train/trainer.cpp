@@ -26,7 +26,7 @@ namespace skinpose {
 
 namespace {
 
-/// PMD, joint error and weight error on the fixed validation batches (DESIGN §6).
+/// PMD, joint error and weight error on the fixed validation batches (docs/design.md §6).
 ValidationResult validate(SkinposeModel& model, const std::vector<TrainingBatch>& batches) {
   const torch::NoGradGuard no_grad;
   double pmd = 0, identity = 0, joints = 0, weights = 0;

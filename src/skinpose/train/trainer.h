@@ -55,7 +55,7 @@ struct TrainOptions {
 };
 
 struct ValidationResult {
-  double pmd = 0;           ///< (1/3V)Σ‖Δv‖², bbox-centred (DESIGN §6)
+  double pmd = 0;           ///< (1/3V)Σ‖Δv‖², bbox-centred (docs/design.md §6)
   double identity_pmd = 0;  ///< the same for the source unchanged
   double joint_error_mm = 0;
   double weight_l1 = 0;     ///< mean over vertices of Σ_j |W − Ŵ|
