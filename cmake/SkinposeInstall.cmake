@@ -15,8 +15,8 @@ install(TARGETS skinpose_networks RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} CO
 
 # The libraries, exported as skinpose::NAME; skinpose::skinpose and skinpose::training are
 # what users link (src/skinpose/CMakeLists.txt).
-set(inference_libraries skinpose_util skinpose_mesh skinpose_io skinpose_body skinpose_forward skinpose_infer skinpose_inference)
-set(training_libraries skinpose_data skinpose_nn skinpose_train skinpose_runtime skinpose_training)
+set(inference_libraries skinpose_util skinpose_mesh skinpose_io skinpose_rig skinpose_forward skinpose_infer skinpose_inference)
+set(training_libraries skinpose_body skinpose_data skinpose_nn skinpose_train skinpose_runtime skinpose_training)
 foreach(library IN LISTS inference_libraries training_libraries)
   string(REGEX REPLACE "^skinpose_" "" export_name ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${export_name})

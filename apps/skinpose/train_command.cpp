@@ -11,7 +11,7 @@
 #include "libtorch_commands.h"
 #include "mocap_options.h"
 #include "stylised_options.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/forward/model_file.h"
 #include "skinpose/train/data_parallel.h"
 #include "skinpose/train/trainer.h"

@@ -79,12 +79,20 @@ target_link_libraries(skinpose_io
   PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
 skinpose_enable_warnings(skinpose_io)
 
-# body/: skeletons, poses, LBS, MakeHuman, SMPL and the procedural quadruped.
+# rig/: the kinematics every rig and transfer shares: the skeleton as data, LBS, bone
+# alignment and the skinning fit. Below the body models, so inference links none of them.
+add_library(skinpose_rig
+  rig/bone_alignment.cpp
+  rig/lbs.cpp
+  rig/skeleton.cpp
+  rig/skinning_fit.cpp)
+target_link_libraries(skinpose_rig PUBLIC skinpose_mesh nlohmann_json::nlohmann_json)
+skinpose_enable_warnings(skinpose_rig)
+
+# body/: the body models (MakeHuman, SMPL, SMAL, the procedural quadruped), poses and their samplers.
 add_library(skinpose_body
   body/body_model.cpp
-  body/bone_alignment.cpp
   body/bvh.cpp
-  body/lbs.cpp
   body/anatomical_poses.cpp
   body/makehuman_body.cpp
   body/makehuman_data.cpp
@@ -101,10 +109,8 @@ add_library(skinpose_body
   body/quadruped_poses.cpp
   body/quadruped_skeleton.cpp
   body/box_figure.cpp
-  body/skeleton.cpp
-  body/skinning_fit.cpp
   body/smpl_body.cpp)
-target_link_libraries(skinpose_body PUBLIC skinpose_io nlohmann_json::nlohmann_json)
+target_link_libraries(skinpose_body PUBLIC skinpose_io skinpose_rig nlohmann_json::nlohmann_json)
 skinpose_enable_warnings(skinpose_body)
 
 # data/: training pairs and data sets on disk.
@@ -116,7 +122,7 @@ target_link_libraries(skinpose_data PUBLIC skinpose_body)
 skinpose_enable_warnings(skinpose_data)
 
 # forward/: the networks' forward pass without LibTorch (Eigen) and the model file: what
-# inference runs. Uses body/ for the skeleton-LBS prior (bone alignment).
+# inference runs. Uses rig/ for the skeleton-LBS prior (bone alignment), and no body model.
 add_library(skinpose_forward
   forward/blas_gemm.cpp
   forward/dense_layer.cpp
@@ -128,7 +134,7 @@ add_library(skinpose_forward
   forward/network_input.cpp
   forward/skinning_layers.cpp)
 # The system BLAS is opened when the networks first run (forward/blas_gemm.cpp), not linked.
-target_link_libraries(skinpose_forward PUBLIC skinpose_body nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(skinpose_forward PUBLIC skinpose_rig nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 skinpose_enable_warnings(skinpose_forward)
 
 # nn/: the networks (LibTorch). Uses mesh/ only for topology as tensors.
@@ -198,7 +204,7 @@ add_library(skinpose_infer
   infer/sequence_transfer.cpp
   infer/skin_animation.cpp
   infer/user_frame.cpp)
-target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_body)
+target_link_libraries(skinpose_infer PUBLIC skinpose_forward skinpose_rig skinpose_io)
 skinpose_enable_warnings(skinpose_infer)
 
 # eval/: docs/design.md §6 metrics, the report of every method on generated pairs, the real-character benchmark.

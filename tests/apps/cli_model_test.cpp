@@ -13,7 +13,7 @@
 #include <torch/torch.h>
 
 #include "apps/cli_run.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/mesh/rig.h"

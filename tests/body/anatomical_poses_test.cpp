@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "skinpose/body/lbs.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/lbs.h"
+#include "skinpose/rig/skeleton.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {

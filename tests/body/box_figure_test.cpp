@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/body/smpl_body.h"
 #include "skinpose/util/error.h"
 #include "skinpose/mesh/topology.h"

@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/util/error.h"
 #include "support/expect_error.h"
 #include "support/makehuman_suite.h"

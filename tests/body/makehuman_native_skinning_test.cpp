@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/body/makehuman_body.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "support/makehuman_suite.h"
 
 namespace skinpose {

@@ -1,4 +1,4 @@
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

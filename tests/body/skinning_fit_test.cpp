@@ -1,9 +1,9 @@
-#include "skinpose/body/skinning_fit.h"
+#include "skinpose/rig/skinning_fit.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "support/test_meshes.h"
 
 namespace skinpose {

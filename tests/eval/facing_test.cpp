@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/data/pair_generator.h"
 #include "skinpose/forward/forward_networks.h"
 #include "skinpose/infer/pose_transfer.h"

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 
 namespace skinpose {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "skinpose/body/pose.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/random.h"
 #include "support/test_meshes.h"

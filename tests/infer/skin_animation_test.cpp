@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
-#include "skinpose/body/lbs.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/lbs.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/io/gltf_animation.h"
 #include "skinpose/io/gltf_io.h"
 #include "skinpose/util/error.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "skinpose/body/bone_alignment.h"
+#include "skinpose/rig/bone_alignment.h"
 #include "skinpose/forward/network_config.h"
 #include "skinpose/nn/transfer_net.h"
 #include "support/tiny_network.h"

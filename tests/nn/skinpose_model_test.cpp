@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include <fmt/format.h>
 #include <torch/serialize/output-archive.h>
 

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/random.h"
 
 namespace skinpose::test {

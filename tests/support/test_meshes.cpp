@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 
 namespace skinpose::test {
 

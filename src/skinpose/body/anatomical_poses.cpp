@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 
 namespace skinpose {
 

@@ -8,7 +8,7 @@
 #include "skinpose/body/box_figure.h"
 #include "skinpose/body/makehuman_body.h"
 #include "skinpose/body/quadruped_body.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/body/smpl_body.h"
 #include "skinpose/mesh/simplify.h"
 #include "skinpose/util/error.h"

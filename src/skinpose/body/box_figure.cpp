@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "skinpose/body/lbs.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/lbs.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/body/makehuman_body.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "skinpose/body/body_model.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/random.h"
 
 namespace skinpose {

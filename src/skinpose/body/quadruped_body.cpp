@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/body/quadruped_poses.h"
 #include "skinpose/mesh/isosurface.h"
 #include "skinpose/mesh/simplify.h"

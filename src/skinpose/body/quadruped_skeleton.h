@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/mesh/bone_weights.h"
 #include "skinpose/mesh/mesh.h"
 #include "skinpose/util/random.h"

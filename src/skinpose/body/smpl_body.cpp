@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "skinpose/body/lbs.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/lbs.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/mesh/simplify.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/npz.h"

@@ -5,7 +5,7 @@
 
 #include "skinpose/body/mocap_poses.h"
 #include "skinpose/body/proportions.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {

@@ -7,7 +7,7 @@
 
 #include "skinpose/body/anatomical_poses.h"
 #include "skinpose/body/proportions.h"
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 #include "skinpose/mesh/subdivide.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/parallel_for.h"

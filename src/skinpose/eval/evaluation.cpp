@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "skinpose/body/bone_alignment.h"
+#include "skinpose/rig/bone_alignment.h"
 #include "skinpose/data/pair_dataset.h"
 #include "skinpose/eval/metrics.h"
 #include "skinpose/infer/pose_transfer.h"

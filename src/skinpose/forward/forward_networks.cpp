@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "skinpose/body/bone_alignment.h"
+#include "skinpose/rig/bone_alignment.h"
 #include "skinpose/forward/blas_gemm.h"
 #include "skinpose/forward/skinning_layers.h"
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "skinpose/body/skeleton.h"
+#include "skinpose/rig/skeleton.h"
 
 namespace skinpose {
 

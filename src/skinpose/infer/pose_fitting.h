@@ -13,7 +13,7 @@
 
 #include <vector>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/mesh/mesh.h"
 #include "skinpose/mesh/rig.h"
 

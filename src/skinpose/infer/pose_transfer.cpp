@@ -7,8 +7,8 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-#include "skinpose/body/bone_alignment.h"
-#include "skinpose/body/skinning_fit.h"
+#include "skinpose/rig/bone_alignment.h"
+#include "skinpose/rig/skinning_fit.h"
 #include "skinpose/infer/facing.h"
 #include "skinpose/infer/lying.h"
 #include "skinpose/infer/network_mesh.h"

@@ -19,7 +19,7 @@
 #include <memory>
 #include <vector>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/infer/pose_fitting.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"

@@ -6,8 +6,8 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
-#include "skinpose/body/lbs.h"
-#include "skinpose/body/skinning_fit.h"
+#include "skinpose/rig/lbs.h"
+#include "skinpose/rig/skinning_fit.h"
 #include "skinpose/util/error.h"
 
 namespace skinpose {

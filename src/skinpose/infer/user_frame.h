@@ -3,7 +3,7 @@
 /// Between a user's file and the networks' frame (Y up, +Z front, meters, centred): meshes go
 /// in, rigs and transforms come back out in the file's own axes, units and place.
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/mesh/rig.h"
 

@@ -1,4 +1,4 @@
-#include "skinpose/body/skinning_fit.h"
+#include "skinpose/rig/skinning_fit.h"
 
 #include <Eigen/LU>
 

@@ -1,4 +1,4 @@
-#include "skinpose/body/bone_alignment.h"
+#include "skinpose/rig/bone_alignment.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>

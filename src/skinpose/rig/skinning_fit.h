@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/mesh/mesh.h"
 
 namespace skinpose {

@@ -1,4 +1,4 @@
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 
 #include <algorithm>
 

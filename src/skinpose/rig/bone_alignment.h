@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "skinpose/body/lbs.h"
+#include "skinpose/rig/lbs.h"
 #include "skinpose/mesh/rig.h"
 
 namespace skinpose {
