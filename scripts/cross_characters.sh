@@ -17,9 +17,7 @@ people=()
 if [[ ${ZERO_AD:-1} == 1 ]]; then  # a 1.38 GB download the first time (ZERO_AD=0 skips them)
   source scripts/zero_ad_art.sh
   zip=$(zero_ad_zip "${ZERO_AD_DIR:-$out}")
-  people+=("$(zero_ad_character "$zip" "$out/zero_ad" citizen_build new/m_tunic_short biped/citizen/build biped)")
-  people+=("$(zero_ad_character "$zip" "$out/zero_ad" woman_berries new/f_dress biped/gatherer/gather_berries biped)")
-  people+=("$(zero_ad_character "$zip" "$out/zero_ad" swordsman new/m_armor_tunic_long biped/infantry/swordsman/attack_melee_2h_01 biped)")
+  mapfile -t people < <(zero_ad_people "$zip" "$out/zero_ad" biped)
 fi
 models=()
 for model in "$@"; do models+=(--model "$model"); done

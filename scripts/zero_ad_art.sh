@@ -30,3 +30,12 @@ zero_ad_character() {
   [[ -z $skeleton ]] || cp "$dir/art/skeletons/$skeleton.xml" "$dir/characters/$name/$name.skeleton.xml"
   echo "$dir/characters/$name/$name.pmd"
 }
+
+# zero_ad_people ZIP DIR [SKELETON]: the real-character benchmarks' three people, picked before
+# any was scored (a man, a woman and a soldier, each with a clip of work or fighting rather than
+# a walk), one .pmd path a line.
+zero_ad_people() {
+  zero_ad_character "$1" "$2" citizen_build new/m_tunic_short biped/citizen/build "${3:-}"
+  zero_ad_character "$1" "$2" woman_berries new/f_dress biped/gatherer/gather_berries "${3:-}"
+  zero_ad_character "$1" "$2" swordsman new/m_armor_tunic_long biped/infantry/swordsman/attack_melee_2h_01 "${3:-}"
+}

@@ -89,5 +89,11 @@ TEST(Metrics, MismatchedMeshesAreErrors) {
   EXPECT_THROW(chamfer_distance(Vertices(0, 3), Vertices::Zero(4, 3)), InvalidInputError);
 }
 
+TEST(Metrics, TheMedianIsTheMiddleValueOrTheMeanOfTheTwoMiddleOnes) {
+  EXPECT_DOUBLE_EQ(median({5, 1, 3}), 3.0);
+  EXPECT_DOUBLE_EQ(median({4, 1, 3, 100}), 3.5);  // one failure does not move it far
+  EXPECT_DOUBLE_EQ(median({}), 0.0);
+}
+
 }  // namespace
 }  // namespace skinpose

@@ -8,6 +8,7 @@
 
 #include "skinpose/eval/animated_character.h"
 #include "skinpose/eval/evaluation.h"
+#include "skinpose/eval/metrics.h"
 #include "skinpose/mesh/canonical_frame.h"
 #include "skinpose/nn/torch_networks.h"
 #include "skinpose/util/error.h"
@@ -46,14 +47,6 @@ std::vector<int> spread_frames(const AnimationFrames& animation, int count) {
     if (frames.empty() || frames.back() != frame) frames.push_back(frame);
   }
   return frames;
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  if (values.size() % 2 == 1) return *middle;
-  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
 }
 
 /// A pair's degrees under model m, or identity's for m = models.

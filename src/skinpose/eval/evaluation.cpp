@@ -55,10 +55,7 @@ struct Accumulator {
     MethodScores m = sum;
     const double n = std::max(pairs, 1);
     m.pmd /= n, m.edge_length /= n, m.chamfer /= n, m.max_distance /= n, m.seconds_per_pair /= n, m.torn /= n;
-    std::vector<double> sorted = pmds;
-    std::sort(sorted.begin(), sorted.end());
-    const std::size_t half = sorted.size() / 2;
-    m.median_pmd = sorted.empty() ? 0.0 : sorted.size() % 2 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
+    m.median_pmd = median(pmds);
     m.pair_pmd = pmds;
     m.pair_torn = torns;
     m.joint_error_mm = rigged > 0 ? sum.joint_error_mm / rigged : -1;

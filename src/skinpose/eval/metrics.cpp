@@ -104,4 +104,11 @@ double skinning_weight_l1(const Rig& predicted, const Rig& truth) {
   return sum / truth.vertex_count();
 }
 
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t half = values.size() / 2;
+  return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+}
+
 }  // namespace skinpose

@@ -3,6 +3,8 @@
 /// The evaluation metrics of docs/design.md §6, exactly: meshes in meters, each bounding-box centred
 /// before comparison, no rescaling. Prediction and ground truth share vertex order.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "skinpose/mesh/mesh.h"
@@ -30,6 +32,10 @@ double chamfer_distance(const Vertices& predicted, const Vertices& truth);
 
 /// MaxDist: the largest ‖p_v − g_v‖ on bbox-centred meshes.
 double max_vertex_distance(const Vertices& predicted, const Vertices& truth);
+
+/// The middle value of a per-pair score (the mean of the two middle ones for an even count;
+/// 0 for none): where the typical pair stands, which a few failures cannot move.
+double median(std::vector<double> values);
 
 /// Mean Euclidean distance between joints [J,3] (same units as given).
 double mean_joint_error(const JointPositions& predicted, const JointPositions& truth);
