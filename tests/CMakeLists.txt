@@ -55,6 +55,7 @@ target_compile_definitions(io_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJEC
 
 skinpose_add_tests(body_tests
   body/bone_alignment_test.cpp
+  rig/human_bones_test.cpp
   body/box_figure_test.cpp
   body/bvh_test.cpp
   body/lbs_test.cpp
@@ -92,7 +93,7 @@ target_link_libraries(forward_tests PRIVATE skinpose_nn skinpose_infer skinpose_
 target_compile_definitions(forward_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJECT_SOURCE_DIR}/../shared/data/makehuman"
                                                  SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 
-skinpose_add_tests(infer_tests infer/body_plan_test.cpp infer/facing_test.cpp infer/lying_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/readings_test.cpp infer/sequence_transfer_test.cpp infer/skin_animation_test.cpp)
+skinpose_add_tests(infer_tests infer/body_plan_test.cpp infer/facing_test.cpp infer/lying_test.cpp infer/pose_fitting_test.cpp infer/pose_transfer_test.cpp infer/readings_test.cpp infer/skeleton_rig_test.cpp infer/sequence_transfer_test.cpp infer/skin_animation_test.cpp)
 target_link_libraries(infer_tests PRIVATE skinpose_infer skinpose_nn)  # LibTorch to initialise the tiny networks' weights
 target_compile_definitions(infer_tests PRIVATE SKINPOSE_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/skinpose.pt")
 

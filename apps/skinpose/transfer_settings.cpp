@@ -15,6 +15,8 @@ void add_transfer_settings(CLI::App* command, PoseTransferOptions& settings) {
       ->check(CLI::Range(0.0f, 1e4f));
   command->add_flag("!--no-tear-repair", settings.repair_tears,
                     "leave the result as skinning posed it where it tore the surface (edges over 2x their rest length), not mended as-rigid-as-possible");
+  command->add_flag("!--no-file-skeleton", settings.file_skeletons,
+                    "rig every mesh by the network, also one whose file's skeleton names a person's limbs (by default such a skeleton rigs its mesh)");
   PoseFitOptions& fit = settings.fit;
   command->add_option("--fit-iterations", fit.iterations, "Gauss-Newton steps of test-time pose fitting, used where it explains the reference (0: off)")
       ->check(CLI::Range(0, 1000));

@@ -83,6 +83,7 @@ skinpose_enable_warnings(skinpose_io)
 # alignment and the skinning fit. Below the body models, so inference links none of them.
 add_library(skinpose_rig
   rig/bone_alignment.cpp
+  rig/human_bones.cpp
   rig/lbs.cpp
   rig/skeleton.cpp
   rig/skinning_fit.cpp)
@@ -196,6 +197,7 @@ add_library(skinpose_infer
   infer/body_plan.cpp
   infer/network_mesh.cpp
   infer/facing.cpp
+  infer/skeleton_rig.cpp
   infer/lying.cpp
   infer/pose_fitting.cpp
   infer/pose_transfer.cpp

@@ -1,8 +1,11 @@
 #include "skinpose/io/assimp_animation.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "skinpose/io/animation.h"
@@ -32,7 +35,18 @@ TEST(AssimpAnimation, PosesTheHandWrittenArmAsTheGltfPlayerDoes) {
     EXPECT_TRUE(theirs.frames[f].vertices.isApprox(ours.frames[f].vertices, 1e-4f)) << "frame " << f << "\n"
                                                                                      << theirs.frames[f].vertices << "\nvs\n"
                                                                                      << ours.frames[f].vertices;
-    EXPECT_FALSE(theirs.frames[f].skin.has_value());
+    // Both bind the frame's skin to its pose: the same joints where the frame puts them.
+    ASSERT_TRUE(theirs.frames[f].skin.has_value());
+    ASSERT_TRUE(ours.frames[f].skin.has_value());
+    for (int j = 0; j < ours.frames[f].skin->joint_count(); ++j) {
+      const std::string& name = ours.frames[f].skin->joint_names[static_cast<std::size_t>(j)];
+      const auto& names = theirs.frames[f].skin->joint_names;
+      const auto found = std::find(names.begin(), names.end(), name);
+      if (found == names.end()) continue;  // assimp keeps only the bones that weight a vertex
+      const auto at = [](const Skin& skin, std::size_t k) -> Eigen::Vector3f { return skin.inverse_bind_matrices[k].inverse().block<3, 1>(0, 3); };
+      EXPECT_TRUE(at(*theirs.frames[f].skin, static_cast<std::size_t>(found - names.begin())).isApprox(at(*ours.frames[f].skin, static_cast<std::size_t>(j)), 1e-4f))
+          << name << " at frame " << f;
+    }
   }
 }
 

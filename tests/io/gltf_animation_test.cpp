@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "skinpose/io/gltf_io.h"
@@ -30,7 +31,8 @@ TEST(GltfAnimation, SkinnedVerticesFollowLinearAndCubicChannels) {
   const Mesh rest = read_gltf(path);
   for (const Mesh& frame : bend.frames) {
     EXPECT_EQ(frame.triangles, rest.triangles);
-    EXPECT_FALSE(frame.skin.has_value());
+    ASSERT_TRUE(frame.skin.has_value());  // bound to the frame's pose, as read_gltf binds it
+    EXPECT_EQ(frame.skin->vertex_joints, rest.skin->vertex_joints);
   }
   for (int v = 0; v < 4; ++v) expect_vertex(bend.frames[0], v, rest.vertices(v, 0), rest.vertices(v, 1), rest.vertices(v, 2));
   // At 0.5 s: the elbow has turned 45° (slerp halfway); the root has risen 2 (Hermite with
@@ -42,6 +44,11 @@ TEST(GltfAnimation, SkinnedVerticesFollowLinearAndCubicChannels) {
   expect_vertex(middle, 1, 1, 0, 2);
   expect_vertex(middle, 2, 1 + c, c, 2);
   expect_vertex(middle, 3, 1 - c, c, 2);
+  // The frame's skin has the joints where the frame puts them: the elbow risen with the root,
+  // the hand turned 45° about it.
+  const auto joint_at = [&](int j) -> Eigen::Vector3f { return middle.skin->inverse_bind_matrices[static_cast<std::size_t>(j)].inverse().block<3, 1>(0, 3); };
+  EXPECT_TRUE(joint_at(1).isApprox(Eigen::Vector3f(1, 0, 2), 1e-5f)) << joint_at(1).transpose();
+  EXPECT_TRUE(joint_at(2).isApprox(Eigen::Vector3f(static_cast<float>(1 + c), static_cast<float>(c), 2), 1e-5f)) << joint_at(2).transpose();
   // At 0.25 s the cubic is 3s² − 2s³ = 0.15625 of the way; at 1 s the elbow is at 90°.
   expect_vertex(bend.frames[1], 0, 0, 0, 4 * 0.15625);
   expect_vertex(bend.frames[4], 2, 1, 1, 4);

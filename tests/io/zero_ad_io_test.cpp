@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "skinpose/io/animation.h"
@@ -120,6 +121,12 @@ TEST(ZeroAdIo, ItsAnimationsAreThePsaFilesNamedAfterIt) {
   EXPECT_TRUE(last.vertices.row(1).isApprox(Eigen::RowVector3f(1, 1, 0)));     // bone 1's vertex rose with it
   EXPECT_TRUE(last.vertices.row(2).isApprox(Eigen::RowVector3f(0.5f, 1.5f, 0)));  // half of it
   EXPECT_NEAR(played.frames[1].vertices(1, 1), 0.5f, 1e-6f);                    // half way at 50 ms
+  // Each frame's skin is bound to its pose: its bones' origins where the frame puts them.
+  ASSERT_TRUE(last.skin.has_value());
+  const Mesh rest = read_pmd(dir.path("horse.pmd"));
+  EXPECT_EQ(last.skin->vertex_weights, rest.skin->vertex_weights);
+  const auto origin = [](const Skin& skin, std::size_t b) -> Eigen::Vector3f { return skin.inverse_bind_matrices[b].inverse().block<3, 1>(0, 3); };
+  EXPECT_TRUE((origin(*last.skin, 1) - origin(*rest.skin, 1)).isApprox(last.vertices.row(1).transpose() - rest.vertices.row(1).transpose(), 1e-5f));
 }
 
 TEST(ZeroAdIo, BrokenFilesAreOneLineErrors) {

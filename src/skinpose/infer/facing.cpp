@@ -6,9 +6,11 @@
 #include <optional>
 
 #include "skinpose/infer/body_plan.h"
+#include "skinpose/infer/skeleton_rig.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/mesh/hidden_parts.h"
 #include "skinpose/mesh/subdivide.h"
+#include "skinpose/rig/skeleton.h"
 
 namespace skinpose {
 
@@ -144,12 +146,14 @@ Mesh seen_densified(Mesh& mesh, const std::vector<std::uint8_t>& hidden, int min
 
 }  // namespace
 
-PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name) {
+PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name,
+                          bool file_skeleton) {
   require_body_plan(file_mesh, config, name);
   const FrameOptions frame = with_body_plan(options, config);
   PreparedMesh prepared;
   prepared.frame = canonical_frame(file_mesh, frame, name);
   prepared.welded = weld_vertices(to_canonical(prepared.frame, file_mesh));
+  if (file_skeleton && config.skeleton == human_skeleton()) prepared.skeleton_rig = welded_skeleton_rig(file_mesh, prepared.frame, prepared.welded);
   // The networks see the body, not the cards beside it or the body inside its shells; the
   // hidden parts' vertices take the rig of the nearest vertex they see.
   const std::vector<std::uint8_t> hidden = hidden_vertices(prepared.welded.mesh);
@@ -157,6 +161,7 @@ PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, co
   // them): no subdivision.
   const int minimum = prepared.welded.mesh.vertex_count() > config.knn ? config.network_vertices / 2 : 0;
   const Mesh seen = seen_densified(prepared.welded.mesh, hidden, minimum);
+  if (prepared.skeleton_rig) extend_to_added_vertices(*prepared.skeleton_rig, prepared.welded.mesh.vertices);
   prepared.network = prepare_network_mesh(seen, config, name);
   return prepared;
 }
@@ -177,6 +182,7 @@ void turn_by(PreparedMesh& mesh, const Eigen::Matrix3f& rotation) {
   rotate_rows(mesh.network.simplified.mesh.vertices, rotation);
   rotate_rows(mesh.network.input.vertices, rotation);
   mesh.network.centre = rotation * mesh.network.centre;
+  if (mesh.skeleton_rig) rotate_rows(mesh.skeleton_rig->joints, rotation);
 }
 
 }  // namespace
@@ -196,10 +202,23 @@ void turn_around(PreparedMesh& mesh) {
   mesh.turned = !mesh.turned;
 }
 
-std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::vector<PreparedMesh*>& meshes, bool detect_facing) {
+std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::vector<PreparedMesh*>& all, bool detect_facing) {
+  // Meshes with a skeleton rig take it; the others go through the network, in one batch.
+  std::vector<NetworkRig> chosen(all.size());
+  std::vector<PreparedMesh*> meshes;
+  std::vector<std::size_t> slots;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i]->skeleton_rig) chosen[i] = network_skeleton_rig(*all[i], networks.config().skeleton.joint_count());
+    else meshes.push_back(all[i]), slots.push_back(i);
+  }
+  if (meshes.empty()) return chosen;
   std::vector<const NetworkInput*> inputs;
   for (const PreparedMesh* m : meshes) inputs.push_back(&m->network.input);
-  if (!detect_facing) return networks.rig(inputs);
+  if (!detect_facing) {
+    std::vector<NetworkRig> rigs = networks.rig(inputs);
+    for (std::size_t i = 0; i < meshes.size(); ++i) chosen[slots[i]] = std::move(rigs[i]);
+    return chosen;
+  }
   // The turned copies go through the same batch; their kNN and 1-rings do not change.
   std::vector<NetworkInput> turned(meshes.size());
   for (std::size_t i = 0; i < meshes.size(); ++i) {
@@ -209,16 +228,15 @@ std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::ve
   }
   std::vector<NetworkRig> rigs = networks.rig(inputs);
   const std::vector<std::string>& names = networks.config().skeleton.joint_names();
-  std::vector<NetworkRig> chosen;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     NetworkRig& as_read = rigs[i];
     NetworkRig& turned_rig = rigs[i + meshes.size()];
     const bool decide = upright(as_read, names) && upright(turned_rig, names);
     if (decide && faces_away(facing_cues(meshes[i]->network.input, as_read, names), facing_cues(turned[i], turned_rig, names))) {
       turn_around(*meshes[i]);
-      chosen.push_back(std::move(turned_rig));
+      chosen[slots[i]] = std::move(turned_rig);
     } else {
-      chosen.push_back(std::move(as_read));
+      chosen[slots[i]] = std::move(as_read);
     }
   }
   return chosen;

@@ -11,12 +11,14 @@
 /// front-facing body in an unusual pose is sometimes turned, so it is opt-in
 /// (FrameOptions::detect_facing, `--detect-facing`).
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "skinpose/forward/pose_networks.h"
 #include "skinpose/infer/network_mesh.h"
 #include "skinpose/mesh/canonical_frame.h"
+#include "skinpose/mesh/rig.h"
 #include "skinpose/mesh/weld.h"
 
 namespace skinpose {
@@ -30,15 +32,20 @@ struct PreparedMesh {
   /// Every rotation applied for the networks since the file's canonical frame: the turn
   /// round, a roll upright (lying.h). `frame` includes it.
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
+  /// The file's own skeleton as ours (skeleton_rig.h), at every welded vertex, in `frame`; the
+  /// mesh is rigged by it instead of the rigging network.
+  std::optional<Rig> skeleton_rig;
 };
 
 /// The file mesh in its canonical frame (FrameOptions), welded (seam copies of a vertex are
 /// one surface point), midpoint-subdivided when it has under half the network resolution
-/// (a low-poly figure; its own vertices come first) and simplified for the networks. `name` prefixes errors.
-PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name);
+/// (a low-poly figure; its own vertices come first) and simplified for the networks. With
+/// `file_skeleton`, a skin that names a person's limbs becomes its skeleton_rig. `name` prefixes errors.
+PreparedMesh prepare_mesh(const Mesh& file_mesh, const FrameOptions& options, const NetworkConfig& config, const std::string& name,
+                          bool file_skeleton = false);
 
-/// The rigging net's output for each mesh (one batch: equal network vertex counts). With
-/// `detect_facing`, the meshes are rigged turned around too, and those whose turned rig is
+/// The rigging net's output for each mesh (one batch: equal network vertex counts); a mesh
+/// with a skeleton rig gets that, as read. With `detect_facing`, the others are rigged turned around too, and those whose turned rig is
 /// the more plausible are turned (frame, welded and network mesh) and get that rig.
 std::vector<NetworkRig> rig_facing_forward(PoseNetworks& networks, const std::vector<PreparedMesh*>& meshes, bool detect_facing);
 

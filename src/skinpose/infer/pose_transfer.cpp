@@ -30,6 +30,7 @@ struct PreparedSource::State {
   WeldedMesh welded;     ///< canonical frame
   NetworkMesh network;
   bool turned = false;   ///< turned around to face the networks' front (facing.h)
+  bool by_skeleton = false;  ///< rigged by the file's skeleton (skeleton_rig.h)
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  ///< applied for the networks (PreparedMesh::rotation)
   Eigen::Matrix3f reading = Eigen::Matrix3f::Identity();   ///< the roll or turn it was read in (readings.h)
   NetworkRig network_rig;
@@ -122,13 +123,13 @@ PoseFitProblem fit_problem(const PreparedSource::State& s, const NetworkMesh& re
 }  // namespace
 
 PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name,
-                               float weight_diffusion, const Eigen::Matrix3f& roll)
+                               float weight_diffusion, const Eigen::Matrix3f& roll, bool file_skeleton)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.config = networks.config();
   s.file_mesh = source_file;
   s.file_mesh.skin.reset();
-  PreparedMesh prepared = prepare_mesh(source_file, frame, s.config, name);
+  PreparedMesh prepared = prepare_mesh(source_file, frame, s.config, name, file_skeleton);
   if (!roll.isIdentity()) rotate(prepared, roll);
   s.reading = roll;
   s.network_rig = std::move(rig_facing_forward(networks, {&prepared}, frame.detect_facing).front());
@@ -141,6 +142,14 @@ PreparedSource::PreparedSource(PoseNetworks& networks, const Mesh& source_file, 
   s.kept_rings = vertex_rings(s.network.vertex_count(), s.network.simplified.mesh.triangles);
   s.rigid_parts = small_parts(s.welded.mesh);
   s.tear_topology = std::make_shared<const TearRepairTopology>(tear_repair_topology(s.welded.mesh));
+  if (prepared.skeleton_rig) {
+    // The artist's weights skin as they are: nothing to keep to a support or diffuse.
+    s.by_skeleton = true;
+    s.skinning = s.network_rig;
+    s.kept_rig = network_resolution_rig(s.config, s.network, s.skinning);
+    s.rig = std::move(*prepared.skeleton_rig);
+    return;
+  }
   skin_from_network_rig(s, weight_diffusion);
   complete_rig();
 }
@@ -199,6 +208,8 @@ Rig PreparedSource::file_rig() const { return from_canonical(state_->frame, unwe
 const CanonicalFrame& PreparedSource::frame() const { return state_->frame; }
 
 bool PreparedSource::turned() const { return state_->turned; }
+
+bool PreparedSource::by_skeleton() const { return state_->by_skeleton; }
 
 JointPositions PreparedSource::canonical_joints() const { return state_->rig.joints; }
 
@@ -328,10 +339,11 @@ RiggedReferences rigged_copies(PoseNetworks& networks, std::vector<std::vector<P
 /// references[first…] prepared, copied and rigged in one batch, as many as `batch` of equal
 /// network vertex counts.
 RiggedReferences rig_references(PoseNetworks& networks, const NetworkConfig& config, const std::vector<const Mesh*>& references, std::size_t first,
-                                const FrameOptions& frame, const std::vector<std::string>& names, int batch, const PoseFitOptions& fit) {
+                                const FrameOptions& frame, const std::vector<std::string>& names, int batch, const PoseFitOptions& fit,
+                                bool file_skeletons) {
   std::vector<std::vector<PreparedMesh>> meshes;
   for (std::size_t i = first; i < references.size() && meshes.size() < static_cast<std::size_t>(std::max(batch, 1)); ++i) {
-    PreparedMesh r = prepare_mesh(*references[i], frame, config, names[i]);
+    PreparedMesh r = prepare_mesh(*references[i], frame, config, names[i], file_skeletons);
     if (!meshes.empty() && r.network.vertex_count() != meshes.front().front().network.vertex_count()) break;  // a batch needs one size
     meshes.push_back(reference_copies(std::move(r), fit, body_plan(config.skeleton)));
   }
@@ -346,7 +358,8 @@ RiggedReferences reference_readings(PoseNetworks& networks, const NetworkConfig&
   std::vector<std::vector<Eigen::Matrix3f>> turns;
   for (const std::size_t r : which) {
     const ReferenceCopy& as_read = references.copies[r].front();
-    turns.push_back(reading_turns(as_read.rig, config.skeleton));
+    // A skeleton's rig turns with its mesh: no other reading of it says anything new.
+    turns.push_back(as_read.mesh.skeleton_rig ? std::vector<Eigen::Matrix3f>{} : reading_turns(as_read.rig, config.skeleton));
     turned.emplace_back();
     for (const Eigen::Matrix3f& turn : turns.back()) {
       turned.back().push_back(as_read.mesh);
@@ -412,12 +425,18 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
     const Eigen::Matrix3f relative = s.rotation * r.rotation.transpose();
     if (!relative.isIdentity()) rotate(frame, relative, s.network.centre);
     if (with_reference_rig) {
-      const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
-      const Rig full = full_resolution_rig(s.config, r.welded.mesh, r.network, rig, interpolator);
+      Rig full;
+      if (r.skeleton_rig) {
+        full = *r.skeleton_rig;
+      } else {
+        const SubsetInterpolator interpolator(r.welded.mesh, r.network.simplified.kept_vertices);
+        full = full_resolution_rig(s.config, r.welded.mesh, r.network, rig, interpolator);
+      }
       frame.reference_rig = from_canonical(r.frame, unweld(full, r.welded.original_to_welded));
     }
     frame.reference_frame = r.frame;
     frame.reference_turned = r.turned;
+    frame.reference_by_skeleton = r.skeleton_rig.has_value();
     frame.reference_reading = copies[chosen].reading;
     frames.push_back(std::move(frame));
   }
@@ -427,12 +446,14 @@ std::vector<FramePose> pose_rigged(PoseNetworks& networks, const PreparedSource:
 }  // namespace
 
 std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
-                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch,
-                                   int residual_smoothing, const PoseFitOptions& fit) {
+                                   const std::vector<std::string>& names, int batch, const PoseTransferOptions& options) {
   const PreparedSource::State& s = source.state();
+  const PoseFitOptions& fit = options.fit;
+  const int residual_smoothing = options.residual_smoothing;
   std::vector<FramePose> frames;
   while (frames.size() < references.size()) {
-    const RiggedReferences rigged = rig_references(networks, s.config, references, frames.size(), reference_frame, names, batch, fit);
+    const RiggedReferences rigged =
+        rig_references(networks, s.config, references, frames.size(), options.reference_frame, names, batch, fit, options.file_skeletons);
     std::vector<FramePose> posed = pose_rigged(networks, s, rigged, residual_smoothing, fit, true, false);
     // Frames no fit explains well are read turned too, in one batch (readings.h).
     std::vector<std::size_t> unsettled;
@@ -457,7 +478,7 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
     for (const Eigen::Matrix3f& roll : upright_rolls(body_plan(networks.config().skeleton))) rolls.push_back(roll);
   }
   RiggedReferences rigged =
-      rig_references(networks, networks.config(), {&reference}, 0, options.reference_frame, {options.reference_name}, 1, options.fit);
+      rig_references(networks, networks.config(), {&reference}, 0, options.reference_frame, {options.reference_name}, 1, options.fit, options.file_skeletons);
   // The source as read, then rolled each way (lying.h) or, a person, turned to face the
   // networks (readings.h): the copy whose pose fits clearly best.
   std::optional<PreparedSource> prepared;
@@ -473,15 +494,18 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
     if (!prepared) frame = std::move(posed), prepared.emplace(std::move(copy));
     else if (keep_nearer(std::move(posed))) prepared.emplace(std::move(copy));
   };
-  for (const Eigen::Matrix3f& roll : rolls) try_copy(PreparedSource(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll), true);
+  for (const Eigen::Matrix3f& roll : rolls) {
+    try_copy(PreparedSource(networks, source, options.source_frame, options.source_name, options.weight_diffusion, roll, options.file_skeletons), true);
+  }
   if (reads_turns(options.fit, networks.config()) && !settled(frame, options.fit)) {
     // No fit explains the reference well: the reference's readings for the source as read,
     // then, unless the source faces the front, its readings against every reading of the
     // reference.
     RiggedReferences turned = reference_readings(networks, networks.config(), rigged, {0});
     keep_nearer(std::move(pose_rigged(networks, prepared->state(), turned, options.residual_smoothing, options.fit, false).front()));
-    // A source its rig reads facing the front stays as read (faces_the_front).
-    if (!faces_the_front(prepared->state().network_rig, networks.config().skeleton)) {
+    // A source its rig reads facing the front stays as read (faces_the_front), as does one
+    // its file's skeleton rigs.
+    if (!prepared->by_skeleton() && !faces_the_front(prepared->state().network_rig, networks.config().skeleton)) {
       for (ReferenceCopy& copy : turned.copies.front()) rigged.copies.front().push_back(std::move(copy));
       std::vector<PreparedSource> readings =
           prepared->readings(networks, reading_turns(prepared->state().network_rig, networks.config().skeleton), options.weight_diffusion);
@@ -498,6 +522,8 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
   result.reference_frame = frame.reference_frame;
   result.source_turned = prepared->turned();
   result.reference_turned = frame.reference_turned;
+  result.source_by_skeleton = prepared->by_skeleton();
+  result.reference_by_skeleton = frame.reference_by_skeleton;
   result.fit_distance = frame.fit_distance;
   result.source_reading = prepared->state().reading;
   result.reference_reading = frame.reference_reading;
@@ -507,7 +533,9 @@ PoseTransferResult transfer_pose(PoseNetworks& networks, const Mesh& source, con
 
 std::string describe_reading(const PoseTransferResult& result, const PoseFitOptions& fit) {
   if (fit.iterations == 0) return {};
-  const std::string readings = fmt::format("source {}, reference {}", describe_turn(result.source_reading), describe_turn(result.reference_reading));
+  const auto read = [](const Eigen::Matrix3f& turn, bool by_skeleton) { return by_skeleton ? std::string("rigged by its own skeleton") : describe_turn(turn); };
+  const std::string readings =
+      fmt::format("source {}, reference {}", read(result.source_reading, result.source_by_skeleton), read(result.reference_reading, result.reference_by_skeleton));
   if (std::isfinite(result.fit_distance)) {
     return fmt::format("reading: {}; the posed source lies {:.1f} cm from the reference, part by part", readings, 100.0 * result.fit_distance);
   }

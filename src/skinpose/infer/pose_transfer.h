@@ -50,6 +50,9 @@ struct PoseTransferOptions {
   PoseFitOptions fit = PoseFitOptions{}.with_iterations(kDefaultFitIterations);
   /// Mend where skinning tore the result (mesh/tear_repair.h).
   bool repair_tears = true;
+  /// Rig a mesh whose file's skeleton names a person's limbs by that skeleton, not the
+  /// rigging network (skeleton_rig.h); such a mesh is read only as it is.
+  bool file_skeletons = true;
 };
 
 struct PoseTransferResult {
@@ -59,6 +62,7 @@ struct PoseTransferResult {
   Transforms transforms;   ///< [J] source → posed, in the source's file frame (the rig's pose)
   CanonicalFrame source_frame, reference_frame;  ///< how each file was read (for pictures)
   bool source_turned = false, reference_turned = false;  ///< turned round to face the networks (facing.h)
+  bool source_by_skeleton = false, reference_by_skeleton = false;  ///< rigged by the file's own skeleton (skeleton_rig.h)
   /// meters: the mean part-wise distance to the reference of the fit that posed the result;
   /// infinite where the networks' result stands (the fit off, or none explained the
   /// reference within PoseFitOptions::accept_distance: a result to look at before using).
@@ -91,8 +95,9 @@ class PreparedSource {
  public:
   /// `weight_diffusion`: λ for the weights that skin the source (kDefaultWeightDiffusion).
   /// `roll`: turns the source for the networks before it is rigged (lying.h).
+  /// `file_skeleton`: rig it by its file's skeleton where that names a person (skeleton_rig.h).
   PreparedSource(PoseNetworks& networks, const Mesh& source_file, const FrameOptions& frame, const std::string& name, float weight_diffusion,
-                 const Eigen::Matrix3f& roll = Eigen::Matrix3f::Identity());
+                 const Eigen::Matrix3f& roll = Eigen::Matrix3f::Identity(), bool file_skeleton = false);
   ~PreparedSource();
   PreparedSource(PreparedSource&&) noexcept;
 
@@ -108,6 +113,8 @@ class PreparedSource {
   const CanonicalFrame& frame() const;
   /// Whether the source was turned round to face the networks (facing.h).
   bool turned() const;
+  /// Whether it is rigged by its file's skeleton (skeleton_rig.h), which no reading changes.
+  bool by_skeleton() const;
   /// The predicted joints in the canonical frame (meters), where FramePose transforms act.
   JointPositions canonical_joints() const;
   /// Canonical-frame transforms → the file's frame.
@@ -136,6 +143,7 @@ struct FramePose {
   Rig reference_rig;      ///< in the reference's file frame; a single transfer's only (pose_frames leaves it empty)
   CanonicalFrame reference_frame;
   bool reference_turned = false;  ///< turned round to face the networks (facing.h)
+  bool reference_by_skeleton = false;  ///< rigged by its file's skeleton (skeleton_rig.h)
   /// meters: the mean part-wise distance of the fit that posed it; infinite where the
   /// networks' result stands (no fit, or none explained the reference).
   double fit_distance = std::numeric_limits<double>::infinity();
@@ -147,9 +155,9 @@ struct FramePose {
 };
 
 /// The references through the networks; those with equal network vertex counts are run
-/// `batch` at a time.
+/// `batch` at a time. Of `options`, the reference's frame, the residual's smoothing, the fit
+/// and file_skeletons apply (the source's are its own).
 std::vector<FramePose> pose_frames(PoseNetworks& networks, const PreparedSource& source, const std::vector<const Mesh*>& references,
-                                   const FrameOptions& reference_frame, const std::vector<std::string>& names, int batch = 1,
-                                   int residual_smoothing = kDefaultResidualSmoothing, const PoseFitOptions& fit = {});
+                                   const std::vector<std::string>& names, int batch, const PoseTransferOptions& options);
 
 }  // namespace skinpose

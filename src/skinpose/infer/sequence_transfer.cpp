@@ -129,7 +129,8 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
   if (names.size() != references.size()) throw InvalidInputError("transfer: one name per reference frame");
   const auto start = std::chrono::steady_clock::now();
   const PoseTransferOptions& transfer = options.transfer;
-  const PreparedSource prepared(networks, source, transfer.source_frame, transfer.source_name, transfer.weight_diffusion);
+  const PreparedSource prepared(networks, source, transfer.source_frame, transfer.source_name, transfer.weight_diffusion, Eigen::Matrix3f::Identity(),
+                                transfer.file_skeletons);
   const JointPositions rest = prepared.canonical_joints();  // meters
 
   std::vector<FramePose> frames;
@@ -139,7 +140,7 @@ SequenceResult transfer_sequence(PoseNetworks& networks, const Mesh& source, con
     std::vector<const Mesh*> group;
     std::vector<std::string> group_names;
     for (std::size_t i = first; i < std::min(references.size(), first + chunk); ++i) group.push_back(&references[i]), group_names.push_back(names[i]);
-    for (FramePose& f : pose_frames(networks, prepared, group, transfer.reference_frame, group_names, options.batch, transfer.residual_smoothing, transfer.fit)) {
+    for (FramePose& f : pose_frames(networks, prepared, group, group_names, options.batch, transfer)) {
       frames.push_back(std::move(f));
     }
     progress.update(static_cast<long long>(frames.size()));

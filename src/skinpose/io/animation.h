@@ -14,7 +14,9 @@ namespace skinpose {
 struct AnimationFrames {
   std::string name;           ///< the animation's name, or "animation N"
   std::vector<double> times;  ///< [T] seconds, from the first key on, 1/fps apart
-  std::vector<Mesh> frames;   ///< [T] posed meshes, vertices and triangles as read_mesh gives them (no skin)
+  /// [T] posed meshes, vertices and triangles as read_mesh gives them, and the file's skin
+  /// bound to each frame's pose (as read_mesh binds it to the pose a file shows)
+  std::vector<Mesh> frames;
 };
 
 /// Whether the file's format can hold an animation skinpose plays (glTF, or one assimp reads).

@@ -94,7 +94,7 @@ AnimationFrames play(const AssimpScene& scene, double frames_per_second, int ani
     NodePose pose;
     for (const auto& [channel, node] : channels) pose[node] = channel_local(*channel, *node, t * ticks_per_second);
     out.times.push_back(t);
-    out.frames.push_back(assimp_scene_mesh(scene, pose, /*with_skin=*/false));
+    out.frames.push_back(assimp_scene_mesh(scene, pose, /*with_skin=*/true));
   }
   return out;
 }

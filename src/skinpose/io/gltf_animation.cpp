@@ -117,8 +117,15 @@ AnimationFrames sample_gltf_animation(const std::filesystem::path& path, double 
       if (channel.path == Path::rotation) target.rotation = Eigen::Quaterniond(v[3], v[0], v[1], v[2]).normalized();
     }
     Mesh frame = meshes.mesh;
-    frame.skin.reset();  // its bind matrices describe the rest pose, not this frame
-    frame.vertices = pose_gltf_meshes(document, meshes, gltf_world_transforms(document, local_matrices(pose)), rest_world_inverse);
+    const std::vector<Eigen::Matrix4d> world = gltf_world_transforms(document, local_matrices(pose));
+    frame.vertices = pose_gltf_meshes(document, meshes, world, rest_world_inverse);
+    if (frame.skin) {
+      // Bound to this frame's pose, as read_gltf binds a file's skin to the pose it shows.
+      const std::vector<int>& joint_nodes = document.model.skins[static_cast<std::size_t>(meshes.skin)].joints;
+      for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
+        frame.skin->inverse_bind_matrices[j] = world[static_cast<std::size_t>(joint_nodes[j])].inverse().cast<float>();
+      }
+    }
     out.times.push_back(t);
     out.frames.push_back(std::move(frame));
   }

@@ -211,6 +211,7 @@ AnimationFrames sample_pmd_animation(const std::filesystem::path& path, double f
     const auto next = std::min(key + 1, keys - 1);
     const auto u = static_cast<float>(at - key);
     std::vector<Eigen::Matrix4f> transforms(bones);
+    Skin posed_skin = skin;  // bound to this frame's pose, as a file's skin is to the pose it shows
     for (std::uint32_t b = 0; b < bones; ++b) {
       const Eigen::Matrix4f& a = states[key][b];
       const Eigen::Matrix4f& c = states[next][b];
@@ -219,9 +220,11 @@ AnimationFrames sample_pmd_animation(const std::filesystem::path& path, double f
       m.topLeftCorner<3, 3>() = q.toRotationMatrix();
       m.topRightCorner<3, 1>() = (1.0f - u) * a.topRightCorner<3, 1>() + u * c.topRightCorner<3, 1>();
       transforms[b] = m * skin.inverse_bind_matrices[b];
+      posed_skin.inverse_bind_matrices[b] = m.inverse();
     }
     Mesh frame;
     frame.triangles = rest.triangles;
+    frame.skin = std::move(posed_skin);
     frame.vertices = Vertices::Zero(rest.vertex_count(), 3);
     for (int v = 0; v < rest.vertex_count(); ++v) {
       const Eigen::Vector4f p(rest.vertices(v, 0), rest.vertices(v, 1), rest.vertices(v, 2), 1.0f);

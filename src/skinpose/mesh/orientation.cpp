@@ -81,7 +81,7 @@ int axis_index(Axis axis) { return static_cast<int>(axis) / 2; }
 
 // ---- skeleton ---------------------------------------------------------------------------
 
-enum class Part { none, head, hand, foot, neck };
+enum class Part { none, head, hand, foot, neck, arm, leg };
 
 Part part_of(const std::vector<std::string>& tokens) {
   for (const std::string& t : tokens) {
@@ -89,6 +89,11 @@ Part part_of(const std::vector<std::string>& tokens) {
     if (t == "neck") return Part::neck;
     if (t == "foot" || t == "ankle" || t == "toe" || t == "toes") return Part::foot;
     if (t == "hand" || t == "wrist") return Part::hand;
+  }
+  // Whole limbs (minetest's Arm_Left, Leg_Right): cues only where hands and feet are missing.
+  for (const std::string& t : tokens) {
+    if (t == "arm" || t == "upperarm") return Part::arm;
+    if (t == "leg" || t == "thigh" || t == "upleg") return Part::leg;
   }
   return Part::none;
 }
@@ -210,9 +215,9 @@ double toes_ahead(const Mesh& mesh, const std::vector<double>& weights, BodyAxes
 }  // namespace
 
 std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
-  Mean head, neck, feet, left, right;
+  Mean head, neck, feet, legs, left, right;
   // Positions of the left and right parts, per part, so that only parts found on both sides count.
-  std::array<Mean, 5> left_parts, right_parts;
+  std::array<Mean, 7> left_parts, right_parts;
   for (int j = 0; j < skin.joint_count(); ++j) {
     const std::vector<std::string> tokens = name_tokens(skin.joint_names[static_cast<std::size_t>(j)]);
     const Part part = part_of(tokens);
@@ -223,6 +228,7 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
     if (part == Part::head) head.add(position);
     if (part == Part::neck) neck.add(position);
     if (part == Part::foot) feet.add(position);
+    if (part == Part::leg) legs.add(position);
     const JointSide side = side_of(tokens);
     if (side == JointSide::left) left_parts[static_cast<std::size_t>(part)].add(position);
     if (side == JointSide::right) right_parts[static_cast<std::size_t>(part)].add(position);
@@ -231,6 +237,13 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
     const auto p = static_cast<std::size_t>(part);
     if (left_parts[p].count > 0 && right_parts[p].count > 0) left.add(left_parts[p].value()), right.add(right_parts[p].value());
   }
+  // A figure of whole limbs: its arms' and legs' tops tell left from right, its legs' the bottom.
+  const bool whole_limbs = left.count == 0 || feet.count == 0;
+  for (const Part part : {Part::arm, Part::leg}) {
+    const auto p = static_cast<std::size_t>(part);
+    if (whole_limbs && left_parts[p].count > 0 && right_parts[p].count > 0) left.add(left_parts[p].value()), right.add(right_parts[p].value());
+  }
+  if (feet.count == 0) feet = legs;
   if (head.count == 0) head = neck;  // rigs whose head is a mesh, not a bone
   if (head.count == 0 || feet.count == 0 || left.count == 0) return std::nullopt;
   const Eigen::Vector3f up = (head.value() - feet.value()).cast<float>();
@@ -241,7 +254,7 @@ std::optional<Orientation> orientation_from_skeleton(const Skin& skin) {
   out.up = nearest_axis(up);
   // The character faces left × up: +X left and +Y up face +Z.
   out.front = nearest_axis(leftward.cross(up), axis_index(out.up));
-  out.evidence = "from the skeleton: head, feet, left and right";
+  out.evidence = whole_limbs ? "from the skeleton: head, arms and legs" : "from the skeleton: head, feet, left and right";
   return out;
 }
 
