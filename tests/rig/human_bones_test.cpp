@@ -156,7 +156,7 @@ TEST(HumanBones, AFigureOfWholeArmsAndLegsGetsItsJointsAlongThem) {
   EXPECT_FALSE(human_rig(armless, *human_bones(*armless.skin)));
 }
 
-TEST(HumanBones, ASkeletonWithoutAHeadOrArmsIsNotRead) {
+TEST(HumanBones, ASkeletonWithoutAHeadOrArmsOrABrokenOneIsNotRead) {
   Skin headless = *test::skinned_ellipsoid_body().skin;
   headless.joint_names[static_cast<std::size_t>(joint("head"))] = "hat";
   headless.joint_names[static_cast<std::size_t>(joint("neck"))] = "scarf";
@@ -167,6 +167,13 @@ TEST(HumanBones, ASkeletonWithoutAHeadOrArmsIsNotRead) {
   legs.inverse_bind_matrices.assign(4, Eigen::Matrix4f::Identity());
   EXPECT_FALSE(human_bones(legs));
   EXPECT_FALSE(human_rig(Mesh{}));
+  // A skin whose tree points past its bones, or whose weights miss vertices, is not read.
+  Skin broken = *test::skinned_ellipsoid_body().skin;
+  broken.joint_parents[5] = 99;
+  EXPECT_FALSE(human_bones(broken));
+  Mesh short_skin = test::skinned_ellipsoid_body();
+  short_skin.vertices.conservativeResize(short_skin.vertices.rows() + 1, Eigen::NoChange);
+  EXPECT_FALSE(human_rig(short_skin));
 }
 
 }  // namespace

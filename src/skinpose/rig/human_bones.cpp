@@ -87,6 +87,7 @@ Eigen::Vector3f bone_origin(const Skin& skin, int bone) {
 std::optional<HumanBones> human_bones(const Skin& skin) {
   const int bones = skin.joint_count();
   if (bones == 0 || static_cast<int>(skin.joint_parents.size()) != bones || static_cast<int>(skin.inverse_bind_matrices.size()) != bones) return std::nullopt;
+  if (std::any_of(skin.joint_parents.begin(), skin.joint_parents.end(), [&](int parent) { return parent >= bones; })) return std::nullopt;
   // Kinds, parents first (a parent listed after its child is classified on the way).
   std::vector<int> kind(static_cast<std::size_t>(bones), kInherit), state(static_cast<std::size_t>(bones), 0);  // state 1: on the way, 2: done
   const std::function<void(int)> classify = [&](int b) {
@@ -99,8 +100,9 @@ std::optional<HumanBones> human_bones(const Skin& skin) {
       if (state[static_cast<std::size_t>(parent)] == 2) parent_kind = kind[static_cast<std::size_t>(parent)];
     }
     const int own = bone_kind(skin.joint_names[static_cast<std::size_t>(b)], parent_kind);
+    // A bone of no kind of its own is its parent's kind, but a spine bone's prop stays none:
+    // which joint a spine bone is is decided below, and the prop follows it there.
     kind[static_cast<std::size_t>(b)] = own == kInherit && parent_kind != kSpineBone ? parent_kind : own;
-    if (own == kInherit && parent_kind == kSpineBone) kind[static_cast<std::size_t>(b)] = kInherit;  // a prop on the back stays with its spine bone (below)
     state[static_cast<std::size_t>(b)] = 2;
   };
   for (int b = 0; b < bones; ++b) classify(b);
@@ -257,7 +259,7 @@ std::optional<Rig> human_rig(const Mesh& mesh, const HumanBones& bones) {
 }
 
 std::optional<Rig> human_rig(const Mesh& mesh) {
-  if (!mesh.skin) return std::nullopt;
+  if (!mesh.skin || mesh.skin->vertex_joints.rows() != mesh.vertices.rows() || mesh.skin->vertex_weights.rows() != mesh.vertices.rows()) return std::nullopt;
   const std::optional<HumanBones> bones = human_bones(*mesh.skin);
   return bones ? human_rig(mesh, *bones) : std::nullopt;
 }
