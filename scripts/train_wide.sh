@@ -14,6 +14,8 @@
 # [1/√T, T] (default 1: not drawn);
 # BOXES=F the share of batches of bodies rebuilt from boxes (default 0; game characters);
 # LOW_POLY=F the share of batches of low-poly bodies (default 0; docs/training_data.md).
+# ARTIST=F the share of batches of artist-skinned characters from ARTIST_FOLDER (default 0;
+# scripts/zero_ad_actors.sh gathers 0 A.D.'s; body/artist_body.h).
 # MOCAP=F the share of poses drawn from the motion-capture clips (default 0; --mocap-poses:
 # the data folder's mocap/, its tuning clips held out; body/mocap_poses.h).
 # YAW=D the random turn about the vertical, up to ± D degrees (default 45; with TURN_AROUND,
@@ -27,7 +29,7 @@
 # twice the steps per second (docs/distributed_training.md). A run may resume at another N.
 # SKINPOSE=PATH runs another build's binary (a copy, so that rebuilding does not change a run
 # between its stages).
-# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [THICKNESS=T] [BOXES=F] [LOW_POLY=F] [MOCAP=F] [YAW=D] [LR_SCALE=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
+# Usage: [RANKS=N] [TURN_AROUND=F] [STYLISED=F] [THICKNESS=T] [BOXES=F] [LOW_POLY=F] [ARTIST=F ARTIST_FOLDER=DIR] [MOCAP=F] [YAW=D] [LR_SCALE=F] [JOINT_STEPS=N] [JOINT_LR_SCALE=F] scripts/train_wide.sh FROM_MODEL OUT_DIR [RIG_STEPS] [TRANSFER_STEPS] [SEED]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 skinpose=${SKINPOSE:-./build/apps/skinpose/skinpose}
@@ -44,6 +46,9 @@ thickness=${THICKNESS:-1}
 boxes=${BOXES:-0}
 low_poly=${LOW_POLY:-0}
 mocap=${MOCAP:-0}
+artist=${ARTIST:-0}
+artist_folder=()
+[[ -z ${ARTIST_FOLDER:-} ]] || artist_folder=(--artist-folder "$ARTIST_FOLDER")  # the recipe refuses ARTIST without it
 yaw=${YAW:-45}
 lr_scale=${LR_SCALE:-5}
 joint_steps=${JOINT_STEPS:-0}
@@ -53,7 +58,8 @@ batch=4
 mkdir -p "$out"
 data=(--subsets 8 --subset-vertices 700 1500 --library-poses 0.3 --recombine 0.5 --anatomical 0.15
       --native-skinning 0.5 --bone-perturbation 8 --self-pairs 0.08 --yaw "$yaw" --turn-around "$turn_around" --tilt 8 --noise 0.002
-      --stylised "$stylised" --stylised-thickness "$thickness" --box-figures "$boxes" --low-poly "$low_poly" --mocap-poses "$mocap")
+      --stylised "$stylised" --stylised-thickness "$thickness" --box-figures "$boxes" --low-poly "$low_poly" --mocap-poses "$mocap"
+      --artist-characters "$artist" "${artist_folder[@]}")
 common=(--batch $(( batch / ranks )) --vertices 1000 --warmup 200 --seed "$seed" --validation-seed 11 --validate-every 250
         --validation-pairs 32 --transfer-prior skeleton_lbs "${data[@]}")
 

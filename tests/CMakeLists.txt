@@ -56,6 +56,7 @@ target_compile_definitions(io_tests PRIVATE SKINPOSE_DEFAULT_MAKEHUMAN="${PROJEC
 skinpose_add_tests(body_tests
   body/bone_alignment_test.cpp
   rig/human_bones_test.cpp
+  body/artist_body_test.cpp
   body/box_figure_test.cpp
   body/bvh_test.cpp
   body/lbs_test.cpp

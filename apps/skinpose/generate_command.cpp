@@ -37,7 +37,7 @@ void add_generate_command(CLI::App& app) {
   command->add_option("--out", options->out, "output folder (created)")->required();
   command->add_option("--pairs", options->pairs, "number of pairs")->check(CLI::Range(1, 10'000'000));
   command->add_option("--seed", options->seed, "random seed; the same seed gives identical files");
-  command->add_option("--body", options->body, "makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped (the procedural animal), or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)");
+  command->add_option("--body", options->body, "makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped (the procedural animal), boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes), or artist:FILE (a skinned character, its own weights)");
   auto* vertices = command->add_option("--vertices", options->vertices, "network resolution (vertices per body)")->check(CLI::Range(100, 1'000'000));
   command->add_flag("--full-resolution", options->full_resolution, "the body model's own resolution")->excludes(vertices);
   command->add_option("--noise", options->noise, "std. dev. of Gaussian noise on source and reference vertices (meters)")->check(CLI::Range(0.0f, 0.1f));

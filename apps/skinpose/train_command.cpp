@@ -82,6 +82,11 @@ CLI::Option* add_recipe_flags(CLI::App* command, RecipeFlags& flags, TrainingRec
   flags.add(command, "--low-poly", &TrainingRecipe::low_poly,
             "share of the training batches drawn from low-poly bodies (150, 300 and 450 vertices, midpoint-subdivided once, as a low-poly file reaches the networks)")
       ->check(CLI::Range(0.0, 0.9));
+  flags.add(command, "--artist-characters", &TrainingRecipe::artist_characters,
+            "share of the training batches drawn from artist-skinned characters (--artist-folder), posed by their own weights read as our joints")
+      ->check(CLI::Range(0.0, 0.9));
+  command->add_option("--artist-folder", recipe.artist_folder,
+                      "a folder of skinned character meshes whose skeletons name a person's limbs (scripts/zero_ad_actors.sh gathers 0 A.D.'s); the benchmarks' people are left out");
   return vertices;
 }
 

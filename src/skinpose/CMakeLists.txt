@@ -109,6 +109,7 @@ add_library(skinpose_body
   body/quadruped_body.cpp
   body/quadruped_poses.cpp
   body/quadruped_skeleton.cpp
+  body/artist_body.cpp
   body/box_figure.cpp
   body/smpl_body.cpp)
 target_link_libraries(skinpose_body PUBLIC skinpose_io skinpose_rig nlohmann_json::nlohmann_json)

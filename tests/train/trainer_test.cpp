@@ -114,6 +114,24 @@ TEST_F(SyntheticTraining, LowPolyBodiesAreDrawnForTheirShareBesideBoxFigures) {
   EXPECT_NEAR(boxes / 4000.0, 0.2, 0.03);
   EXPECT_NEAR(low_poly / 4000.0, 0.3, 0.03);
   EXPECT_EQ(boxes_kept, boxes);  // the box figures keep their batches
+  // Artists' characters take their share after both, which keep their batches.
+  std::vector<const PairGenerator*> before;
+  for (long long step = 0; step < 4000; ++step) before.push_back(&batch_generator(data, 5, step));
+  for (int g = 0; g < 2; ++g) data.artist_generators.push_back(std::make_shared<const PairGenerator>(body));
+  data.artist_share = 0.25;
+  int artists = 0, others_kept = 0;
+  for (long long step = 0; step < 4000; ++step) {
+    const PairGenerator* picked = &batch_generator(data, 5, step);
+    const bool artist = picked == data.artist_generators[0].get() || picked == data.artist_generators[1].get();
+    artists += artist ? 1 : 0;
+    const PairGenerator* was = before[static_cast<std::size_t>(step)];
+    const bool was_other = was == data.box_generators[0].get() ||
+                           std::any_of(data.low_poly_generators.begin(), data.low_poly_generators.end(), [&](const auto& g) { return g.get() == was; });
+    others_kept += was_other && picked == was ? 1 : 0;
+    if (was_other) EXPECT_EQ(picked, was);
+  }
+  EXPECT_NEAR(artists / 4000.0, 0.25, 0.03);
+  EXPECT_GT(others_kept, 0);
 }
 
 TEST_F(SyntheticTraining, TransferOverfitsTwoPairs) {

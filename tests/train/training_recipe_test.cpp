@@ -19,11 +19,15 @@ TEST(TrainingRecipe, ARecordReadsBackAsTheRecipeThatWroteIt) {
   recipe.mocap.probability = 0.3;
   recipe.mocap.folder = "/somewhere/mocap";  // this machine's: not recorded
   recipe.box_figures = 0.1;
+  recipe.artist_characters = 0.2;
+  recipe.artist_folder = "/somewhere/actors";  // this machine's too
   const nlohmann::json json = recipe_json(recipe, "the procedural quadruped");
   EXPECT_EQ(json["body"], "the procedural quadruped");
   const TrainingRecipe back = recipe_from_json(json, "m.pt");
   EXPECT_EQ(recipe_json(back, "the procedural quadruped"), json);
   EXPECT_TRUE(back.mocap.folder.empty());
+  EXPECT_TRUE(back.artist_folder.empty());
+  EXPECT_DOUBLE_EQ(back.artist_characters, 0.2);
 }
 
 TEST(TrainingRecipe, AnOlderRecordKeepsTheDefaultsOfWhatItLacks) {
@@ -43,6 +47,9 @@ TEST(TrainingRecipe, ABrokenRecordIsAOneLineErrorNamingTheFile) {
   mixed.box_figures = 0.5;
   mixed.low_poly = 0.5;
   EXPECT_NE(test::error_message<InvalidInputError>([&] { mixed.check(); }).find("at most 0.9"), std::string::npos);
+  TrainingRecipe artists;
+  artists.artist_characters = 0.3;
+  EXPECT_EQ(test::error_message<InvalidInputError>([&] { artists.check(); }), "--artist-characters: give --artist-folder");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "skinpose/body/artist_body.h"
 #include "skinpose/body/box_figure.h"
 #include "skinpose/body/makehuman_body.h"
 #include "skinpose/body/quadruped_body.h"
@@ -88,6 +89,11 @@ std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices
     std::shared_ptr<const BodyModel> base = open_body_model(argument.empty() ? "makehuman" : argument, kDefaultNetworkVertexCount, subset_seed);
     return std::make_unique<BoxFigureBody>(std::move(base), kind == "boxes" ? BoxLayout::coarse : BoxLayout::fine, vertices);
   }
+  if (kind == "artist") {
+    // MakeHuman lends its rest pose and pose library, so its network resolution is enough.
+    if (argument.empty()) throw InvalidInputError(fmt::format("--body '{}': give artist:FILE, a skinned character mesh", spec));
+    return std::make_unique<ArtistBody>(argument, open_body_model("makehuman", kDefaultNetworkVertexCount), vertices);
+  }
   if (kind == "quadruped") {
     if (!argument.empty()) throw InvalidInputError(fmt::format("--body '{}': the quadruped takes no argument", spec));
     return std::make_unique<QuadrupedBody>(vertices, subset_seed);
@@ -96,7 +102,7 @@ std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices
     if (argument.empty()) throw InvalidInputError(fmt::format("--body {}:FILE.npz: the model file is missing", kind));
     return std::make_unique<SmplBody>(argument, vertices, 2.0f, kind == "smpl" ? SmplLayout::smpl : SmplLayout::smal);
   }
-  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped, or boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes)", spec));
+  throw InvalidInputError(fmt::format("--body '{}': expected makehuman, makehuman:DIR, smpl:FILE.npz, smal:FILE.npz, quadruped, boxes:BODY or fine-boxes:BODY (BODY rebuilt from boxes), or artist:FILE (a skinned character)", spec));
 }
 
 }  // namespace skinpose

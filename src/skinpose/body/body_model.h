@@ -97,7 +97,8 @@ inline constexpr int kDefaultNetworkVertexCount = 2000;
 /// seed gives another vertex subset of about the same count (MakeHuman; SMPL keeps its one
 /// subset). `quadruped` is the procedural quadruped (quadruped_body.h). `boxes:BODY` and
 /// `fine-boxes:BODY` rebuild BODY (default makehuman) from boxes (box_figure.h), about
-/// `vertices` in all. Throws InvalidInputError for an unknown kind.
+/// `vertices` in all. `artist:FILE` is a skinned character's own mesh (artist_body.h).
+/// Throws InvalidInputError for an unknown kind.
 std::unique_ptr<BodyModel> open_body_model(const std::string& spec, int vertices, std::uint64_t subset_seed = 0);
 
 }  // namespace skinpose

@@ -119,7 +119,9 @@ const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t see
   const double uniform = static_cast<double>(item_seed(seed ^ 0x626f78ull, static_cast<std::uint64_t>(step)) >> 11) * 0x1.0p-53;
   const double boxes = data.box_generators.empty() ? 0.0 : data.box_share;
   if (uniform < boxes) return *data.box_generators[draw % data.box_generators.size()];
-  if (!data.low_poly_generators.empty() && uniform < boxes + data.low_poly_share) return *data.low_poly_generators[draw % data.low_poly_generators.size()];
+  const double low_poly = data.low_poly_generators.empty() ? 0.0 : data.low_poly_share;
+  if (uniform < boxes + low_poly) return *data.low_poly_generators[draw % data.low_poly_generators.size()];
+  if (!data.artist_generators.empty() && uniform < boxes + low_poly + data.artist_share) return *data.artist_generators[draw % data.artist_generators.size()];
   return *data.generators[draw % data.generators.size()];
 }
 

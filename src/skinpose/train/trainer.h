@@ -82,10 +82,15 @@ struct TrainingData {
   /// prepare_mesh brings such a file to the networks), drawn for a share `low_poly_share`.
   std::vector<std::shared_ptr<const PairGenerator>> low_poly_generators;
   double low_poly_share = 0.0;
+  /// Generators of artist-skinned characters (body/artist_body.h), one a mesh, drawn for a
+  /// share `artist_share`.
+  std::vector<std::shared_ptr<const PairGenerator>> artist_generators;
+  double artist_share = 0.0;
 };
 
 /// The generator batch `step` of the stage stream `seed` draws from: a box figure's with
-/// probability `box_share`, a low-poly body's with `low_poly_share`, otherwise one of
+/// probability `box_share`, a low-poly body's with `low_poly_share`, an artist's character's
+/// with `artist_share`, otherwise one of
 /// `generators`; within each kind uniformly.
 const PairGenerator& batch_generator(const TrainingData& data, std::uint64_t seed, long long step);
 

@@ -1,9 +1,13 @@
 #include "skinpose/train/training_recipe.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
+#include "skinpose/body/artist_body.h"
 #include "skinpose/body/box_figure.h"
 #include "skinpose/util/error.h"
+#include "skinpose/util/notice.h"
 #include "skinpose/util/random.h"
 
 namespace skinpose {
@@ -14,7 +18,10 @@ void TrainingRecipe::check() const {
   if (box_figures > 0.0 && (body.starts_with("boxes") || body.starts_with("fine-boxes"))) {
     throw InvalidInputError("--box-figures: --body is already made of boxes");
   }
-  if (low_poly > 0.0 && box_figures + low_poly > 0.9) throw InvalidInputError("--box-figures and --low-poly: together at most 0.9 of the batches");
+  if (box_figures + low_poly + artist_characters > 0.9) {
+    throw InvalidInputError("--box-figures, --low-poly and --artist-characters: together at most 0.9 of the batches");
+  }
+  if (artist_characters > 0.0 && artist_folder.empty()) throw InvalidInputError("--artist-characters: give --artist-folder");
 }
 
 nlohmann::json recipe_json(const TrainingRecipe& recipe, const std::string& body_description) {
@@ -38,7 +45,8 @@ nlohmann::json recipe_json(const TrainingRecipe& recipe, const std::string& body
           {"stylised_thickness", recipe.stylised.max_thickness},
           {"box_figures", recipe.box_figures},
           {"low_poly", recipe.low_poly},
-          {"mocap_poses", recipe.mocap.probability}};
+          {"mocap_poses", recipe.mocap.probability},
+          {"artist_characters", recipe.artist_characters}};
 }
 
 TrainingRecipe recipe_from_json(const nlohmann::json& json, const std::string& source) {
@@ -72,7 +80,13 @@ TrainingRecipe recipe_from_json(const nlohmann::json& json, const std::string& s
   read("box_figures", recipe.box_figures);
   read("low_poly", recipe.low_poly);
   read("mocap_poses", recipe.mocap.probability);
+  read("artist_characters", recipe.artist_characters);
   return recipe;
+}
+
+const std::vector<std::string>& held_out_artist_meshes() {
+  static const std::vector<std::string> meshes = {"m_tunic_short", "f_dress", "m_armor_tunic_long"};
+  return meshes;
 }
 
 RecipeData make_training_data(const TrainingRecipe& recipe, std::uint64_t seed, std::uint64_t validation_seed) {
@@ -129,6 +143,20 @@ RecipeData make_training_data(const TrainingRecipe& recipe, std::uint64_t seed, 
           std::make_shared<const PairGenerator>(std::shared_ptr<const BodyModel>(open_body_model(recipe.body, vertices, subset_seed)), low_poly_options));
     }
     data.low_poly_share = recipe.low_poly;
+  }
+  // Artist-skinned characters: one generator a mesh, at its own resolution (below the
+  // subsets' largest), never the benchmarks' people.
+  if (recipe.artist_characters > 0.0) {
+    for (const std::filesystem::path& file : artist_meshes(recipe.artist_folder, held_out_artist_meshes())) {
+      try {
+        const auto body = std::make_shared<const ArtistBody>(file, out.body, recipe.subset_vertices[1]);
+        data.artist_generators.push_back(std::make_shared<const PairGenerator>(body, generator_options));
+      } catch (const InvalidInputError& error) {
+        notice(fmt::format("--artist-folder: skipped: {}", error.what()));
+      }
+    }
+    if (data.artist_generators.empty()) throw InvalidInputError(fmt::format("{}: no artist mesh with a person's skeleton", recipe.artist_folder));
+    data.artist_share = recipe.artist_characters;
   }
   if (out.body->has_native_skinning()) {
     // Tuning pairs of the native protocol at a subset of their own (never a test seed's).

@@ -38,11 +38,21 @@ struct TrainingRecipe {
   MocapSettings mocap;             ///< its folder is this machine's, never recorded
   double box_figures = 0.0;        ///< share of the batches of bodies rebuilt from boxes
   double low_poly = 0.0;           ///< share of the batches of low-poly bodies
+  /// Share of the batches of artist-skinned characters (body/artist_body.h), one generator a
+  /// mesh found under `artist_folder` (this machine's, never recorded), less the
+  /// benchmarks' people (held_out_artist_meshes).
+  double artist_characters = 0.0;
+  std::string artist_folder;
 
   /// Throws InvalidInputError for settings that cannot go together (MIN above MAX, boxes of
   /// boxes, more than 0.9 of the batches from other bodies).
   void check() const;
 };
+
+/// The meshes of the people the real-character and cross-character benchmarks pose (0 A.D.'s
+/// man, woman and soldier: scripts/zero_ad_art.sh's zero_ad_people), by file stem: training
+/// never sees them.
+const std::vector<std::string>& held_out_artist_meshes();
 
 /// The recipe as a model file records it; `body_description` is the body's own words.
 nlohmann::json recipe_json(const TrainingRecipe& recipe, const std::string& body_description);
