@@ -19,6 +19,18 @@ const playButton = document.getElementById('play');
 const scrub = document.getElementById('scrub');
 const clock = document.getElementById('clock');
 
+// How far to trust a single result, on the result panel: the fit's part-wise distance to the
+// reference where a fit explained it (X-Skinpose-Fit-Distance, meters), else a warning that
+// the result is the networks' alone. Hidden for animations and errors.
+const confidence = document.getElementById('confidence');
+function showConfidence(distance) {
+  const fitted = distance !== '' && distance !== 'none' && Number.isFinite(Number(distance));
+  confidence.hidden = distance === '';
+  confidence.className = fitted ? 'fitted' : 'unexplained';
+  confidence.textContent = fitted ? `fits the reference within ${(100 * Number(distance)).toFixed(1)} cm` : 'no reading explains the reference: look before using';
+  document.body.dataset.confidence = distance === '' ? '' : fitted ? 'fitted' : 'unexplained';
+}
+
 function setState(state, message) {
   document.body.dataset.state = state;
   statusLine.textContent = message;
@@ -159,7 +171,7 @@ const loader = new GLTFLoader();
 
 // POSTs a multipart form; returns the answer's bytes, or throws the server's one-line error.
 // The last answer's X-Skinpose-Reading (how the server read the meshes) goes in lastReading.
-let lastReading = '', lastFrames = '', lastPlainSkinning = '';
+let lastReading = '', lastFrames = '', lastPlainSkinning = '', lastFitDistance = '';
 async function post(endpoint, fields) {
   const form = new FormData();
   for (const [name, value] of Object.entries(fields)) {
@@ -173,6 +185,7 @@ async function post(endpoint, fields) {
     throw new Error(message);
   }
   lastReading = decodeURIComponent(response.headers.get('X-Skinpose-Reading') || '');
+  lastFitDistance = response.headers.get('X-Skinpose-Fit-Distance') || '';
   lastFrames = response.headers.get('X-Skinpose-Frames') || '';
   lastPlainSkinning = response.headers.get('X-Skinpose-Plain-Skinning') || '';
   return response.arrayBuffer();
@@ -255,6 +268,7 @@ async function choose(side, file, animated) {
 
 async function transfer() {
   const animated = referenceAnimated.checked;
+  showConfidence('');  // a new result: nothing to say yet
   setState('busy', animated ? 'Posing the source like every frame of the reference…' : 'Posing the source like the reference…');
   updateTransferButton();
   stopAnimation();
@@ -283,6 +297,7 @@ async function transfer() {
       setState('done', `Result: ${chosen.source.name} animated like ${chosen.reference.name}, ${lastFrames} frames in ${took} ms; plain skinning ${lastPlainSkinning}`);
     } else {
       const reading = lastReading ? ` (${lastReading})` : '';
+      showConfidence(lastFitDistance);
       setState('done', `Result: ${chosen.source.name} in the pose of ${chosen.reference.name}, ${took} ms${reading}`);
     }
   } catch (error) {

@@ -105,6 +105,11 @@ try {
   await state('done');
   const done = await page.locator('#status').textContent();
   check(done.includes('(reading: ') || done.includes('(note: '), `the result's status says nothing of how the meshes were read: ${done}`);
+  // The result panel says how far to trust it, as the reading does: a fit's distance, or a warning.
+  const trust = await page.evaluate(() => ({ kind: document.body.dataset.confidence, text: document.getElementById('confidence').textContent,
+                                            shown: !document.getElementById('confidence').hidden }));
+  check(trust.shown && (trust.kind === 'fitted') === done.includes('(reading: '), `the result's confidence disagrees with its reading: ${JSON.stringify(trust)}`);
+  check(trust.kind === 'fitted' ? /within \d+\.\d cm/.test(trust.text) : trust.text.startsWith('no reading explains'), `the confidence reads: ${trust.text}`);
 
   const download = await page.evaluate(async () => {
     const link = document.getElementById('download');
