@@ -13,24 +13,19 @@
 #include "skinpose/eval/cross_characters.h"
 #include "skinpose/eval/evaluation.h"
 #include "skinpose/eval/real_characters.h"
-#include "skinpose/io/animation.h"
 #include "skinpose/infer/pose_transfer.h"
+#include "skinpose/io/animation.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/render/line_plot.h"
 #include "skinpose/render/mesh_renderer.h"
-#include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
 #include "skinpose/util/folder_listing.h"
+#include "skinpose/util/json_file.h"
 
 namespace skinpose::cli {
 
 namespace {
-
-void write_json(const std::string& path, const nlohmann::json& json) {
-  const std::string text = json.dump(1);
-  write_file_atomically(path, [&](std::ostream& stream) { stream << text << '\n'; });
-}
 
 /// PMD against σ for every method but identity (the source unchanged, far above the rest;
 /// the title gives it).
@@ -123,7 +118,7 @@ void run_real_benchmark(const Options& options) {
   real.transfer = options.settings;
   const RealCharacterReport report = evaluate_real_characters(real);
   fmt::print("{}", format_real_report(report));
-  if (!options.json.empty()) write_json(options.json, real_report_json(report));
+  if (!options.json.empty()) write_json_file(options.json, real_report_json(report));
   if (options.picture.empty()) return;
   std::filesystem::create_directories(options.picture);
   for (std::size_t c = 0; c < report.characters.size(); ++c) {
@@ -148,7 +143,7 @@ void run_cross_benchmark(const Options& options) {
   cross.keep_meshes = !options.worst.empty();
   const CrossCharacterReport report = evaluate_cross_characters(cross);
   fmt::print("{}", format_cross_report(report));
-  if (!options.json.empty()) write_json(options.json, cross_report_json(report));
+  if (!options.json.empty()) write_json_file(options.json, cross_report_json(report));
   if (options.worst.empty()) return;
   std::vector<Mesh> meshes;
   for (const std::size_t p : report.worst_pairs(kWorstPairs)) meshes.insert(meshes.end(), report.pair_meshes[p].begin(), report.pair_meshes[p].end());
@@ -229,7 +224,7 @@ void add_eval_command(CLI::App& app) {
     if (options->noise_percent.empty()) {
       const EvaluationReport report = evaluate(evaluation);
       fmt::print("{}", format_report(report));
-      if (!options->json.empty()) write_json(options->json, report_json(report));
+      if (!options->json.empty()) write_json_file(options->json, report_json(report));
       if (!options->worst.empty()) write_png(options->worst, worst_pairs_picture(options->pairs, report));
       return;
     }
@@ -242,7 +237,7 @@ void add_eval_command(CLI::App& app) {
       json_reports.push_back(report_json(report));
     }
     fmt::print("{}", format_noise_table(reports));
-    if (!options->json.empty()) write_json(options->json, {{"format", "skinpose-eval-noise"}, {"version", 1}, {"noise_on_source", options->noise_on_source}, {"reports", json_reports}});
+    if (!options->json.empty()) write_json_file(options->json, {{"format", "skinpose-eval-noise"}, {"version", 1}, {"noise_on_source", options->noise_on_source}, {"reports", json_reports}});
     if (!options->plot.empty()) write_png(options->plot, noise_plot(reports));
     if (!options->picture.empty()) {
       const auto largest = std::max_element(reports.begin(), reports.end(), [](const auto& a, const auto& b) { return a.reference_noise < b.reference_noise; });

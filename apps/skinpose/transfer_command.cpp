@@ -14,15 +14,16 @@
 #include "skinpose/infer/pose_transfer.h"
 #include "skinpose/infer/sequence_transfer.h"
 #include "skinpose/infer/skin_animation.h"
-#include "skinpose/io/gltf_io.h"
 #include "skinpose/infer/user_frame.h"
 #include "skinpose/io/animation.h"
+#include "skinpose/io/gltf_io.h"
 #include "skinpose/io/mesh_io.h"
 #include "skinpose/render/image.h"
 #include "skinpose/render/mesh_renderer.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/file_extension.h"
 #include "skinpose/util/folder_listing.h"
+#include "skinpose/util/json_file.h"
 
 namespace skinpose::cli {
 
@@ -91,7 +92,7 @@ void run_sequence(const Options& options) {
 
 void add_transfer_command(CLI::App& app) {
   struct Options {
-    std::string source, reference, reference_sequence, out, model, render, format = ".obj";
+    std::string source, reference, reference_sequence, out, model, render, report, format = ".obj";
     FrameFlags frame, reference_frame;
     double smoothing = 1.0;
     double fps = 30.0;
@@ -116,6 +117,8 @@ void add_transfer_command(CLI::App& app) {
   command->add_option("--format", options->format, "sequences: output format of each frame (.obj, .ply, .off, .glb)")
       ->check(CLI::IsMember({".obj", ".ply", ".off", ".glb", ".gltf"}));
   command->add_option("--render", options->render, "also write a PNG: source | reference | result");
+  command->add_option("--report", options->report,
+                      "also write JSON of how the meshes were read: the reading, whether a fit explained the reference and how near it came, each mesh's turn and whether its own skeleton rigged it");
   add_model_option(command, options->model);
   add_frame_options(command, options->frame, "", "the source's");
   add_facing_option(command, options->frame);
@@ -148,6 +151,7 @@ void add_transfer_command(CLI::App& app) {
       if (turned) fmt::print("{}: faces away from its front axis (from its rig): turned round for the networks\n", name);
     }
     if (const std::string reading = describe_reading(result, transfer.fit); !reading.empty()) fmt::print("{}\n", reading);
+    if (!options->report.empty()) write_json_file(options->report, reading_json(result, transfer.fit));
     Mesh out = result.posed;
     const std::string extension = lowercase_extension(options->out);
     if (extension == ".glb" || extension == ".gltf") out.skin = posed_skin(result);

@@ -19,6 +19,7 @@
 #include "skinpose/mesh/rig.h"
 #include "skinpose/nn/skinpose_model.h"
 #include "skinpose/nn/tensor_fingerprint.h"
+#include "skinpose/util/json_file.h"
 #include "support/synthetic_smpl.h"
 #include "support/tiny_network.h"
 
@@ -84,9 +85,15 @@ TEST_P(CliTransfer, KeepsTheSourceVerticesAndFaces) {
   const std::string source = f.body("s" + extension, 4, 2.0f);
   const std::string reference = f.body("r.obj", 3, 1.5f);
   const std::string out = f.dir.path("out" + extension).string();
-  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference '{}' -o '{}' --model '{}' --render '{}'", source, reference,
-                                                out, f.model, f.dir.path("view.png").string()));
+  const CliRun run = run_cli(f.dir, fmt::format("--threads 1 transfer --source '{}' --reference '{}' -o '{}' --model '{}' --render '{}' --report '{}'", source,
+                                                reference, out, f.model, f.dir.path("view.png").string(), f.dir.path("reading.json").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The report says in JSON what the printed reading says.
+  const nlohmann::json report = read_json_file(f.dir.path("reading.json"));
+  EXPECT_NE(run.out.find(report.at("reading").get<std::string>()), std::string::npos) << report.dump();
+  EXPECT_EQ(report.at("explained").get<bool>(), !report.at("fit_distance_m").is_null());
+  EXPECT_FALSE(report.at("source").at("by_skeleton").get<bool>());  // generated meshes carry no skin
+  EXPECT_TRUE(report.at("reference").at("read").is_string());
   // What was detected, one line per mesh.
   EXPECT_NE(run.out.find(source + ": up +y, front +z ("), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(reference + ": up +y, front +z ("), std::string::npos) << run.out;

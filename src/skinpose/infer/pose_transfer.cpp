@@ -544,6 +544,17 @@ std::string describe_reading(const PoseTransferResult& result, const PoseFitOpti
                      100.0 * fit.accept_distance, nearest);
 }
 
+nlohmann::json reading_json(const PoseTransferResult& result, const PoseFitOptions& fit) {
+  const auto metres = [](double distance) { return std::isfinite(distance) ? nlohmann::json(distance) : nlohmann::json(nullptr); };
+  const auto mesh = [](const Eigen::Matrix3f& turn, bool by_skeleton) { return nlohmann::json{{"read", describe_turn(turn)}, {"by_skeleton", by_skeleton}}; };
+  return {{"reading", describe_reading(result, fit)},
+          {"explained", std::isfinite(result.fit_distance)},
+          {"fit_distance_m", metres(result.fit_distance)},
+          {"reading_distance_m", metres(result.reading_distance)},
+          {"source", mesh(result.source_reading, result.source_by_skeleton)},
+          {"reference", mesh(result.reference_reading, result.reference_by_skeleton)}};
+}
+
 Skin posed_skin(const PoseTransferResult& result) {
   const Rig& rig = result.source_rig;
   std::vector<Eigen::Matrix4f> frames;

@@ -19,6 +19,8 @@
 #include <memory>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "skinpose/rig/lbs.h"
 #include "skinpose/infer/pose_fitting.h"
 #include "skinpose/mesh/canonical_frame.h"
@@ -79,6 +81,11 @@ struct PoseTransferResult {
 /// reference turned -97°; …"), or that no fit explained the reference ("note: …"); empty
 /// with the fit off.
 std::string describe_reading(const PoseTransferResult& result, const PoseFitOptions& fit);
+
+/// The same as JSON (`transfer --report`): {"reading": that line, "explained": whether a fit
+/// explained the reference, "fit_distance_m" and "reading_distance_m" (null where infinite),
+/// "source" and "reference": {"read": "as read" | "turned …°" …, "by_skeleton": bool}}.
+nlohmann::json reading_json(const PoseTransferResult& result, const PoseFitOptions& fit);
 
 /// With the fit on (and PoseFitOptions::also_rolled), a source that may lie is also rigged
 /// turned to stand each way, and (PoseFitOptions::also_turned) a person turned to face the

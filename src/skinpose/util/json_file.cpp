@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "skinpose/util/atomic_file.h"
 #include "skinpose/util/error.h"
 #include "skinpose/util/read_file.h"
 
@@ -18,6 +19,11 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
   } catch (const nlohmann::json::exception&) {  // out_of_range: a number like 1e999999
     throw ParseError(fmt::format("{}: not valid JSON (a number out of range)", path.string()));
   }
+}
+
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& json) {
+  const std::string text = json.dump(1);
+  write_file_atomically(path, [&](std::ostream& stream) { stream << text << '\n'; });
 }
 
 std::string string_field(const nlohmann::json& json, const std::string& key, const std::string& fallback) {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file json_file.h
-/// JSON files read so that nothing from the JSON library escapes: every failure is a
+/// JSON files written whole or not at all, and read so that nothing from the JSON library escapes: every failure is a
 /// skinpose error naming the file, and fields of the wrong type read as absent.
 
 #include <filesystem>
@@ -14,6 +14,9 @@ namespace skinpose {
 /// The document in `path`. IoError when it cannot be read; ParseError naming the file when
 /// it is not JSON (with the byte), or holds a number no double can take.
 nlohmann::json read_json_file(const std::filesystem::path& path);
+
+/// Writes `json` to `path`, indented, atomically (util/atomic_file.h): IoError on failure.
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& json);
 
 /// `json[key]` when `json` is an object and the field a string; otherwise `fallback`.
 std::string string_field(const nlohmann::json& json, const std::string& key, const std::string& fallback = "");
