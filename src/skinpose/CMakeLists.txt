@@ -198,6 +198,7 @@ add_library(skinpose_infer
   infer/body_plan.cpp
   infer/network_mesh.cpp
   infer/facing.cpp
+  infer/prepared_mesh.cpp
   infer/skeleton_rig.cpp
   infer/lying.cpp
   infer/pose_fitting.cpp

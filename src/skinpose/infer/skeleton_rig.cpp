@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "skinpose/infer/facing.h"
+#include "skinpose/infer/prepared_mesh.h"
 #include "skinpose/rig/human_bones.h"
 
 namespace skinpose {
