@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "skinpose/mesh/hidden_parts.h"
+#include "skinpose/util/error.h"
 
 namespace skinpose::cli {
 
@@ -11,6 +12,10 @@ FrameOptions FrameFlags::options() const {
   out.detect_axes = up.empty();
   if (!up.empty()) out.up = parse_axis(up);
   if (!front.empty()) out.front = parse_axis(front);
+  // The library says the axes clash; the command line says which flags to mend.
+  if (out.front && !up.empty() && static_cast<int>(*out.front) / 2 == static_cast<int>(out.up) / 2) {
+    throw InvalidInputError("--up and --front must be different axes");
+  }
   out.detect_facing = detect_facing;
   out.meters_per_unit = meters_per_unit;
   return out;

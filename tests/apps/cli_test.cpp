@@ -181,6 +181,8 @@ TEST(Cli, BadArgumentsAreOneLineErrors) {
   expect_one_line_error(run_cli(dir, fmt::format("--threads 0 info '{}'", mesh.string())), "--threads");
   expect_one_line_error(run_cli(dir, "info"), "mesh");
   expect_one_line_error(run_cli(dir, "frobnicate"), "frobnicate");
+  // The library says the axes clash; the command line names the flags that mend it.
+  expect_one_line_error(run_cli(dir, fmt::format("info '{}' --up y --front -y", mesh.string())), "--up and --front must be different axes");
 }
 
 TEST(Cli, GenerateWithTheSameSeedWritesIdenticalFilesAndRenderDrawsThem) {

@@ -36,7 +36,7 @@ CanonicalFrame canonical_frame(const Vertices& vertices, Axis up) {
 
 Eigen::Matrix3f rotation_to_canonical(Axis up, Axis front) {
   const Eigen::Vector3f u = axis_vector(up), f = axis_vector(front);
-  if (std::abs(u.dot(f)) > 0.5f) throw InvalidInputError("--up and --front must be different axes");
+  if (std::abs(u.dot(f)) > 0.5f) throw InvalidInputError("the up and front axes must be different axes");
   Eigen::Matrix3f r;  // rows: the original directions that become +X, +Y, +Z
   r.row(0) = u.cross(f).transpose();
   r.row(1) = u.transpose();
