@@ -3,7 +3,10 @@
 // GIL is released while the networks run; one model serves one call at a time.
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <filesystem>
 #include <cstdlib>
 #include <memory>
@@ -60,6 +63,58 @@ Mesh mesh_of(const FloatArray& vertices, const IndexArray& faces, const char* na
   mesh.triangles = rows_of_three<Triangles>(faces, fmt::format("{} faces", name).c_str());
   validate_mesh(mesh, name);
   return mesh;
+}
+
+/// A rigged character's skeleton from Python: {"names": [B], "parents": [B] (-1 for a root),
+/// "heads": [B,3] each bone's origin where the mesh's vertices show it, "weights": [V,B]
+/// dense}, as Rig's joint_names, parents, joints and weights read (Blender's armature and
+/// vertex groups give the same). Its four largest weights a vertex are kept.
+Skin skin_of(const py::handle& skeleton, int vertex_count, const char* name) {
+  if (!py::isinstance<py::dict>(skeleton)) throw InvalidInputError(fmt::format("{}: expected a dict of names, parents, heads and weights", name));
+  const py::dict fields = py::reinterpret_borrow<py::dict>(skeleton);
+  for (const char* key : {"names", "parents", "heads", "weights"}) {
+    if (!fields.contains(key)) throw InvalidInputError(fmt::format("{}: no '{}'", name, key));
+  }
+  Skin skin;
+  skin.joint_names = fields["names"].cast<std::vector<std::string>>();
+  skin.joint_parents = fields["parents"].cast<std::vector<int>>();
+  const auto bones = static_cast<int>(skin.joint_names.size());
+  const Vertices heads = rows_of_three<Vertices>(fields["heads"].cast<FloatArray>(), fmt::format("{} heads", name).c_str());
+  const auto weights = fields["weights"].cast<FloatArray>();
+  if (static_cast<int>(skin.joint_parents.size()) != bones || heads.rows() != bones) {
+    throw InvalidInputError(fmt::format("{}: {} names, {} parents and {} heads", name, bones, skin.joint_parents.size(), heads.rows()));
+  }
+  if (weights.ndim() != 2 || weights.shape(0) != vertex_count || weights.shape(1) != bones) {
+    throw InvalidInputError(fmt::format("{}: weights must be [{},{}] (vertices, bones)", name, vertex_count, bones));
+  }
+  for (const int parent : skin.joint_parents) {
+    if (parent < -1 || parent >= bones) throw InvalidInputError(fmt::format("{}: a parent {} of {} bones", name, parent, bones));
+  }
+  for (int b = 0; b < bones; ++b) {
+    Eigen::Matrix4f inverse_bind = Eigen::Matrix4f::Identity();
+    inverse_bind.block<3, 1>(0, 3) = -heads.row(b).transpose();
+    skin.inverse_bind_matrices.push_back(inverse_bind);
+  }
+  constexpr int kSlots = 4;
+  skin.vertex_joints = JointIndices::Zero(vertex_count, kSlots);
+  skin.vertex_weights = JointWeights::Zero(vertex_count, kSlots);
+  const auto dense = weights.unchecked<2>();
+  for (int v = 0; v < vertex_count; ++v) {
+    std::vector<std::pair<float, int>> row;
+    for (int b = 0; b < bones; ++b) {
+      const float w = dense(v, b);
+      if (!std::isfinite(w) || w < 0) throw InvalidInputError(fmt::format("{}: weight {} of vertex {} is not a finite number >= 0", name, w, v));
+      if (w > 0) row.emplace_back(w, b);
+    }
+    const auto kept = std::min<std::size_t>(row.size(), kSlots);
+    std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(kept), row.end(), std::greater<>());
+    float total = 0;
+    for (std::size_t k = 0; k < kept; ++k) total += row[k].first;
+    for (std::size_t k = 0; k < kept; ++k) {
+      skin.vertex_joints(v, static_cast<Eigen::Index>(k)) = row[k].second, skin.vertex_weights(v, static_cast<Eigen::Index>(k)) = row[k].first / total;
+    }
+  }
+  return skin;
 }
 
 /// A numpy array that owns a copy of an Eigen row-major matrix.
@@ -124,6 +179,7 @@ bool transfer_keyword(PoseTransferOptions& settings, const std::string& name, co
   else if (name == "weight_diffusion") settings.weight_diffusion = value.cast<float>();
   else if (name == "residual_smoothing") settings.residual_smoothing = value.cast<int>();
   else if (name == "repair_tears") settings.repair_tears = value.cast<bool>();
+  else if (name == "file_skeletons") settings.file_skeletons = value.cast<bool>();
   else if (name == "fit_turns") settings.fit.also_turned = value.cast<bool>();
   else if (name == "fit_reading_margin") settings.fit.reading_margin = value.cast<float>();
   else if (name == "fit_settled") settings.fit.settled_distance = value.cast<float>();
@@ -217,9 +273,17 @@ TransferKeywords keywords_of(const py::kwargs& kwargs) {
 
 py::array_t<float> transfer_arrays(PyModel& model, const FloatArray& source_vertices, const IndexArray& source_faces, const FloatArray& reference_vertices,
                             const IndexArray& reference_faces, const py::kwargs& kwargs) {
-  const Mesh source = mesh_of(source_vertices, source_faces, "source");
-  const Mesh reference = mesh_of(reference_vertices, reference_faces, "reference");
-  return to_numpy(model.transfer_mesh(source, reference, model.transfer_options(keywords_of(kwargs), source)).vertices);
+  Mesh source = mesh_of(source_vertices, source_faces, "source");
+  Mesh reference = mesh_of(reference_vertices, reference_faces, "reference");
+  // The meshes' own skeletons, where given, rig them (infer/skeleton_rig.h); the rest are settings.
+  py::kwargs settings;
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = key.cast<std::string>();
+    if (name == "source_skeleton") source.skin = skin_of(value, source.vertex_count(), "source_skeleton");
+    else if (name == "reference_skeleton") reference.skin = skin_of(value, reference.vertex_count(), "reference_skeleton");
+    else settings[key] = value;
+  }
+  return to_numpy(model.transfer_mesh(source, reference, model.transfer_options(keywords_of(settings), source)).vertices);
 }
 
 /// Frames: a list of (vertices, faces) pairs, or of vertex arrays that share the source's faces.
@@ -376,7 +440,9 @@ PYBIND11_MODULE(skinpose, m) {
       .def("transfer", &transfer_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
            "The source posed like the reference, [V,3] in the source's vertex order. Options: up, front, meters_per_unit, "
            "reference_up, reference_front, reference_meters_per_unit (default: the source's), fit (bool) or fit_iterations, "
-           "weight_diffusion, residual_smoothing, repair_tears (bool: mend where skinning tore the result, default True).")
+           "weight_diffusion, residual_smoothing, repair_tears (bool: mend where skinning tore the result, default True), "
+           "source_skeleton / reference_skeleton (a dict: names [B], parents [B], heads [B,3] where the vertices show the bones, "
+           "weights [V,B]; a skeleton that names a person's limbs rigs its mesh instead of the network), file_skeletons (bool, default True).")
       .def("transfer_sequence", &transfer_sequence_arrays, py::arg("source_vertices"), py::arg("source_faces"), py::arg("frames"),
            py::arg("smoothing") = 1.0,
            "The source posed like every frame, [T,V,3]. frames: (vertices, faces) pairs, or vertex arrays sharing the source's faces. "

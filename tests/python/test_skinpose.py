@@ -128,6 +128,23 @@ def test_transfer_equals_the_cli(model, pair, tmp_path):
     assert np.abs(sideways - posed).max() > 0.01
 
 
+def test_a_meshs_own_skeleton_rigs_it(model, pair):
+    source, reference = pair
+    # A skeleton with our own names, as the rigging network gives it: the file's skeleton,
+    # not the network, then rigs the source, and the result says so.
+    rig = model.rig(source.vertices, source.faces)
+    skeleton = {"names": rig.joint_names, "parents": rig.parents, "heads": rig.joints, "weights": rig.weights}
+    posed = model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, source_skeleton=skeleton)
+    assert model.last_reading.startswith("reading: source rigged by its own skeleton"), model.last_reading
+    assert surface_gap(posed, reference.vertices) < 0.3 * surface_gap(source.vertices, reference.vertices)
+    model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, source_skeleton=skeleton, file_skeletons=False)
+    assert "own skeleton" not in model.last_reading
+    with pytest.raises(ValueError, match=r"source_skeleton: weights must be \["):
+        model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, source_skeleton=dict(skeleton, weights=rig.weights[:10]))
+    with pytest.raises(ValueError, match="source_skeleton: no 'heads'"):
+        model.transfer(source.vertices, source.faces, reference.vertices, reference.faces, source_skeleton={"names": [], "parents": [], "weights": []})
+
+
 def test_sequence_gives_one_posed_source_per_frame(model, pair):
     source, reference = pair
     frames = model.transfer_sequence(source.vertices, source.faces, [(reference.vertices, reference.faces), source.vertices],
