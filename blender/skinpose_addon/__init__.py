@@ -79,6 +79,42 @@ def _world_arrays(obj, depsgraph=None):
     return world.astype(np.float32), triangles.reshape(-1, 3)
 
 
+def _skeleton(obj, posed, vertex_count):
+    """The mesh's own skeleton as the module takes it (names, parents, bone heads in world
+    space, dense weights [V,B] from its vertex groups), from its Armature modifier; None
+    without one, or where the mesh the scene shows has other vertices than its data.
+    `posed`: the bones where the scene poses them (a reference), else at rest (a source)."""
+    modifier = next((m for m in obj.modifiers if m.type == "ARMATURE" and m.object is not None), None)
+    if modifier is None or len(obj.data.vertices) != vertex_count:
+        return None
+    armature = modifier.object
+    bones = list(armature.data.bones)
+    index = {bone.name: i for i, bone in enumerate(bones)}
+    heads = np.array([armature.pose.bones[b.name].head if posed else b.head_local for b in bones], dtype=np.float64).reshape(-1, 3)
+    matrix = np.array(armature.matrix_world, dtype=np.float64)
+    weights = np.zeros((vertex_count, len(bones)), dtype=np.float32)
+    bone_of_group = {group.index: index.get(group.name) for group in obj.vertex_groups}
+    for vertex in obj.data.vertices:
+        for group in vertex.groups:
+            bone = bone_of_group.get(group.group)
+            if bone is not None:
+                weights[vertex.index, bone] += group.weight
+    if not weights.any():
+        return None
+    return {"names": [b.name for b in bones], "parents": [index[b.parent.name] if b.parent else -1 for b in bones],
+            "heads": (heads @ matrix[:3, :3].T + matrix[:3, 3]).astype(np.float32), "weights": weights}
+
+
+def _skeletons(source, source_vertices, reference, reference_vertices):
+    """The keyword arguments that hand the module the meshes' own skeletons, where they have one."""
+    out = {}
+    for key, obj, vertices, posed in (("source_skeleton", source, source_vertices, False), ("reference_skeleton", reference, reference_vertices, True)):
+        skeleton = _skeleton(obj, posed, len(vertices))
+        if skeleton is not None:
+            out[key] = skeleton
+    return out
+
+
 def _to_local(obj, world):
     inverse = np.linalg.inv(np.array(obj.matrix_world, dtype=np.float64))
     return (world @ inverse[:3, :3].T + inverse[:3, 3]).astype(np.float32)
@@ -201,7 +237,9 @@ class SKINPOSE_OT_pose_like_active(_SkinposeOperator):
         reference_vertices, reference_triangles = _world_arrays(reference, context.evaluated_depsgraph_get())
         for source in sources:
             vertices, triangles = _world_arrays(source)
-            posed = model.transfer(vertices, triangles, reference_vertices, reference_triangles, fit=settings.fit, **_frame(settings))
+            # A mesh rigged with an armature whose bones name a person's limbs is rigged by it.
+            skeletons = _skeletons(source, vertices, reference, reference_vertices)
+            posed = model.transfer(vertices, triangles, reference_vertices, reference_triangles, fit=settings.fit, **_frame(settings), **skeletons)
             local = _to_local(source, posed)
             if settings.output == "SHAPE_KEY":
                 _write_shape_key(source, f"skinpose: {reference.name}", local).value = 1.0

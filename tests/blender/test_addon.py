@@ -114,7 +114,14 @@ def main():
     # coordinates it differs by millimetres: Blender's world matrix moves them by ~1e-7 m, and the
     # pipeline answers such noise with a few mm on average.)
     world_source, world_reference = skinpose_addon._world_arrays(source), skinpose_addon._world_arrays(reference)
-    expected = skinpose_addon._to_local(source, skinpose.Model().transfer(*world_source, *world_reference, up="z"))
+    # The source is rigged now (above): the add-on hands the module its armature, whose bones
+    # name a person's limbs, and the module rigs the source by it.
+    skeleton = skinpose_addon._skeleton(source, False, len(world_source[0]))
+    check(skeleton is not None and len(skeleton["names"]) == 24 and skeleton["weights"].shape == (len(world_source[0]), 24), "the source's armature as a skeleton")
+    check(skinpose_addon._skeleton(reference, True, len(world_reference[0])) is None, "the reference has no armature")
+    module = skinpose.Model()
+    expected = skinpose_addon._to_local(source, module.transfer(*world_source, *world_reference, up="z", source_skeleton=skeleton))
+    check(module.last_reading.startswith("reading: source rigged by its own skeleton"), f"the module's reading: {module.last_reading}")
     gap = np.linalg.norm(posed - expected, axis=1)
     check(gap.max() < 1e-4, f"add-on vs module: mean {gap.mean():.6f} m, max {gap.max():.6f} m")
     # Another body has no ground truth: how near the reference's surface the result comes instead
