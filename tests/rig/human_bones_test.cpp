@@ -127,6 +127,22 @@ TEST(HumanBones, ZeroAdBipedNamesPlaceTheMissingSpineJointBetweenItsNeighbours) 
   EXPECT_TRUE(rig.joints.row(joint("spine2")).isApprox(Eigen::RowVector3f(0, 1.2f, 0), 1e-5f));
 }
 
+/// BCN_Epileptic.X names no head: its neck is a chain (Root_Neck_T, Root_Neck_H, Neck) and its
+/// face hangs from the last, which is then the head.
+TEST(HumanBones, WithoutAHeadBoneTheDeepestOfAChainOfNecksIsTheHead) {
+  const std::vector<std::string> names = {"B_Root_Pelvis_L", "B_Hip_Left",    "B_Hip_Right", "B_Spine1", "B_UpperArm_Left", "B_UpperArm_Right",
+                                          "B_Root_Neck_T",   "B_Root_Neck_H", "B_Neck",      "B_Eye_Left", "B_Jaw"};
+  const std::vector<int> parents = {-1, 0, 0, 0, 3, 3, 3, 6, 7, 8, 8};
+  const Mesh mesh = skinned(names, parents, Eigen::MatrixXf::Zero(11, 3), {0}, Eigen::MatrixXf::Zero(1, 3));
+  const std::optional<HumanBones> bones = human_bones(*mesh.skin);
+  ASSERT_TRUE(bones);
+  EXPECT_EQ(bones->bone_of_joint[static_cast<std::size_t>(joint("neck"))], 6);
+  EXPECT_EQ(bones->bone_of_joint[static_cast<std::size_t>(joint("head"))], 8);
+  EXPECT_EQ(bones->joint_of_bone[7], joint("neck"));
+  EXPECT_EQ(bones->joint_of_bone[9], joint("head"));  // the face follows the head
+  EXPECT_EQ(bones->joint_of_bone[10], joint("head"));
+}
+
 /// minetest's player: a trunk named Body, whole arms and legs of one bone each. Their elbows,
 /// wrists, knees and ankles go along them; their weights stay whole.
 TEST(HumanBones, AFigureOfWholeArmsAndLegsGetsItsJointsAlongThem) {

@@ -120,6 +120,26 @@ std::optional<HumanBones> human_bones(const Skin& skin) {
   for (const int left : {kLeftHip, kLeftShoulder}) {
     if (out.bone_of_joint[static_cast<std::size_t>(left)] < 0 || out.bone_of_joint[static_cast<std::size_t>(left + 1)] < 0) return std::nullopt;
   }
+  if (out.bone_of_joint[kHead] < 0) {
+    // No bone named for the head (BCN's chain is Root_Neck_T, Root_Neck_H, Neck, and its
+    // face hangs from the last): the deepest of a chain of neck bones is the head.
+    int deepest = -1;
+    for (int b = 0; b < bones; ++b) {
+      if (kind[static_cast<std::size_t>(b)] != kNeck || b == out.bone_of_joint[kNeck]) continue;
+      const int parent = skin.joint_parents[static_cast<std::size_t>(b)];
+      const bool named = parent >= 0 && bone_kind(skin.joint_names[static_cast<std::size_t>(b)], kNeck) == kNeck;
+      if (named && (deepest < 0 || depth(b) > depth(deepest))) deepest = b;
+    }
+    if (deepest >= 0) {
+      out.bone_of_joint[kHead] = deepest;
+      for (int b = 0; b < bones; ++b) {  // it and what hangs from it
+        const std::vector<int> above = ancestors(skin, b);
+        if (b == deepest || (kind[static_cast<std::size_t>(b)] == kNeck && std::find(above.begin(), above.end(), deepest) != above.end())) {
+          kind[static_cast<std::size_t>(b)] = kHead;
+        }
+      }
+    }
+  }
   const int head = out.bone_of_joint[kHead];
   if (head < 0) return std::nullopt;
   // The spine: its bones on the way from the head to the root, shared out from the bottom.
